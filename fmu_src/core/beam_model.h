@@ -1,0 +1,84 @@
+// The telescopic boom under a moving mass, advanced in communication steps.
+// Knows nothing of FMI: the wrapper maps value references onto this class.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "parameters.h"
+
+namespace tb {
+
+// Drive velocities supplied by the master at a communication point, with their
+// optional time derivatives (FMI input derivatives of order 1). When
+// has_derivatives is false a change of velocity is ramped linearly over the
+// first internal step (MODEL.md section 2).
+struct DriveInputs {
+    double v_P = 0.0;   // mass velocity relative to the beam it is on [m/s]
+    double v_B = 0.0;   // extension velocity of the telescopic beam [m/s]
+    double dv_P = 0.0;  // d v_P / dt [m/s^2]
+    double dv_B = 0.0;  // d v_B / dt [m/s^2]
+    bool has_derivatives = false;
+};
+
+// MODEL.md section 6.
+struct Outputs {
+    double u_tip = 0.0, v_tip = 0.0, a_tip = 0.0;
+    double u_static = 0.0, u_dyn = 0.0, u_P = 0.0;
+    double x_P = 0.0, L2e = 0.0, L_tip = 0.0, f1 = 0.0;
+    bool on_telescopic = false;
+    bool at_end_stop = false;
+};
+
+// Everything needed to continue a run bit for bit (plain data, fixed layout
+// apart from the three modal vectors of length n_modes).
+struct IntegratorState {
+    double time = 0.0;
+    double L2e = 0.0, x_P = 0.0;
+    double v_B = 0.0, v_P = 0.0, v = 0.0;  // drive velocities applied at `time`, v = ground speed of the mass
+    std::vector<double> q, qd, qdd;
+    DriveInputs last_inputs;               // inputs the previous step was driven with
+    bool extension_stopped = false;        // L2e sits at an end stop
+    bool mass_stopped = false;             // the mass sits at an end of the boom
+};
+
+struct StepReport {
+    bool ok = true;               // false: the state became non-finite; outputs keep their last finite values
+    bool end_stop_hit = false;    // a drive reached an end stop during this step (newly)
+    std::string message;          // what happened, for the log
+};
+
+class BeamModel {
+public:
+    // Throws std::invalid_argument with the messages of parameter_errors()
+    // when the parameters are not admissible. Builds the basis (and the table
+    // when p.tabulate) and sets the initial state of MODEL.md section 5.
+    // initial_inputs are the drive velocities at start_time (the inputs set
+    // before leaving initialization mode): the drives start at that speed, no
+    // ramp from zero (MODEL.md section 7: "drives already at speed").
+    explicit BeamModel(const Parameters& p, const DriveInputs& initial_inputs = {},
+                       double start_time = 0.0);
+    ~BeamModel();
+    BeamModel(const BeamModel&) = delete;
+    BeamModel& operator=(const BeamModel&) = delete;
+
+    // Advance from the current time by h > 0 with the given inputs. Covers h
+    // with whole internal steps, the last one shortened.
+    StepReport advance(double h, const DriveInputs& inputs);
+
+    const Outputs& outputs() const;
+    const Parameters& parameters() const;
+    double time() const;
+
+    IntegratorState state() const;
+    // Restores a state taken from a model with the same parameters. Returns an
+    // error message (empty on success); on error the model is unchanged.
+    std::string restore(const IntegratorState& s);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tb

@@ -1,0 +1,44 @@
+// Parameters of the two-stage telescopic boom (MODEL.md section 1) and the
+// numerical options (sections 4-5). Defaults are the paper's XCMG QJS20A values.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tb {
+
+enum class Formulation { consistent = 1, printed = 2 };  // MODEL.md section 4
+enum class InitialState { static_equilibrium = 1, undeformed = 2 };
+
+constexpr int kMinModes = 1;
+constexpr int kMaxModes = 16;
+
+struct Parameters {
+    double L1 = 10.7;       // constant beam length [m]
+    double L2 = 10.7;       // telescopic beam length [m]
+    double rhoA1 = 85.0;    // [kg/m]
+    double rhoA2 = 46.0;    // [kg/m]
+    double EI1 = 3.5e7;     // [N m^2] (paper prints "35 MPa", see MODEL.md)
+    double EI2 = 3.5e7;     // [N m^2]
+    double m_P = 400.0;     // moving mass [kg]
+    double g = 9.81;        // [m/s^2]
+    double L_max = 20.0;    // limit of the total length L1 + L2e [m]
+    double L2e_min = 0.5;   // retraction stop [m]
+    double L2e0 = 8.3;      // initial exposed length [m] (tip at 19 m)
+    double xP0 = 2.0;       // initial ground position of the mass [m]
+    int n_modes = 6;
+    double dt = 1e-3;       // internal Newmark step [s]
+    double zeta = 0.0;      // modal damping ratio
+    Formulation formulation = Formulation::consistent;
+    InitialState initial_state = InitialState::static_equilibrium;
+    bool tabulate = true;   // interpolate L2e-only quantities from a table built at start
+
+    // Upper end of the extension: min(L2, L_max - L1) (MODEL.md section 2).
+    double L2e_max() const;
+};
+
+// One message per offending parameter, each naming the variable, its value and
+// the allowed range. Empty when the set is physically admissible.
+std::vector<std::string> parameter_errors(const Parameters& p);
+
+}  // namespace tb
