@@ -37,6 +37,7 @@ struct IntegratorState {
     double time = 0.0;
     double L2e = 0.0, x_P = 0.0;
     double v_B = 0.0, v_P = 0.0, v = 0.0;  // drive velocities applied at `time`, v = ground speed of the mass
+    double a_B = 0.0;                      // extension acceleration of the last internal step
     std::vector<double> q, qd, qdd;
     DriveInputs last_inputs;               // inputs the previous step was driven with
     bool extension_stopped = false;        // L2e sits at an end stop

@@ -1,0 +1,28 @@
+// Where the model gets the L2e-dependent basis from: evaluated directly at
+// each new L2e (cached for the last one), or, later, interpolated from a table.
+#pragma once
+
+#include "modal_basis.h"
+
+namespace tb {
+
+class BasisSource {
+public:
+    BasisSource(const BeamSegments& b, double L2, int n_modes);
+
+    // Basis and L2e-only terms at L2e; valid until the next call with another L2e.
+    const BasisAtLength& basis(double L2e);
+    const LengthTerms& terms(double L2e);
+    const BeamSegments& segments() const { return b_; }
+
+private:
+    void update(double L2e);
+    BeamSegments b_;
+    double L2_;
+    int n_;
+    bool valid_ = false;
+    BasisAtLength basis_;
+    LengthTerms terms_;
+};
+
+}  // namespace tb

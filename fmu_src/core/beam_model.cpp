@@ -1,0 +1,221 @@
+#include "beam_model.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "basis_source.h"
+#include "kinematics.h"
+#include "modal_matrices.h"
+#include "newmark.h"
+
+namespace tb {
+
+struct BeamModel::Impl {
+    Parameters p;
+    BeamSegments seg;
+    DriveLimits lim;
+    LoadCase load;
+    BasisSource source;
+
+    double t = 0.0;
+    DriveState drive;
+    NewmarkState nm;
+    DriveInputs last_inputs;
+    double a_B = 0.0;  // extension acceleration of the last internal step (for a_tip)
+    ModalSystem sys;
+    Outputs out;
+
+    explicit Impl(const Parameters& prm)
+        : p(prm),
+          seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2},
+          lim{prm.L1, prm.L2e_min, prm.L2e_max()},
+          load{prm.m_P, prm.g, prm.zeta, prm.formulation},
+          source(seg, prm.L2, prm.n_modes) {}
+
+    // Commanded drive velocities at time tt within the step that started at tc.
+    static void commanded(const DriveInputs& in, double tt, double tc, double& vP, double& vB) {
+        vP = in.v_P + (in.has_derivatives ? in.dv_P * (tt - tc) : 0.0);
+        vB = in.v_B + (in.has_derivatives ? in.dv_B * (tt - tc) : 0.0);
+    }
+
+    void assemble_at(const DriveState& d, double aB, double a) {
+        const LengthTerms& lt = source.terms(d.L2e);
+        const PointTerms pt = point_terms(seg, source.basis(d.L2e), d.x_P);
+        assemble_system(lt, pt, Motion{d.v_B, aB, d.v, a}, load, sys);
+    }
+
+    void initialize(const DriveInputs& in) {
+        drive = initial_drive_state(p.L2e0, p.xP0, in.v_P, in.v_B, lim);
+        last_inputs = in;
+        a_B = 0.0;
+        assemble_at(drive, 0.0, 0.0);
+        const LengthTerms& lt = source.terms(drive.L2e);
+        const int n = p.n_modes;
+        nm.qd.setZero(n);
+        if (p.initial_state == InitialState::static_equilibrium)
+            nm.q = lt.Kb.ldlt().solve(sys.F);  // K_bend q0 = F (MODEL.md section 5)
+        else
+            nm.q.setZero(n);
+        nm.qdd = sys.M.ldlt().solve(sys.F - sys.C * nm.qd - sys.K * nm.q);
+        update_outputs();
+    }
+
+    bool state_is_finite() const {
+        return nm.q.allFinite() && nm.qd.allFinite() && nm.qdd.allFinite() && std::isfinite(drive.L2e) &&
+               std::isfinite(drive.x_P);
+    }
+
+    void update_outputs() {
+        const LengthTerms& lt = source.terms(drive.L2e);
+        const PointTerms pt = point_terms(seg, source.basis(drive.L2e), drive.x_P);
+        const double vB = drive.v_B;
+        Outputs o;
+        o.u_tip = lt.Ut.dot(nm.q);
+        // Total time derivatives at the material tip point, which moves with v_B (MODEL.md section 6).
+        o.v_tip = lt.Ut.dot(nm.qd) + vB * lt.Ut_L.dot(nm.q);
+        o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
+        const Vec F = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
+        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(F));
+        o.u_dyn = o.u_tip - o.u_static;
+        o.u_P = pt.U.dot(nm.q);
+        o.x_P = drive.x_P;
+        o.L2e = drive.L2e;
+        o.L_tip = p.L1 + drive.L2e;
+        Mat M = lt.Mb;
+        M.noalias() += lt.m_e * lt.UJ * lt.UJ.transpose() + p.m_P * pt.U * pt.U.transpose();
+        Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(lt.Kb, M, Eigen::EigenvaluesOnly);
+        o.f1 = std::sqrt(std::max(0.0, ges.eigenvalues()[0])) / (2.0 * std::acos(-1.0));
+        o.on_telescopic = drive.x_P > p.L1;
+        o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
+        out = o;
+    }
+
+    StepReport advance(double h, const DriveInputs& in) {
+        StepReport rep;
+        const double tc = t;
+        const DriveState drive0 = drive;
+        const NewmarkState nm0 = nm;
+        const double aB0 = a_B;
+        const long n_steps = std::max(1L, static_cast<long>(std::ceil(h / p.dt - 1e-9)));
+        std::ostringstream msg;
+        double t_prev = tc;
+        for (long k = 0; k < n_steps; ++k) {
+            const double t_next = (k == n_steps - 1) ? tc + h : tc + (k + 1) * p.dt;
+            const double hk = t_next - t_prev;
+            double vP, vB;
+            commanded(in, t_next, tc, vP, vB);
+            const DriveStep ds = drive_step(drive, vP, vB, hk, lim);
+            if (ds.extension_stop_hit) {
+                rep.end_stop_hit = true;
+                msg << "extension reached its end stop at t = " << t_next << " s (L2e = " << ds.next.L2e
+                    << " m, allowed [" << lim.L2e_min << ", " << lim.L2e_max << "]); v_B held at 0. ";
+            }
+            if (ds.mass_stop_hit) {
+                rep.end_stop_hit = true;
+                msg << "the mass reached the end of the boom at t = " << t_next << " s (x_P = " << ds.next.x_P
+                    << " m, allowed [0, " << p.L1 + ds.next.L2e << "]); v_P held at 0. ";
+            }
+            drive = ds.next;
+            a_B = ds.a_B;
+            assemble_at(drive, ds.a_B, ds.a);
+            newmark_step(sys, hk, nm);
+            if (!state_is_finite()) {
+                drive = drive0;
+                nm = nm0;
+                a_B = aB0;
+                rep.ok = false;
+                rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
+                              " s; outputs keep their last finite values";
+                return rep;
+            }
+            t_prev = t_next;
+        }
+        t = tc + h;
+        last_inputs = in;
+        update_outputs();
+        rep.message = msg.str();
+        return rep;
+    }
+};
+
+namespace {
+const Parameters& checked(const Parameters& p) {
+    const std::vector<std::string> errors = parameter_errors(p);
+    if (!errors.empty()) {
+        std::string all;
+        for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+        throw std::invalid_argument(all);
+    }
+    return p;
+}
+}  // namespace
+
+BeamModel::BeamModel(const Parameters& p, const DriveInputs& initial_inputs, double start_time)
+    : impl_(std::make_unique<Impl>(checked(p))) {
+    impl_->t = start_time;
+    impl_->initialize(initial_inputs);
+}
+
+BeamModel::~BeamModel() = default;
+
+StepReport BeamModel::advance(double h, const DriveInputs& inputs) { return impl_->advance(h, inputs); }
+const Outputs& BeamModel::outputs() const { return impl_->out; }
+const Parameters& BeamModel::parameters() const { return impl_->p; }
+double BeamModel::time() const { return impl_->t; }
+
+IntegratorState BeamModel::state() const {
+    const Impl& m = *impl_;
+    IntegratorState s;
+    s.time = m.t;
+    s.L2e = m.drive.L2e;
+    s.x_P = m.drive.x_P;
+    s.v_B = m.drive.v_B;
+    s.v_P = m.drive.v_P;
+    s.v = m.drive.v;
+    s.a_B = m.a_B;
+    s.q.assign(m.nm.q.data(), m.nm.q.data() + m.nm.q.size());
+    s.qd.assign(m.nm.qd.data(), m.nm.qd.data() + m.nm.qd.size());
+    s.qdd.assign(m.nm.qdd.data(), m.nm.qdd.data() + m.nm.qdd.size());
+    s.last_inputs = m.last_inputs;
+    s.extension_stopped = m.drive.extension_stopped;
+    s.mass_stopped = m.drive.mass_stopped;
+    return s;
+}
+
+std::string BeamModel::restore(const IntegratorState& s) {
+    Impl& m = *impl_;
+    const std::size_t n = static_cast<std::size_t>(m.p.n_modes);
+    if (s.q.size() != n || s.qd.size() != n || s.qdd.size() != n)
+        return "state has " + std::to_string(s.q.size()) + " modes, this instance has n_modes = " +
+               std::to_string(n);
+    const double L2e_max = m.p.L2e_max();
+    if (!(std::isfinite(s.L2e) && s.L2e >= m.p.L2e_min && s.L2e <= L2e_max))
+        return "state L2e = " + std::to_string(s.L2e) + " is out of range [" + std::to_string(m.p.L2e_min) + ", " +
+               std::to_string(L2e_max) + "]";
+    if (!(std::isfinite(s.x_P) && s.x_P >= 0.0 && s.x_P <= m.p.L1 + s.L2e))
+        return "state x_P = " + std::to_string(s.x_P) + " is off the boom [0, " + std::to_string(m.p.L1 + s.L2e) + "]";
+    for (const std::vector<double>* v : {&s.q, &s.qd, &s.qdd})
+        for (double x : *v)
+            if (!std::isfinite(x)) return "state holds a non-finite modal coordinate";
+    for (double x : {s.time, s.v_B, s.v_P, s.v, s.a_B, s.last_inputs.v_P, s.last_inputs.v_B, s.last_inputs.dv_P,
+                     s.last_inputs.dv_B})
+        if (!std::isfinite(x)) return "state holds a non-finite time, velocity or acceleration";
+    m.t = s.time;
+    m.drive.L2e = s.L2e;
+    m.drive.x_P = s.x_P;
+    m.drive.v_B = s.v_B;
+    m.drive.v_P = s.v_P;
+    m.drive.v = s.v;
+    m.drive.extension_stopped = s.extension_stopped;
+    m.drive.mass_stopped = s.mass_stopped;
+    m.a_B = s.a_B;
+    m.nm.q = Eigen::Map<const Vec>(s.q.data(), n);
+    m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
+    m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
+    m.last_inputs = s.last_inputs;
+    m.update_outputs();
+    return "";
+}
+
+}  // namespace tb

@@ -1,0 +1,75 @@
+#include "kinematics.h"
+
+namespace tb {
+
+DriveState initial_drive_state(double L2e0, double xP0, double vP_cmd, double vB_cmd, const DriveLimits& lim) {
+    DriveState s;
+    s.L2e = L2e0;
+    s.x_P = xP0;
+    s.v_B = vB_cmd;
+    if ((L2e0 >= lim.L2e_max && vB_cmd > 0.0) || (L2e0 <= lim.L2e_min && vB_cmd < 0.0)) {
+        s.v_B = 0.0;
+        s.extension_stopped = true;
+    }
+    s.v_P = vP_cmd;
+    if ((xP0 <= 0.0 && vP_cmd < 0.0) || (xP0 >= lim.L1 + L2e0 && vP_cmd > 0.0)) {
+        s.v_P = 0.0;
+        s.mass_stopped = true;
+    }
+    s.v = ground_speed(s.x_P, lim.L1, s.v_P, s.v_B);
+    return s;
+}
+
+DriveStep drive_step(const DriveState& now, double vP_cmd, double vB_cmd, double h, const DriveLimits& lim) {
+    DriveStep st;
+    DriveState& n = st.next;
+    // Extension, trapezoid rule, clamped at the stops (a command away from a stop releases it).
+    n.v_B = vB_cmd;
+    n.L2e = now.L2e + 0.5 * h * (now.v_B + n.v_B);
+    n.extension_stopped = false;
+    if (n.L2e > lim.L2e_max || (n.L2e >= lim.L2e_max && n.v_B > 0.0)) {
+        n.L2e = lim.L2e_max;
+        n.v_B = 0.0;
+        n.extension_stopped = true;
+    } else if (n.L2e < lim.L2e_min || (n.L2e <= lim.L2e_min && n.v_B < 0.0)) {
+        n.L2e = lim.L2e_min;
+        n.v_B = 0.0;
+        n.extension_stopped = true;
+    }
+    // The mass: predict with its current side, switch side if the prediction crosses L1.
+    n.v_P = vP_cmd;
+    const bool was_tele = now.x_P > lim.L1;
+    double v_new = n.v_P + (was_tele ? n.v_B : 0.0);
+    double x_new = now.x_P + 0.5 * h * (now.v + v_new);
+    if ((x_new > lim.L1) != was_tele) {
+        v_new = n.v_P + (was_tele ? 0.0 : n.v_B);
+        x_new = now.x_P + 0.5 * h * (now.v + v_new);
+        if ((x_new > lim.L1) == was_tele) {
+            // Pushed against the joint from both sides: it rests at L1, on the constant beam.
+            x_new = lim.L1;
+            v_new = 0.0;
+        }
+    }
+    // Ends of the boom. A stop is hit only when the mass's own drive pushes
+    // outwards; a mass riding at the tip (v_P = 0) is just kept on it.
+    n.mass_stopped = false;
+    const double tip = lim.L1 + n.L2e;
+    if (x_new <= 0.0 && n.v_P < 0.0) {
+        n.v_P = 0.0;
+        v_new = 0.0;
+        n.mass_stopped = true;
+    } else if (x_new >= tip && n.v_P > 0.0) {
+        n.v_P = 0.0;
+        v_new = n.v_B;  // rides with the telescopic beam
+        n.mass_stopped = true;
+    }
+    n.x_P = x_new < 0.0 ? 0.0 : (x_new > tip ? tip : x_new);
+    n.v = v_new;
+    st.a_B = (n.v_B - now.v_B) / h;
+    st.a = (n.v - now.v) / h;
+    st.extension_stop_hit = n.extension_stopped && !now.extension_stopped;
+    st.mass_stop_hit = n.mass_stopped && !now.mass_stopped;
+    return st;
+}
+
+}  // namespace tb

@@ -1,0 +1,14 @@
+// Eigen types of the modal system, sized dynamically up to kMaxModes with
+// fixed-size storage so that the time step never touches the heap.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "parameters.h"
+
+namespace tb {
+
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxModes, kMaxModes>;
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxModes, 1>;
+
+}  // namespace tb

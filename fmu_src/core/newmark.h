@@ -1,0 +1,17 @@
+// Newmark average acceleration (gamma = 1/2, beta = 1/4), MODEL.md section 5:
+// implicit, with the matrices of the new time level.
+#pragma once
+
+#include "modal_matrices.h"
+#include "modal_types.h"
+
+namespace tb {
+
+struct NewmarkState {
+    Vec q, qd, qdd;
+};
+
+// Advances s by h with sys evaluated at t + h.
+void newmark_step(const ModalSystem& sys, double h, NewmarkState& s);
+
+}  // namespace tb

@@ -1,0 +1,19 @@
+// Composite Gauss-Legendre rules for the modal integrals of MODEL.md section 4.
+#pragma once
+
+#include <vector>
+
+namespace tb {
+
+struct QuadratureRule {
+    std::vector<double> x;  // nodes
+    std::vector<double> w;  // weights
+};
+
+// n-point Gauss-Legendre rule on [-1, 1] (Newton on the Legendre recurrence).
+QuadratureRule gauss_legendre(int n);
+
+// The rule `base` repeated on `panels` equal panels of [a, b].
+QuadratureRule composite_rule(const QuadratureRule& base, int panels, double a, double b);
+
+}  // namespace tb
