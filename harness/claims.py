@@ -1,0 +1,141 @@
+"""The paper's seven claims (MODEL.md section 7), judged on per-case figures of merit.
+
+Pure functions of a mapping case name -> metrics (the keys of harness.metrics),
+so that they can be checked on fixed synthetic data. "Vibration" is the
+peak-to-peak of u_dyn during the motion; a trend of the displacement is read
+on the static part u_static between the start and the arrival (sag_change_motion
+> 0: the sag grows, i.e. |u_tip| grows and the signed, upward-positive u falls).
+"""
+
+from dataclasses import dataclass
+
+from harness.cases import CASES, cases_of_figure
+
+VIBRATION = "u_dyn_p2p_motion"
+SAG_CHANGE = "sag_change_motion"
+
+
+@dataclass(frozen=True)
+class ClaimResult:
+    number: int
+    statement: str
+    holds: bool
+    evidence: str   # the numbers the verdict rests on
+
+
+def _label(name):
+    case = next(c for c in CASES if c.name == name)
+    return f"({case.v_P:g}, {case.v_B:g})"
+
+
+def _listing(metrics, names, key, unit="mm"):
+    return "; ".join(f"{_label(n)} {metrics[n][key] * 1e3:.2f}" for n in names) + f" {unit}"
+
+
+def _figure_names(figure):
+    return [c.name for c in cases_of_figure(figure)]
+
+
+def _strongest(metrics, names):
+    return max(names, key=lambda n: metrics[n][VIBRATION])
+
+
+def _weakest(metrics, names):
+    return min(names, key=lambda n: metrics[n][VIBRATION])
+
+
+def _vibration_evidence(metrics, figure):
+    names = _figure_names(figure)
+    return (f"p2p u_dyn in motion, (v_P, v_B): {_listing(metrics, names, VIBRATION)}; "
+            f"strongest {_label(_strongest(metrics, names))}, weakest {_label(_weakest(metrics, names))}")
+
+
+def _sag_evidence(metrics, names):
+    return f"sag change during motion (+ grows): {_listing(metrics, names, SAG_CHANGE)}"
+
+
+def claim_1(m):
+    names = _figure_names(3)
+    return ClaimResult(1, "Fig. 3: vibration strongest with both moving forward (1.5, 0.5)",
+                       _strongest(m, names) == "MOCB-PFM-2", _vibration_evidence(m, 3))
+
+
+def claim_2(m):
+    grows = ["MOCB-PFM-1", "MOCB-PFM-2"]
+    holds = all(m[n][SAG_CHANGE] > 0 for n in grows) and m["MOCB-PFM-3"][SAG_CHANGE] < 0
+    return ClaimResult(2, "Fig. 3: |u_tip| grows for v_B = 0 and 0.5 and shrinks for v_B = -0.5",
+                       holds, _sag_evidence(m, _figure_names(3)))
+
+
+def claim_3(m):
+    names = _figure_names(4)
+    return ClaimResult(3, "Fig. 4: vibration strongest with both moving backward (-1.5, -0.5)",
+                       _strongest(m, names) == "MOCB-PBM-3", _vibration_evidence(m, 4))
+
+
+def claim_4(m):
+    # Signed, upward-positive u increases <=> the sag shrinks.
+    holds = (m["MOCB-PBM-1"][SAG_CHANGE] < 0 and m["MOCB-PBM-3"][SAG_CHANGE] < 0
+             and m["MOCB-PBM-2"][SAG_CHANGE] > 0)
+    return ClaimResult(4, "Fig. 4: signed u increases (sag shrinks) for v_B = 0 and -0.5, "
+                          "decreases (sag grows) for v_B = 0.5",
+                       holds, _sag_evidence(m, _figure_names(4)))
+
+
+def claim_5(m):
+    names = _figure_names(5)
+    strongest = _strongest(m, names) == "MOTB-PFM-2"
+    weakest = _weakest(m, names) == "MOTB-PFM-3"
+    most_sag = max(names, key=lambda n: m[n][SAG_CHANGE]) == "MOTB-PFM-4"
+    parts = (f"strongest (1.5, 0.5): {'yes' if strongest else 'no'}, "
+             f"smallest (1.5, -0.5): {'yes' if weakest else 'no'}, "
+             f"sag grows most for (0, 0.5): {'yes' if most_sag else 'no'}")
+    return ClaimResult(5, "Fig. 5: strongest for (1.5, 0.5), smallest for (1.5, -0.5); "
+                          "for (0, 0.5) the sag grows the most",
+                       strongest and weakest and most_sag,
+                       f"{parts}. {_vibration_evidence(m, 5)}. {_sag_evidence(m, names)}")
+
+
+def claim_6(m):
+    names = _figure_names(6)
+    strongest = _strongest(m, names) == "MOTB-PBM-3"
+    weakest = _weakest(m, names) == "MOTB-PBM-2"
+    others = [n for n in names if n != "MOTB-PBM-2"]
+    sag = m["MOTB-PBM-2"][SAG_CHANGE] > 0 and all(m[n][SAG_CHANGE] < 0 for n in others)
+    parts = (f"strongest (-1.5, -0.5): {'yes' if strongest else 'no'}, "
+             f"smallest (-1.5, 0.5): {'yes' if weakest else 'no'}, "
+             f"sag grows only for (-1.5, 0.5): {'yes' if sag else 'no'}")
+    return ClaimResult(6, "Fig. 6: strongest for (-1.5, -0.5), smallest for (-1.5, 0.5), "
+                          "whose sag grows while it shrinks in the other three",
+                       strongest and weakest and sag,
+                       f"{parts}. {_vibration_evidence(m, 6)}. {_sag_evidence(m, names)}")
+
+
+def claim_7(m):
+    """In every figure the strongest case has mass and beam moving the same way
+    (v_P v_B > 0); on the telescopic beam (Figs. 5, 6) the smallest has them
+    moving against each other (v_P v_B < 0)."""
+    by_name = {c.name: c for c in CASES}
+    verdicts = []
+    for figure in (3, 4, 5, 6):
+        names = _figure_names(figure)
+        s = by_name[_strongest(m, names)]
+        ok = s.v_P * s.v_B > 0
+        text = f"Fig. {figure} strongest {_label(s.name)} {'same way' if ok else 'not same way'}"
+        if figure in (5, 6):
+            w = by_name[_weakest(m, names)]
+            against = w.v_P * w.v_B < 0
+            ok = ok and against
+            text += f", smallest {_label(w.name)} {'against' if against else 'not against'}"
+        verdicts.append((ok, text))
+    return ClaimResult(7, "Conclusion: mass and beam moving the same way give the strongest vibration; "
+                          "the mass moving on the telescopic beam against the beam's motion the smallest",
+                       all(ok for ok, _ in verdicts), "; ".join(t for _, t in verdicts))
+
+
+CLAIMS = (claim_1, claim_2, claim_3, claim_4, claim_5, claim_6, claim_7)
+
+
+def evaluate_claims(metrics):
+    """ClaimResult for each of the seven claims, in order."""
+    return [claim(metrics) for claim in CLAIMS]

@@ -1,0 +1,111 @@
+"""Command line of the harness: parse, dispatch, and turn expected errors into one line.
+
+Every HarnessError (bad input, missing FMU or results) prints `error: ...` on
+stderr and exits with 2; a failed validation exits with 1 after writing its report.
+"""
+
+import argparse
+import sys
+
+from harness.errors import HarnessError
+from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE
+
+DEFAULT_FMU = "build/TelescopicBeam.fmu"
+DEFAULT_OUT = "results"
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise HarnessError(message)
+
+
+def _common(parser, fmu=True, out=True, windows=True):
+    if fmu:
+        parser.add_argument("--fmu", default=DEFAULT_FMU, help=f"FMU to simulate (default {DEFAULT_FMU})")
+    if out:
+        parser.add_argument("--out", default=DEFAULT_OUT, help=f"results directory (default {DEFAULT_OUT}/)")
+    if windows:
+        parser.add_argument("--ramp", type=float, default=DEFAULT_RAMP,
+                            help=f"deceleration ramp after arrival [s] (default {DEFAULT_RAMP:g})")
+        parser.add_argument("--settle", type=float, default=DEFAULT_SETTLE,
+                            help=f"rest window after the ramp [s] (default {DEFAULT_SETTLE:g})")
+
+
+def build_parser():
+    parser = _Parser(prog="python -m harness",
+                     description="Table 1 of the telescopic-boom paper through the TelescopicBeam FMU.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p = sub.add_parser("table", help="simulate the 14 cases of Table 1, one CSV each")
+    _common(p)
+    p = sub.add_parser("figures", help="redraw Figs. 3-6 and the u_dyn figure from the CSVs")
+    _common(p, fmu=False, windows=False)
+    p = sub.add_parser("validate", help="FMU against the reference solver and the paper's claims; writes report.md")
+    _common(p)
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
+    p = sub.add_parser("run", help="one case or a custom motion; prints the figures of merit")
+    _common(p, out=False)
+    p.add_argument("case", nargs="?", help="a Table 1 case name, e.g. MOTB-PBM-3")
+    p.add_argument("--vP", type=float, help="mass velocity relative to its beam [m/s]")
+    p.add_argument("--vB", type=float, help="extension velocity [m/s]")
+    p.add_argument("--start", type=float, help="initial ground position of the mass [m] (default: FMU xP0)")
+    p.add_argument("--dest", type=float, help="destination of the mass [m]")
+    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m] (default: FMU L1 + L2e0)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="an FMU parameter (repeatable)")
+    p.add_argument("--csv", help="also write the run's series to this CSV")
+    return parser
+
+
+def _table(a):
+    from harness.table import run_table
+    run_table(a.fmu, a.out, a.ramp, a.settle)
+    return 0
+
+
+def _figures(a):
+    from harness.figures import draw_all
+    from harness.table import load_table
+    motions, series = load_table(a.out)
+    for path in draw_all(motions, series, a.out):
+        print(path)
+    return 0
+
+
+def _validate(a):
+    from harness.report import write_report
+    from harness.validate import TOLERANCE, run_validation
+    result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
+    print(write_report(result, a.out))
+    if not result.passed:
+        worst = max(result.comparisons, key=lambda c: c.max_du_tip)
+        print(f"validation FAILED: {worst.name} differs from the reference by "
+              f"{worst.max_du_tip * 1e3:.3f} mm on u_tip (tolerance {TOLERANCE * 1e3:g} mm)", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _run(a):
+    from harness.run import run_one
+    custom = {k: getattr(a, k) for k in ("vP", "vB", "start", "dest", "tip0") if getattr(a, k) is not None}
+    if a.case and custom:
+        raise HarnessError("give a case name or a custom motion (--vP --vB --start --dest --tip0), not both")
+    if not a.case and "dest" not in custom:
+        raise HarnessError("give a case name or a custom motion with at least --dest")
+    print(run_one(a.fmu, a.case, a.vP or 0.0, a.vB or 0.0, a.start, a.dest, a.tip0,
+                  a.ramp, a.settle, a.set, a.csv))
+    return 0
+
+
+COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run}
+
+
+def main(argv=None):
+    try:
+        args = build_parser().parse_args(argv)
+        return COMMANDS[args.command](args)
+    except HarnessError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130

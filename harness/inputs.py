@@ -1,0 +1,96 @@
+"""The drive history of one run as an fmpy input table.
+
+Both drives run at their set speed from t = 0 (the paper's constant velocities;
+the FMU starts with the drives already at speed). At the arrival time, computed
+with the ground-speed rule (cases.motion_duration), both drives decelerate
+linearly to zero over `ramp` seconds and then stay at rest for `settle` seconds,
+so that the residual vibration can be measured.
+
+Arrival is when the ramp STARTS: the mass is at its destination then and keeps
+moving during the ramp, by (ground speed x ramp / 2), 0.15 m for 1.5 m/s and
+the default 0.2 s ramp. An extending telescopic beam keeps extending too; in
+the Table 1 cases that end at the 20 m limit it is already at its end stop at
+arrival, so its deceleration is the end stop of the model, not the ramp.
+"""
+
+from dataclasses import dataclass, field
+import math
+
+import numpy as np
+
+from harness.cases import check_geometry, motion_duration, start_position
+from harness.errors import HarnessError
+
+DEFAULT_RAMP = 0.2     # s
+DEFAULT_SETTLE = 3.0   # s
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One run: the drives, the geometry it starts from and its time windows."""
+    name: str
+    v_P: float
+    v_B: float
+    start: float        # initial ground position given to the model (x_P0) [m]
+    dest: float         # destination [m]
+    tip0: float         # initial tip position L1 + L2e0 [m]
+    t_arrival: float    # when the mass reaches dest and the ramp starts [s]
+    ramp: float         # deceleration ramp [s]
+    settle: float       # rest window after the ramp [s]
+    parameters: dict = field(default_factory=dict)  # FMU start values of this run (L2e0, xP0, --set)
+
+    @property
+    def t_end(self):
+        return self.t_arrival + self.ramp + self.settle
+
+
+def plan_motion(name, v_P, v_B, start, dest, tip0, geometry, ramp=DEFAULT_RAMP,
+                settle=DEFAULT_SETTLE, overrides=None):
+    """A Motion for drives v_P, v_B taking the mass from `start` to `dest`.
+
+    `geometry` holds L1, L2, L_max, L2e_min of the run (FMU defaults with any
+    override applied). Raises HarnessError for a run that cannot be done."""
+    for label, value in (("v_P", v_P), ("v_B", v_B), ("start", start), ("destination", dest),
+                         ("tip0", tip0), ("ramp", ramp), ("settle", settle)):
+        if not math.isfinite(value):
+            raise HarnessError(f"{label} must be a finite number, got {value}")
+    if ramp <= 0:
+        raise HarnessError(f"ramp must be positive, got {ramp:g} s")
+    if settle < 0:
+        raise HarnessError(f"settle must not be negative, got {settle:g} s")
+    L1 = geometry["L1"]
+    check_geometry(start, dest, tip0, geometry)
+    t_arrival = motion_duration(v_P, v_B, start, dest, tip0, geometry)
+    x0 = min(start_position(start, dest, L1), tip0)
+    parameters = dict(overrides or {})
+    parameters["L2e0"] = tip0 - L1
+    parameters["xP0"] = min(x0, L1 + parameters["L2e0"])  # guard the rounding of tip0 - L1
+    return Motion(name, v_P, v_B, x0, dest, tip0, t_arrival, ramp, settle, parameters)
+
+
+def drive_table(motion):
+    """Structured array (time, v_P, v_B) that fmpy interpolates linearly."""
+    t_a = motion.t_arrival
+    rows = [(0.0, motion.v_P, motion.v_B),
+            (t_a, motion.v_P, motion.v_B),
+            (t_a + motion.ramp, 0.0, 0.0)]
+    if motion.settle > 0:
+        rows.append((motion.t_end, 0.0, 0.0))
+    if t_a == 0.0:
+        rows = rows[1:]  # already there: only the ramp and the rest
+    dtype = [("time", np.float64), ("v_P", np.float64), ("v_B", np.float64)]
+    return np.array(rows, dtype=dtype)
+
+
+def communication_times(motion, step):
+    """The communication points fmpy steps through: k * step up to the first
+    point at or after t_end (fmpy computes them as start + k * interval too)."""
+    n = max(1, math.ceil(motion.t_end / step - 1e-9))
+    return np.arange(n + 1) * step
+
+
+def sample_drives(table, times):
+    """Drive values the master sets at `times` (linear interpolation, ends held),
+    as fmpy's Input does for continuous Real inputs."""
+    t = table["time"]
+    return np.interp(times, t, table["v_P"]), np.interp(times, t, table["v_B"])

@@ -1,0 +1,186 @@
+"""results/report.md: the Table 1 runs, the figures, the paper's claims and the validation."""
+
+import os
+
+from harness.cases import CASES, JOINT_OFFSET
+from harness.figures import FIGURES, U_DYN_FIGURE, figure_filename
+from harness.io import write_text
+from harness.metrics import METRICS
+from harness.simulate import COMMUNICATION_STEP
+from harness.validate import (CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
+                              CONVERGENCE_SETTLE, EXTRA_SETTLE, TOLERANCE)
+
+REPORT = "report.md"
+SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
+                   "u_dyn_peak_settle", "v_tip_rms_motion", "a_tip_peak_motion", "sag_start", "sag_end",
+                   "end_stop")
+FORMULATION_NAMES = {1: "formulation 1 (consistent)", 2: "formulation 2 (as printed)"}
+
+
+def _row(cells):
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def _table(header, rows):
+    lines = [_row(header), _row(["---"] * len(header))]
+    lines += [_row(r) for r in rows]
+    return "\n".join(lines)
+
+
+def _metric_cell(key, value):
+    if key == "end_stop":
+        return "yes" if value else "no"
+    factor = next(f for k, _, _, f in METRICS if k == key)
+    return f"{value * factor:.3g}" if key != "time_to_destination" else f"{value:.3f}"
+
+
+def _metrics_table(metrics):
+    header = ["case", "v_P, v_B"] + [f"{label} [{unit}]" if unit else label
+                                     for k, label, unit, _ in METRICS if k in SUMMARY_METRICS]
+    rows = []
+    for case in CASES:
+        m = metrics[case.name]
+        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}"] + [_metric_cell(k, m[k]) for k in
+                                                                   SUMMARY_METRICS])
+    return _table(header, rows)
+
+
+def _verdict(claim):
+    return "**holds**" if claim.holds else "**does not hold**"
+
+
+def _claims_section(validation):
+    c1, c2 = validation.claims[1], validation.claims[2]
+    lines = ["## The paper's claims", "",
+             "Vibration = peak-to-peak of u_dyn during the motion; a trend of the displacement is "
+             "the change of the static sag u_static between the start and the arrival "
+             "(MODEL.md section 7).", "",
+             _table(["#", "claim", FORMULATION_NAMES[1], FORMULATION_NAMES[2]],
+                    [[a.number, a.statement, _verdict(a), _verdict(b)] for a, b in zip(c1, c2)]),
+             ""]
+    for formulation in (1, 2):
+        lines += [f"### The numbers, {FORMULATION_NAMES[formulation]}", ""]
+        for claim in validation.claims[formulation]:
+            lines.append(f"{claim.number}. {_verdict(claim)}: {claim.evidence}")
+        lines.append("")
+    return lines
+
+
+def _formulation_table(validation):
+    m1, m2 = validation.metrics[1], validation.metrics[2]
+    rows = []
+    for case in CASES:
+        a, b = m1[case.name]["u_dyn_p2p_motion"], m2[case.name]["u_dyn_p2p_motion"]
+        change = f"{100 * (b - a) / a:+.1f} %" if a > 0 else "n/a"
+        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}", f"{a * 1e3:.3f}", f"{b * 1e3:.3f}", change])
+    return _table(["case", "v_P, v_B", "formulation 1 [mm]", "formulation 2 [mm]", "2 vs 1"], rows)
+
+
+def _comparison_rows(comparisons):
+    rows = []
+    for c in comparisons:
+        rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}",
+                     f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
+                     "pass" if c.passed else "**FAIL**"])
+    return rows
+
+
+COMPARISON_HEADER = ["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_static [mm]",
+                     "max abs dx_P [m]", "max abs dL2e [m]", "within tolerance"]
+
+
+def _validation_section(validation):
+    verdict = "PASS" if validation.passed else "FAIL"
+    failed = [c for c in validation.comparisons if not c.passed]
+    worst = max(validation.comparisons, key=lambda c: c.max_du_tip)
+    table_names = {c.name for c in CASES}
+    lines = ["## Validation: FMU against the finite-element reference", "",
+             f"**{verdict}**: {len(validation.comparisons) - len(failed)} of {len(validation.comparisons)} "
+             f"runs agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole history at the FMU's "
+             f"default n_modes = {validation.n_modes}; the largest difference is "
+             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, formulation {worst.formulation}, "
+             f"t = {worst.t_max_du_tip:.3f} s).", "",
+             "The reference (harness/reference.py) solves the same equation of motion with C1 Hermite "
+             "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
+             "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
+             f"at the same communication points ({COMMUNICATION_STEP * 1e3:g} ms) and implement the "
+             "same discrete kinematics: dx_P and dL2e show that they moved the mass and the beam "
+             "identically. du_static compares the static tip sag of the current configuration.", ""]
+    if validation.reference_settings:
+        lines += [f"Reference settings: {validation.reference_settings}.", ""]
+    lines += ["### Table 1 cases", "",
+              _table(COMPARISON_HEADER, _comparison_rows(
+                  [c for c in validation.comparisons if c.name in table_names])), "",
+              f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
+    lines += [f"- {name}: {text}" for name, text in validation.extra_descriptions.items()]
+    lines += ["", _table(COMPARISON_HEADER, _comparison_rows(
+        [c for c in validation.comparisons if c.name not in table_names])), ""]
+    lines += ["### Convergence", "",
+              f"{CONVERGENCE_CASE} with a {CONVERGENCE_SETTLE:g} s settle window. As n_modes grows, "
+              "FMU and reference run at the same dt = 1 ms, so the difference is that of the two "
+              "spatial discretisations:", "",
+              _table(["n_modes", "max abs du_tip [mm]"],
+                     [[n, f"{d * 1e3:.4f}"] for n, d in validation.convergence_modes]), "",
+              f"As dt shrinks (FMU at n_modes = {CONVERGENCE_DT_MODES}, communication step = dt; "
+              f"reference at dt = {CONVERGENCE_REFERENCE_DT * 1e3:g} ms), the FMU's time-stepping "
+              "error falls until the basis difference remains:", "",
+              _table(["dt [ms]", "max abs du_tip [mm]"],
+                     [[f"{dt * 1e3:g}", f"{d * 1e3:.4f}"] for dt, d in validation.convergence_steps]), ""]
+    return lines
+
+
+def _figures_section(out):
+    lines = ["## Figures", ""]
+    for number in FIGURES:
+        name = figure_filename(number)
+        if os.path.isfile(os.path.join(out, name)):
+            lines += [f"![Fig. {number} redrawn]({name})", ""]
+        else:
+            lines += [f"(Fig. {number}: {name} not found; run `python -m harness figures`)", ""]
+    if os.path.isfile(os.path.join(out, U_DYN_FIGURE)):
+        lines += [f"![u_dyn of all cases]({U_DYN_FIGURE})", ""]
+    return lines
+
+
+def render_report(validation, out):
+    lines = ["# TelescopicBeam: the paper's Table 1 through the FMU", "",
+             "Generated by `python -m harness validate`. Sections: how the cases are run, the figures, "
+             "the figures of merit, the paper's claims under both formulations, and the validation of "
+             "the FMU against the independent finite-element reference.", "",
+             "## How the cases are run", "",
+             f"- FMU: `{validation.fmu_path}`, default parameters (the paper's values), n_modes = "
+             f"{validation.n_modes}; fmpy `simulate_fmu` with a communication step of "
+             f"{COMMUNICATION_STEP * 1e3:g} ms (equal to the internal step dt, so the drive table is "
+             "followed exactly).",
+             "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
+             "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
+             "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",
+             "- Start: static equilibrium, drives already at speed. At arrival both drives decelerate "
+             f"linearly to zero over {validation.ramp:g} s, then rest for {validation.settle:g} s. "
+             "Arrival is when the ramp starts: the mass moves on during the ramp by half its ground "
+             "speed times the ramp (0.15 m at 1.5 m/s).",
+             f"- MOTB-PFM starts the mass at the joint x = L1. The model counts x_P = L1 as the constant "
+             f"beam, where the ground speed is v_P alone, so MOTB-PFM-4 (v_P = 0) would never move; the "
+             f"harness starts these cases {JOINT_OFFSET * 1e6:g} micrometre past the joint, on the "
+             "telescopic beam.",
+             "- Four cases extend to exactly the 20 m limit at arrival (MOCB-PFM-2, MOCB-PBM-2, "
+             "MOTB-PFM-4, MOTB-PBM-2): their telescopic drive stops on the model's end stop, within "
+             "one internal step, not over the ramp. This shows in the settle window (column 'end stop "
+             "reached').", ""]
+    lines += _figures_section(out)
+    lines += ["## Figures of merit, formulation 1", "",
+              "Motion: 0 <= t <= arrival. Settle: from the end of the ramp to the end of the run. "
+              "Sag = -u (positive downward); 'sag at end' is the static sag of the final configuration.",
+              "", _metrics_table(validation.metrics[1]), ""]
+    lines += _claims_section(validation)
+    lines += ["## Formulation 2 against formulation 1", "",
+              "Peak-to-peak u_dyn during the motion under both formulations:", "",
+              _formulation_table(validation), ""]
+    lines += _validation_section(validation)
+    return "\n".join(lines) + "\n"
+
+
+def write_report(validation, out):
+    path = os.path.join(out, REPORT)
+    write_text(path, render_report(validation, out))
+    return path
