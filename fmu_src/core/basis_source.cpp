@@ -2,12 +2,20 @@
 
 namespace tb {
 
-BasisSource::BasisSource(const BeamSegments& b, double L2, int n_modes) : b_(b), L2_(L2), n_(n_modes) {}
+BasisSource::BasisSource(const BeamSegments& b, double L2, int n_modes, bool tabulate, double L2e_min,
+                         double L2e_max)
+    : b_(b), L2_(L2), n_(n_modes) {
+    if (tabulate) table_ = std::make_shared<const LengthTable>(b, L2, n_modes, L2e_min, L2e_max);
+}
 
 void BasisSource::update(double L2e) {
     if (valid_ && L2e == basis_.L2e) return;
-    basis_ = basis_by_differences(b_, L2e, n_);
-    terms_ = length_terms(b_, L2_, basis_);
+    if (table_) {
+        table_->evaluate(L2e, basis_, terms_);
+    } else {
+        basis_ = basis_at_length(b_, L2e, n_);
+        terms_ = length_terms(b_, L2_, basis_);
+    }
     valid_ = true;
 }
 

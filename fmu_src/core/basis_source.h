@@ -1,14 +1,18 @@
 // Where the model gets the L2e-dependent basis from: evaluated directly at
-// each new L2e (cached for the last one), or, later, interpolated from a table.
+// each new L2e (cached for the last one), or interpolated from a table built
+// once per instance (parameter `tabulate`, issue 5).
 #pragma once
 
+#include <memory>
+
+#include "length_table.h"
 #include "modal_basis.h"
 
 namespace tb {
 
 class BasisSource {
 public:
-    BasisSource(const BeamSegments& b, double L2, int n_modes);
+    BasisSource(const BeamSegments& b, double L2, int n_modes, bool tabulate, double L2e_min, double L2e_max);
 
     // Basis and L2e-only terms at L2e; valid until the next call with another L2e.
     const BasisAtLength& basis(double L2e);
@@ -21,6 +25,7 @@ private:
     double L2_;
     int n_;
     bool valid_ = false;
+    std::shared_ptr<const LengthTable> table_;  // immutable once built: copies of a source may share it
     BasisAtLength basis_;
     LengthTerms terms_;
 };

@@ -31,7 +31,7 @@ struct BeamModel::Impl {
           seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2},
           lim{prm.L1, prm.L2e_min, prm.L2e_max()},
           load{prm.m_P, prm.g, prm.zeta, prm.formulation},
-          source(seg, prm.L2, prm.n_modes) {}
+          source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_min, prm.L2e_max()) {}
 
     // Commanded drive velocities at time tt within the step that started at tc.
     static void commanded(const DriveInputs& in, double tt, double tc, double& vP, double& vB) {

@@ -4,23 +4,63 @@
 
 namespace tb {
 
-BasisAtLength basis_by_differences(const BeamSegments& b, double L2e, int n, double h) {
-    std::vector<Mode> s[5];
-    for (int k = 0; k < 5; ++k) s[k] = stepped_modes(b, L2e + (k - 2) * h, n);
-    auto jet = [h](double fm2, double fm1, double f0, double fp1, double fp2) {
-        return Jet(f0, (fm2 - 8.0 * fm1 + 8.0 * fp1 - fp2) / (12.0 * h),
-                   (-fm2 + 16.0 * fm1 - 30.0 * f0 + 16.0 * fp1 - fp2) / (12.0 * h * h));
-    };
-    BasisAtLength out;
-    out.L2e = L2e;
-    out.modes.resize(n);
-    for (int i = 0; i < n; ++i) {
-        out.modes[i].omega = jet(s[0][i].omega, s[1][i].omega, s[2][i].omega, s[3][i].omega, s[4][i].omega);
-        for (int k = 0; k < 8; ++k)
-            out.modes[i].coef[k] =
-                jet(s[0][i].coef[k], s[1][i].coef[k], s[2][i].coef[k], s[3][i].coef[k], s[4][i].coef[k]);
+std::vector<double> ChebyshevPanel::nodes() const {
+    const double pi = std::acos(-1.0);
+    std::vector<double> x(points);
+    for (int j = 0; j < points; ++j) x[j] = 0.5 * (lo + hi) - 0.5 * (hi - lo) * std::cos(pi * j / (points - 1));
+    if (points % 2) x[points / 2] = 0.5 * (lo + hi);  // exactly the centre
+    return x;
+}
+
+void ChebyshevPanel::differentiation(Eigen::MatrixXd& D1, Eigen::MatrixXd& D2) const {
+    const std::vector<double> x = nodes();
+    const int m = points;
+    // Barycentric weights of Chebyshev points of the second kind.
+    Eigen::VectorXd w(m);
+    for (int j = 0; j < m; ++j) w[j] = ((j % 2) ? -1.0 : 1.0) * ((j == 0 || j == m - 1) ? 0.5 : 1.0);
+    D1.setZero(m, m);
+    for (int i = 0; i < m; ++i) {
+        for (int j = 0; j < m; ++j)
+            if (i != j) D1(i, j) = (w[j] / w[i]) / (x[i] - x[j]);
+        D1(i, i) = -D1.row(i).sum();  // derivative of a constant is zero
+    }
+    D2 = D1 * D1;
+}
+
+std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n) {
+    const std::vector<double> L = panel.nodes();
+    const int m = panel.points;
+    // Raw values: one row per node, 9 columns per mode (omega, 8 coefficients).
+    Eigen::MatrixXd R(m, 9 * n);
+    for (int j = 0; j < m; ++j) {
+        const std::vector<Mode> modes = stepped_modes(b, L[j], n);
+        for (int i = 0; i < n; ++i) {
+            R(j, 9 * i) = modes[i].omega;
+            for (int k = 0; k < 8; ++k) R(j, 9 * i + 1 + k) = modes[i].coef[k];
+        }
+    }
+    Eigen::MatrixXd D1, D2;
+    panel.differentiation(D1, D2);
+    const Eigen::MatrixXd R1 = D1 * R, R2 = D2 * R;
+    std::vector<BasisAtLength> out(m);
+    for (int j = 0; j < m; ++j) {
+        out[j].L2e = L[j];
+        out[j].modes.resize(n);
+        for (int i = 0; i < n; ++i) {
+            const int c = 9 * i;
+            out[j].modes[i].omega = Jet(R(j, c), R1(j, c), R2(j, c));
+            for (int k = 0; k < 8; ++k)
+                out[j].modes[i].coef[k] = Jet(R(j, c + 1 + k), R1(j, c + 1 + k), R2(j, c + 1 + k));
+        }
     }
     return out;
+}
+
+BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
+    // Keep the panel inside L2e > 0 for very short extensions.
+    const double w = std::min(kDirectPanelWidth, L2e);
+    const ChebyshevPanel panel{L2e - 0.5 * w, L2e + 0.5 * w, kDirectPanelPoints};
+    return basis_on_panel(b, panel, n)[kDirectPanelPoints / 2];
 }
 
 double overlap_mass(double L1, double L2, double rhoA2, double L2e) {

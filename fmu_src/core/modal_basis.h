@@ -18,14 +18,28 @@ struct BasisAtLength {
     std::vector<ModeJet> modes;
 };
 
-// Step of the 5-point stencils in L2e [m]. Truncation error ~ (h/scale)^4 with
-// scale ~ 1/beta of the highest mode (> 0.3 m for 16 modes); round-off ~
-// eps/h^2 in U_LL. 2 mm balances the two near 1e-10 relative.
-constexpr double kLengthStep = 2e-3;
+// The L2e-derivatives of the modes come from differentiating the polynomial
+// through the normalised, signed mode solutions at Chebyshev points of a
+// short interval of L2e: spectrally accurate, and its round-off grows only
+// like m^4 eps / w^2 (a 5-point difference with a step small enough for the
+// highest mode leaves ~1e-7 relative noise in U_LL).
+struct ChebyshevPanel {
+    double lo, hi;
+    int points;
+    std::vector<double> nodes() const;
+    // Rows: d/dL and d^2/dL^2 at each node of the interpolant through the node values.
+    void differentiation(Eigen::MatrixXd& D1, Eigen::MatrixXd& D2) const;
+};
 
-// Modes and their L2e-derivatives by 4th-order central differences of the
-// normalised, signed mode solutions at L2e + k h, k = -2..2.
-BasisAtLength basis_by_differences(const BeamSegments& b, double L2e, int n, double h = kLengthStep);
+// The modes with their jets at each node of the panel.
+std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n);
+
+// Width and points of the centred panel used for one L2e on its own.
+constexpr double kDirectPanelWidth = 0.4;  // [m]; the highest mode varies on ~0.3 m, degree 10 resolves it
+constexpr int kDirectPanelPoints = 11;     // odd: L2e itself is the middle node
+
+// The basis at one L2e, its derivatives from a centred panel.
+BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n);
 
 // Equivalent overlap mass at the joint (paper Eq. 4), a = L1 - L2 + L2e.
 double overlap_mass(double L1, double L2, double rhoA2, double L2e);
