@@ -1,0 +1,98 @@
+"""The reference solver's mesh of the stepped boom.
+
+Constant beam [0, L1]: nodes fixed in space. Exposed telescopic part
+[L1, L1 + L2e]: nodes at x = L1 + L2e * s_k with s_k fixed in [0, 1], so the
+grid stretches with L2e and the basis depends on L2e through the element
+lengths only (MODEL.md section 4 with shape functions as the basis U).
+
+DOFs: node j carries (w_j, w'_j); the root node is clamped (MODEL.md Eq. 8),
+so the free DOF numbers of node j are 2j - 2 and 2j - 1.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Mesh:
+    L1: float
+    x_const: np.ndarray   # nodes of the constant beam, 0 .. L1
+    s_tele: np.ndarray    # reference nodes of the exposed telescopic part, 0 .. 1
+
+    @property
+    def n_const(self):
+        return len(self.x_const) - 1
+
+    @property
+    def n_tele(self):
+        return len(self.s_tele) - 1
+
+    @property
+    def n_elements(self):
+        return self.n_const + self.n_tele
+
+    @property
+    def n_dof(self):
+        return 2 * self.n_elements  # (n_elements + 1) nodes, root clamped
+
+    @property
+    def joint_node(self):
+        return self.n_const
+
+    @property
+    def tip_node(self):
+        return self.n_elements
+
+
+def uniform_mesh(L1, n_const, n_tele):
+    """Equal elements on each beam: n_const on [0, L1], n_tele on the exposed part."""
+    if int(n_const) < 1 or int(n_tele) < 1:
+        raise ValueError(f"need at least one element per beam, got {n_const} + {n_tele}")
+    return Mesh(float(L1), np.linspace(0.0, float(L1), int(n_const) + 1),
+                np.linspace(0.0, 1.0, int(n_tele) + 1))
+
+
+def displacement_dof(node):
+    """Free DOF number of w at a node (the root node has none)."""
+    return 2 * node - 2
+
+
+def node_positions(mesh, L2e):
+    return np.concatenate([mesh.x_const, mesh.L1 + L2e * mesh.s_tele[1:]])
+
+
+def element_lengths(mesh, L2e):
+    return np.diff(node_positions(mesh, L2e))
+
+
+def element_dofs(mesh):
+    """(n_elements, 4) free DOF numbers of each element, -1 for a clamped DOF."""
+    e = np.arange(mesh.n_elements)
+    dofs = np.stack([2 * e - 2, 2 * e - 1, 2 * e, 2 * e + 1], axis=1)
+    dofs[dofs < 0] = -1
+    return dofs
+
+
+def is_telescopic_element(mesh, e):
+    return e >= mesh.n_const
+
+
+def locate(mesh, x, L2e):
+    """Element and local coordinate xi of a point x on the boom.
+
+    x <= L1 belongs to the constant beam (MODEL.md section 2: the mass at the
+    joint is on the constant beam), x > L1 to the telescopic beam. A point on
+    a node is given to the element on its left, so x = L1 is the end of the
+    last constant element. Raises ValueError off the boom."""
+    tip = mesh.L1 + L2e
+    if not (0.0 <= x <= tip):
+        raise ValueError(f"point x = {x!r} m is off the boom [0, {tip!r}]")
+    if x <= mesh.L1:
+        e = int(np.clip(np.searchsorted(mesh.x_const, x, side="left") - 1, 0, mesh.n_const - 1))
+        xa, h = mesh.x_const[e], mesh.x_const[e + 1] - mesh.x_const[e]
+        return e, (x - xa) / h
+    s = (x - mesh.L1) / L2e
+    k = int(np.clip(np.searchsorted(mesh.s_tele, s, side="left") - 1, 0, mesh.n_tele - 1))
+    ds = mesh.s_tele[k + 1] - mesh.s_tele[k]
+    return mesh.n_const + k, min(max((s - mesh.s_tele[k]) / ds, 0.0), 1.0)

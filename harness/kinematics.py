@@ -1,0 +1,108 @@
+"""The shared discrete kinematics of the drives and the mass (MODEL.md section 2).
+
+The FMU and the reference solver implement exactly these rules for one
+internal step n -> n+1 of length h, so that a difference between the two is
+a difference of the structural model, not of the motion it is driven by.
+"""
+
+from dataclasses import dataclass
+
+
+def overlap_start(p, L2e):
+    """a = L1 - L2 + L2e: where the hidden part of the telescopic beam begins."""
+    return p["L1"] - p["L2"] + L2e
+
+
+def overlap_mass(p, L2e):
+    """Paper Eq. 4: the overlap lumped as a point mass at x = L1."""
+    L1, a = p["L1"], overlap_start(p, L2e)
+    return p["rhoA2"] * (3 * L1 ** 4 - 4 * L1 * a ** 3 + a ** 4) / (8 * L1 ** 3)
+
+
+def extension_limits(p):
+    """[L2e_min, L2e_max] with L2e_max = min(L2, L_max - L1)."""
+    return p["L2e_min"], min(p["L2"], p["L_max"] - p["L1"])
+
+
+@dataclass(frozen=True)
+class DriveState:
+    """Positions and applied velocities at one time level."""
+    L2e: float
+    v_B: float            # applied extension velocity
+    x_P: float            # ground position of the mass
+    v: float              # ground speed of the mass
+    extension_held: bool = False   # the extension drive is blocked by a stop
+    mass_held: bool = False        # the mass is blocked at an end of the boom
+
+
+def on_telescopic(p, x_P):
+    return x_P > p["L1"]
+
+
+def ground_speed(p, x_P, v_P, v_B):
+    """v = v_P on the constant beam, v_P + v_B on the telescopic beam (paper Eq. 2-3)."""
+    return v_P + v_B if on_telescopic(p, x_P) else v_P
+
+
+def _blocked_extension_velocity(p, L2e, v_B):
+    """A v_B pushing further into a stop the beam sits at is applied as 0."""
+    lo, hi = extension_limits(p)
+    if (L2e >= hi and v_B > 0) or (L2e <= lo and v_B < 0):
+        return 0.0, True
+    return v_B, False
+
+
+def initial_drive_state(p, v_P0, v_B0):
+    """The drives at t0: already at the speed of the inputs set before
+    initialization ends (no ramp from zero), with the stop rules applied to
+    them as to any later step."""
+    L2e, x = p["L2e0"], p["xP0"]
+    v_B, ext_held = _blocked_extension_velocity(p, L2e, v_B0)
+    v = ground_speed(p, x, v_P0, v_B)
+    mass_held = False
+    if x <= 0.0 and v < 0:
+        v, mass_held = 0.0, True
+    elif x >= p["L1"] + L2e and v > v_B:
+        v, mass_held = v_B, True
+    return DriveState(L2e, v_B, x, v, ext_held, mass_held)
+
+
+def kinematic_step(p, s, h, v_P_in, v_B_in):
+    """One internal step of the drives and the mass.
+
+    Returns (new DriveState, a_B, a, stop_hit) where a_B and a are the slopes
+    of the piecewise linear velocities over the step (rule 4) and stop_hit says
+    a stop clamped a position in this step (the FMU logs a warning then)."""
+    lo, hi = extension_limits(p)
+    # Rules 1-2: the input applies at t_{n+1}; trapezoidal extension; clamps.
+    v_B1, ext_held = _blocked_extension_velocity(p, s.L2e, v_B_in)
+    L2e1 = s.L2e + 0.5 * h * (s.v_B + v_B1)
+    stop_hit = False
+    if L2e1 > hi:
+        L2e1, v_B1, ext_held, stop_hit = hi, 0.0, True, True
+    elif L2e1 < lo:
+        L2e1, v_B1, ext_held, stop_hit = lo, 0.0, True, True
+
+    # Rule 3: predict on the current side; on a crossing redo with the new side.
+    L1 = p["L1"]
+    old_tele = s.x_P > L1
+    v1 = v_P_in + (v_B1 if old_tele else 0.0)
+    x1 = s.x_P + 0.5 * h * (s.v + v1)
+    if (x1 > L1) != old_tele:
+        v1 = v_P_in + (v_B1 if not old_tele else 0.0)
+        x1 = s.x_P + 0.5 * h * (s.v + v1)
+        if (x1 > L1) == old_tele:
+            # The drives push the mass against the joint from both sides.
+            x1, v1 = L1, 0.0
+    mass_held = False
+    tip1 = L1 + L2e1
+    if x1 < 0.0:
+        x1, v1, mass_held, stop_hit = 0.0, 0.0, True, True
+    elif x1 > tip1:
+        x1, v1, mass_held, stop_hit = tip1, v_B1, True, True
+
+    # Rule 4: accelerations of the step.
+    a_B = (v_B1 - s.v_B) / h
+    a = (v1 - s.v) / h
+    return DriveState(L2e1, v_B1, x1, v1, ext_held, mass_held), a_B, a, stop_hit
+

@@ -1,0 +1,269 @@
+"""The independent reference solver: Hermite finite elements + Newmark.
+
+Solves the same PDE and formulation options as the FMU (MODEL.md sections
+2-5) with the shared discrete kinematics (harness.kinematics), but in a basis
+of C1 Hermite cubics on a mesh whose telescopic part stretches with L2e
+instead of the stepped beam's eigenfunctions, so that an error in the FMU's
+eigenfunctions or matrices cannot hide in both.
+
+Public entry points: simulate_reference, natural_frequencies, static_tip_sag.
+"""
+
+from dataclasses import dataclass, field
+import math
+
+import numpy as np
+import scipy.linalg
+
+from harness.fe_matrices import (bending_stiffness, build_operators, cholesky_banded, cholesky_solve,
+                                 gravity_load, lowest_eigenpair, mass_matrix, point_basis,
+                                 project_load, solve_banded, system_matrices)
+from harness.fe_mesh import displacement_dof, uniform_mesh
+from harness.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
+                                on_telescopic, overlap_start)
+
+# Elements on EACH beam (constant beam and exposed telescopic part). Static
+# sags are nodally exact on any Hermite mesh; 10 + 10 puts f1..f4 of MODEL.md
+# section 8 within 1e-6 and the tip history within micrometres of a mesh
+# twice as fine (see tests/test_reference_tables.py).
+DEFAULT_ELEMENTS = 10
+
+DEFAULTS = {
+    "L1": 10.7, "L2": 10.7, "rhoA1": 85.0, "rhoA2": 46.0, "EI1": 3.5e7, "EI2": 3.5e7,
+    "m_P": 400.0, "g": 9.81, "L_max": 20.0, "L2e_min": 0.5, "L2e0": 8.3, "xP0": 2.0,
+    "dt": 1e-3, "zeta": 0.0, "formulation": 1, "initial_state": 1,
+}
+# FMU parameters that only concern its own basis; the reference accepts and ignores them.
+FMU_ONLY = {"n_modes", "tabulate"}
+
+OUTPUT_KEYS = ("time", "u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e",
+               "L_tip", "f1", "on_telescopic", "at_end_stop")
+
+
+def resolve_parameters(params=None):
+    """Defaults overlaid with params; raises ValueError naming a bad entry."""
+    p = dict(DEFAULTS)
+    for name, value in (params or {}).items():
+        if name in FMU_ONLY:
+            continue
+        if name not in DEFAULTS:
+            raise ValueError(f"unknown parameter {name!r} (known: {', '.join(sorted(DEFAULTS))})")
+        try:
+            p[name] = float(value)
+        except (TypeError, ValueError):
+            raise ValueError(f"parameter {name} = {value!r} is not a number") from None
+        if not math.isfinite(p[name]):
+            raise ValueError(f"parameter {name} = {value!r} is not finite")
+    for name in ("L1", "L2", "rhoA1", "rhoA2", "EI1", "EI2", "L_max", "L2e_min", "dt"):
+        if p[name] <= 0:
+            raise ValueError(f"parameter {name} = {p[name]:g} must be > 0")
+    for name in ("m_P", "g"):
+        if p[name] < 0:
+            raise ValueError(f"parameter {name} = {p[name]:g} must be >= 0")
+    if p["zeta"] != 0:
+        raise ValueError(f"parameter zeta = {p['zeta']:g}: the reference solver has no modal damping (use 0)")
+    for name in ("formulation", "initial_state"):
+        if p[name] not in (1.0, 2.0):
+            raise ValueError(f"parameter {name} = {p[name]:g} must be 1 or 2")
+        p[name] = int(p[name])
+    lo, hi = extension_limits(p)
+    if not lo < hi:
+        raise ValueError(f"L2e_min = {lo:g} must be below L2e_max = min(L2, L_max - L1) = {hi:g}")
+    check_configuration(p, p["L2e0"], p["xP0"], "L2e0", "xP0")
+    return p
+
+
+def check_configuration(p, L2e, x_P, L2e_name="L2e", x_name="x_P"):
+    lo, hi = extension_limits(p)
+    if not lo <= L2e <= hi:
+        raise ValueError(f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}] (L2e_min, min(L2, L_max - L1))")
+    a = overlap_start(p, L2e)
+    if not 0 <= a <= p["L1"]:
+        raise ValueError(f"overlap start a = L1 - L2 + {L2e_name} = {a:g} outside [0, L1 = {p['L1']:g}]")
+    if x_P is not None and not 0 <= x_P <= p["L1"] + L2e:
+        raise ValueError(f"{x_name} = {x_P:g} is off the boom [0, {p['L1'] + L2e:g}]")
+
+
+def make_operators(p, n_elements=DEFAULT_ELEMENTS):
+    return build_operators(p, uniform_mesh(p["L1"], n_elements, n_elements))
+
+
+# ---------------------------------------------------------------- statics and modes
+
+def lowest_frequencies(K, M, n):
+    """The n lowest frequencies [Hz] of K x = omega^2 M x.
+
+    Solved as M x = mu K x for the largest mu = 1/omega^2: the rounding error
+    of a symmetric eigensolver is eps times the largest eigenvalue, which for
+    K against M is the highest element mode and would swamp omega_1 on a fine
+    mesh; against K it is 1/omega_1^2 itself."""
+    size = K.shape[0]
+    mu = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[size - n, size - 1])
+    return np.sqrt(1.0 / mu[::-1]) / (2 * math.pi)
+
+
+def natural_frequencies(params, L2e, x_P=None, n=4, n_elements=DEFAULT_ELEMENTS):
+    """The n lowest natural frequencies [Hz] of (K_bend, M) with m_e, and m_P at x_P if given."""
+    p = resolve_parameters(params)
+    check_configuration(p, L2e, x_P)
+    ops = make_operators(p, n_elements)
+    return lowest_frequencies(bending_stiffness(ops, L2e), mass_matrix(ops, p, L2e, x_P), n)
+
+
+def static_tip_sag(params, L2e, x_P=None, n_elements=DEFAULT_ELEMENTS):
+    """Static tip SAG in metres, POSITIVE DOWNWARD (MODEL.md section 8's tables):
+    -u(L1 + L2e) of K_bend q = F under self-weight, m_e, and m_P at x_P if given."""
+    p = resolve_parameters(params)
+    check_configuration(p, L2e, x_P)
+    ops = make_operators(p, n_elements)
+    q = cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), gravity_load(ops, p, L2e, x_P))
+    return -q[displacement_dof(ops.mesh.tip_node)]
+
+
+# ---------------------------------------------------------------- time integration
+
+@dataclass
+class Run:
+    """A reference run between communication points."""
+    p: dict
+    ops: object
+    time: float
+    drive: DriveState
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    extra_load: object = None     # callable(t, L2e, x_P) -> (q(x) or None, [(x, P), ...])
+    cache: dict = field(default_factory=dict)
+
+
+def _loads(run, t, M_C_K_F):
+    """F plus the optional extra load of a verification test at time t."""
+    F = M_C_K_F[3]
+    if run.extra_load is None:
+        return F
+    dist, points = run.extra_load(t, run.drive.L2e, run.drive.x_P)
+    return F + project_load(run.ops, run.drive.L2e, dist, points)
+
+
+def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, qd0=None,
+              a_B0=0.0, a0=0.0, extra_load=None, p=None):
+    """The initial state of MODEL.md section 5 / kinematics rule 6.
+
+    q0 solves K_bend q0 = F (initial_state 1) or is 0 (initial_state 2);
+    q'0 = 0; q''0 from the full equation at t0 with a_B = a = 0. A test may
+    impose q0, qd0 and the drive accelerations at t0 instead."""
+    p = p if p is not None else resolve_parameters(params)
+    ops = make_operators(p, n_elements)
+    drive = initial_drive_state(p, v_P0, v_B0)
+    run = Run(p, ops, float(t0), drive, None, None, None, extra_load)
+    L2e, x = drive.L2e, drive.x_P
+    M, C, K, F = system_matrices(ops, p, L2e, x, drive.v_B, a_B0, drive.v, a0, p["formulation"])
+    F = _loads(run, run.time, (M, C, K, F))
+    if q0 is None:
+        q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), gravity_load(ops, p, L2e, x))
+              if p["initial_state"] == 1 else np.zeros(ops.mesh.n_dof))
+    qd0 = np.zeros(ops.mesh.n_dof) if qd0 is None else np.asarray(qd0, float)
+    run.q, run.qd = np.asarray(q0, float).copy(), qd0.copy()
+    run.qdd = solve_banded(M, F - C @ run.qd - K @ run.q)
+    return run
+
+
+def newmark_step(run, h, v_P_in, v_B_in):
+    """One internal step: kinematics, then average-acceleration Newmark with the
+    matrices at t_{n+1} (MODEL.md section 5)."""
+    drive, a_B, a, _ = kinematic_step(run.p, run.drive, h, v_P_in, v_B_in)
+    run.drive = drive
+    run.time += h
+    M, C, K, F = system_matrices(run.ops, run.p, drive.L2e, drive.x_P, drive.v_B, a_B, drive.v, a,
+                                 run.p["formulation"])
+    F = _loads(run, run.time, (M, C, K, F))
+    q, qd, qdd = run.q, run.qd, run.qdd
+    q_pred = q + h * qd + 0.25 * h * h * qdd
+    qd_pred = qd + 0.5 * h * qdd
+    qdd1 = solve_banded(M + 0.5 * h * C + 0.25 * h * h * K, F - C @ qd_pred - K @ q_pred)
+    run.q = q_pred + 0.25 * h * h * qdd1
+    run.qd = qd_pred + 0.5 * h * qdd1
+    run.qdd = qdd1
+
+
+def advance(run, H, v_P_in, v_B_in):
+    """Cover a communication step H with internal steps of dt, the last shortened."""
+    dt = run.p["dt"]
+    n = max(1, math.ceil(H / dt - 1e-9))
+    t_start = run.time
+    for i in range(n):
+        h = dt if i < n - 1 else (t_start + H) - run.time
+        newmark_step(run, h, v_P_in, v_B_in)
+    run.time = t_start + H
+
+
+def _static_and_f1(run):
+    """u_static and f1 of the current configuration (cached: the settle window
+    repeats it; the previous mode starts the inverse iteration)."""
+    key = (run.drive.L2e, run.drive.x_P)
+    if run.cache.get("key") != key:
+        ops, p, L2e, x = run.ops, run.p, run.drive.L2e, run.drive.x_P
+        if run.cache.get("L2e") != L2e:
+            Kb = bending_stiffness(ops, L2e)
+            run.cache.update(L2e=L2e, K_bend=Kb, K_factor=cholesky_banded(Kb))
+        Kb, factor = run.cache["K_bend"], run.cache["K_factor"]
+        qs = cholesky_solve(factor, gravity_load(ops, p, L2e, x))
+        lam, mode = lowest_eigenpair(Kb, mass_matrix(ops, p, L2e, x), run.cache.get("mode"),
+                                     K_factor=factor)
+        run.cache.update(key=key, mode=mode, u_static=qs[displacement_dof(ops.mesh.tip_node)],
+                         f1=math.sqrt(lam) / (2 * math.pi))
+    return run.cache["u_static"], run.cache["f1"]
+
+
+def outputs(run):
+    """MODEL.md section 6. The tip node is the material tip point, so its DOF's
+    first and second time derivatives are the total derivatives v_tip, a_tip."""
+    tip = displacement_dof(run.ops.mesh.tip_node)
+    d = run.drive
+    dofs, N = point_basis(run.ops.mesh, d.L2e, d.x_P)[:2]
+    u_static, f1 = _static_and_f1(run)
+    u_tip = run.q[tip]
+    return {"time": run.time, "u_tip": u_tip, "v_tip": run.qd[tip], "a_tip": run.qdd[tip],
+            "u_static": u_static, "u_dyn": u_tip - u_static, "u_P": float(N @ run.q[dofs]),
+            "x_P": d.x_P, "L2e": d.L2e, "L_tip": run.p["L1"] + d.L2e, "f1": f1,
+            "on_telescopic": on_telescopic(run.p, d.x_P),
+            "at_end_stop": d.extension_held or d.mass_held}
+
+
+def energy(run, K=None):
+    """1/2 q'Mq' + 1/2 qKq with the current M and K_bend (conserved when nothing moves, g = 0)."""
+    M = mass_matrix(run.ops, run.p, run.drive.L2e, run.drive.x_P)
+    K = bending_stiffness(run.ops, run.drive.L2e) if K is None else K
+    return 0.5 * run.qd @ M @ run.qd + 0.5 * run.q @ K @ run.q
+
+
+def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None):
+    """Run the reference through the master's communication grid.
+
+    params: FMU parameter names (missing ones take the defaults);
+    times: t_0 < t_1 < ...; v_P[k], v_B[k]: the inputs set at t_k (v_*[0] are
+    also the inputs before initialization ends: drives at speed at t_0).
+    dt overrides params['dt']. Returns one array per output (OUTPUT_KEYS), one
+    value per entry of times."""
+    params = dict(params or {})
+    if dt is not None:
+        params["dt"] = dt
+    p = resolve_parameters(params)
+    times = np.asarray(times, dtype=float)
+    v_P = np.broadcast_to(np.asarray(v_P, dtype=float), times.shape)
+    v_B = np.broadcast_to(np.asarray(v_B, dtype=float), times.shape)
+    if times.ndim != 1 or times.size < 1:
+        raise ValueError("times must be a non-empty 1-D array")
+    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(v_P)) and np.all(np.isfinite(v_B))):
+        raise ValueError("times and inputs must be finite")
+    if np.any(np.diff(times) <= 0):
+        raise ValueError("times must be strictly increasing")
+    run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p)
+    rows = [outputs(run)]
+    for k in range(times.size - 1):
+        advance(run, times[k + 1] - times[k], v_P[k], v_B[k])
+        run.time = times[k + 1]
+        rows.append(outputs(run))
+    out = {key: np.array([r[key] for r in rows]) for key in OUTPUT_KEYS}
+    out["time"] = times.copy()
+    return out
