@@ -1,0 +1,63 @@
+// One FMU instance: everything the wrapper keeps lives here (no globals), so
+// instances on different threads never share mutable data.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "call_sequence.h"
+#include "fmi2Functions.h"
+#include "fmu_state.h"
+#include "logging.h"
+#include "model_api.h"
+
+namespace tb_fmi {
+
+struct Instance {
+    static constexpr std::uint64_t kTag = 0x54656c6573636f70ull;
+
+    Instance(const std::string& name, const fmi2CallbackFunctions& callbacks, bool logging_on);
+    ~Instance();
+    Instance(const Instance&) = delete;
+    Instance& operator=(const Instance&) = delete;
+
+    std::uint64_t tag = kTag;  // cleared on destruction: a freed instance is refused, not used
+    Logger log;
+    MachineState state = MachineState::instantiated;
+    Experiment experiment;
+    std::unique_ptr<Model> model;
+    std::set<FmuStateBlob*> fmu_states;  // handed out by this instance and not yet freed
+};
+
+// The component handle as an instance, or nullptr for NULL or a handle that is
+// not a live instance of this FMU.
+Instance* as_instance(fmi2Component c);
+
+// A fresh model with the start values of modelDescription.xml applied.
+std::unique_ptr<Model> make_model_at_start_values();
+
+// The one way a call fails: logs "<call>: <message>" under logStatusError,
+// puts the instance in the error state (FMI 2.0: after fmi2Error only
+// fmi2Reset, fmi2SetFMUstate, the getters and fmi2FreeInstance remain) and
+// returns fmi2Error.
+fmi2Status fail(Instance& inst, Call call, const std::string& message);
+// Several problems of one call, each logged as its own message.
+fmi2Status fail(Instance& inst, Call call, const std::vector<std::string>& messages);
+
+// Checks the call against the state machine; logs and fails when it is not allowed.
+bool call_permitted(Instance& inst, Call call);
+
+// Logs the call and its arguments under logAll; describe() runs only then.
+template <class Describe>
+void trace(const Instance& inst, Call call, Describe describe) {
+    if (inst.log.enabled(LogCategory::all))
+        inst.log.log(fmi2OK, LogCategory::all, std::string(call_name(call)) + "(" + describe() + ")");
+}
+
+// "1.25" with all digits needed to read the double back.
+std::string number(double x);
+
+}  // namespace tb_fmi

@@ -1,0 +1,79 @@
+#include "logging.h"
+
+#include <cstring>
+#include <utility>
+
+#include "value_refs.h"
+
+namespace tb_fmi {
+
+namespace {
+
+constexpr const char* kCategoryNames[kNumCategories] = {"logStatusError", "logStatusWarning", "logEvents",
+                                                        "logAll"};
+
+constexpr bool same_text(const char* a, const char* b) {
+    return *a == *b && (*a == '\0' || same_text(a + 1, b + 1));
+}
+
+constexpr bool categories_match_xml() {
+    if (kNumLogCategories != static_cast<int>(kNumCategories)) return false;
+    for (unsigned i = 0; i < kNumCategories; ++i)
+        if (!same_text(kCategoryNames[i], kLogCategoryNames[i])) return false;
+    return true;
+}
+static_assert(categories_match_xml(),
+              "LogCategory must list the <LogCategories> of modelDescription.xml, in the same order");
+
+constexpr unsigned bit(LogCategory c) { return 1u << static_cast<unsigned>(c); }
+constexpr unsigned kAll = (1u << kNumCategories) - 1u;
+
+// Errors and warnings are reported even when the master did not ask for debug
+// logging: a rejected call must say why. loggingOn adds the debug categories.
+// The master can still switch any of them off with fmi2SetDebugLogging.
+unsigned initial_mask(bool logging_on) {
+    return logging_on ? kAll : (bit(LogCategory::status_error) | bit(LogCategory::status_warning));
+}
+
+}  // namespace
+
+Logger::Logger(fmi2CallbackLogger callback, fmi2ComponentEnvironment environment, std::string instance_name,
+               bool logging_on)
+    : callback_(callback),
+      environment_(environment),
+      instance_name_(std::move(instance_name)),
+      mask_(initial_mask(logging_on)),
+      initial_mask_(mask_) {}
+
+void Logger::log(fmi2Status status, LogCategory c, const std::string& message) const {
+    if (!enabled(c) || callback_ == nullptr) return;
+    // The message goes through "%s": a '%' in a variable value or an instance
+    // name must not be read as a format directive by the master's logger.
+    callback_(environment_, instance_name_.c_str(), status, category_name(c), "%s", message.c_str());
+}
+
+bool Logger::set_categories(bool on, const std::vector<std::string>& names, std::string& unknown) {
+    unsigned selected = 0;
+    if (names.empty()) selected = kAll;
+    for (const std::string& name : names) {
+        unsigned i = 0;
+        while (i < kNumCategories && name != kCategoryNames[i]) ++i;
+        if (i == kNumCategories) {
+            unknown = name;
+            return false;
+        }
+        selected |= 1u << i;
+    }
+    mask_ = on ? (mask_ | selected) : (mask_ & ~selected);
+    return true;
+}
+
+const char* category_name(LogCategory c) { return kCategoryNames[static_cast<unsigned>(c)]; }
+
+std::string category_list() {
+    std::string out;
+    for (unsigned i = 0; i < kNumCategories; ++i) out += (i ? ", " : "") + std::string(kCategoryNames[i]);
+    return out;
+}
+
+}  // namespace tb_fmi

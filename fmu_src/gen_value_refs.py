@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""Generate the value-reference header of the FMU from modelDescription.xml.
+
+modelDescription.xml is the one source of the FMU's variable names, value
+references, causalities, variabilities, start values and integer ranges; the
+wrapper's checks and the adapter's switch statements use what this script
+writes, so the binary cannot drift from the XML.
+
+Usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER
+
+Exits non-zero with a one-line message when the XML is unusable (duplicate
+names or value references, a name that is not a C++ identifier, a type the
+wrapper does not support). The header is written to a temporary name and
+renamed, so a failed run never leaves a half-written file.
+"""
+
+import os
+import re
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+TYPES = ("Real", "Integer", "Boolean", "String")
+CAUSALITIES = ("parameter", "calculatedParameter", "input", "output", "local", "independent")
+VARIABILITIES = ("constant", "fixed", "tunable", "discrete", "continuous")
+IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+class XmlError(Exception):
+    pass
+
+
+def c_string(text):
+    """A C++ string literal for text (ASCII; escapes quotes and backslashes)."""
+    escaped = text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ")
+    return '"' + escaped + '"'
+
+
+def c_real(text):
+    value = float(text)
+    return repr(value) if value == value and abs(value) != float("inf") else None
+
+
+def parse_variable(sv, index):
+    name = sv.get("name")
+    if not name or not IDENTIFIER.match(name):
+        raise XmlError(f"variable {index}: name {name!r} is not a C++ identifier")
+    kinds = [child for child in sv if child.tag in TYPES]
+    if len(kinds) != 1:
+        raise XmlError(f"variable {name}: expected exactly one of {', '.join(TYPES)}")
+    kind = kinds[0]
+    causality = sv.get("causality", "local")
+    variability = sv.get("variability", "continuous")
+    if causality not in CAUSALITIES:
+        raise XmlError(f"variable {name}: unknown causality {causality!r}")
+    if variability not in VARIABILITIES:
+        raise XmlError(f"variable {name}: unknown variability {variability!r}")
+    try:
+        vr = int(sv.get("valueReference"))
+    except (TypeError, ValueError):
+        raise XmlError(f"variable {name}: valueReference is missing or not an integer")
+    if not 0 <= vr < 2**32:
+        raise XmlError(f"variable {name}: valueReference {vr} does not fit fmi2ValueReference")
+    var = {
+        "index": index,
+        "name": name,
+        "vr": vr,
+        "type": kind.tag,
+        "causality": causality,
+        "variability": variability,
+        "description": sv.get("description", ""),
+        "unit": kind.get("unit", ""),
+        "start": kind.get("start"),
+        "min": kind.get("min"),
+        "max": kind.get("max"),
+    }
+    if kind.tag == "String":
+        raise XmlError(f"variable {name}: String variables are not supported by the wrapper")
+    for key in ("start", "min", "max"):
+        text = var[key]
+        if text is None:
+            continue
+        try:
+            if kind.tag == "Real" and c_real(text) is None:
+                raise ValueError
+            if kind.tag == "Integer":
+                int(text)
+            if kind.tag == "Boolean" and text not in ("true", "false", "1", "0"):
+                raise ValueError
+        except ValueError:
+            raise XmlError(f"variable {name}: {key}={text!r} is not a finite {kind.tag}")
+    return var
+
+
+def read_model_description(path):
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise XmlError(f"cannot read {path}: {e}")
+    if root.tag != "fmiModelDescription" or root.get("fmiVersion") != "2.0":
+        raise XmlError(f"{path} is not an FMI 2.0 model description")
+    cs = root.find("CoSimulation")
+    if cs is None or not cs.get("modelIdentifier"):
+        raise XmlError(f"{path} has no CoSimulation element with a modelIdentifier")
+    guid = root.get("guid")
+    if not guid:
+        raise XmlError(f"{path} has no guid")
+    variables = []
+    model_variables = root.find("ModelVariables")
+    if model_variables is None:
+        raise XmlError(f"{path} has no ModelVariables")
+    for index, sv in enumerate(model_variables.findall("ScalarVariable"), start=1):
+        variables.append(parse_variable(sv, index))
+    names, refs = set(), set()
+    for v in variables:
+        if v["name"] in names:
+            raise XmlError(f"variable name {v['name']} is not unique")
+        names.add(v["name"])
+        # Value references are unique over all types here, so a value
+        # reference alone names a variable in every log message.
+        if v["vr"] in refs:
+            raise XmlError(f"valueReference {v['vr']} of {v['name']} is used twice")
+        refs.add(v["vr"])
+    categories = [c.get("name") for c in root.findall("LogCategories/Category")]
+    return {
+        "model_identifier": cs.get("modelIdentifier"),
+        "guid": guid,
+        "variables": variables,
+        "log_categories": categories,
+    }
+
+
+def start_fields(v):
+    """start_real, start_integer, start_boolean, has_start"""
+    start = v["start"]
+    if start is None:
+        return "0.0, 0, false, false"
+    if v["type"] == "Real":
+        return f"{c_real(start)}, 0, false, true"
+    if v["type"] == "Integer":
+        return f"0.0, {int(start)}, false, true"
+    return f"0.0, 0, {'true' if start in ('true', '1') else 'false'}, true"
+
+
+def range_fields(v):
+    """min, max, has_min, has_max (doubles: exact for every fmi2Integer)"""
+    lo, hi = v["min"], v["max"]
+    lo_c = repr(float(lo)) if lo is not None else "0.0"
+    hi_c = repr(float(hi)) if hi is not None else "0.0"
+    return f"{lo_c}, {hi_c}, {'true' if lo is not None else 'false'}, {'true' if hi is not None else 'false'}"
+
+
+def render(md, source_name):
+    lines = [
+        f"// Generated from {source_name} by fmu_src/gen_value_refs.py at build time. Do not edit.",
+        "#pragma once",
+        "",
+        '#include "variable_table.h"',
+        "",
+        "namespace tb_fmi {",
+        "",
+        f"constexpr const char* kModelIdentifier = {c_string(md['model_identifier'])};",
+        f"constexpr const char* kGuid = {c_string(md['guid'])};",
+        "",
+        "// Log categories declared in <LogCategories>, in XML order.",
+        f"constexpr int kNumLogCategories = {len(md['log_categories'])};",
+        "constexpr const char* kLogCategoryNames[kNumLogCategories] = {",
+    ]
+    lines += [f"    {c_string(c)}," for c in md["log_categories"]]
+    lines += ["};", "", "namespace vr {"]
+    for v in md["variables"]:
+        lines.append(f"constexpr ValueRef {v['name']} = {v['vr']};  // {v['type']} {v['causality']}")
+    lines += ["}  // namespace vr", ""]
+    lines += [
+        f"constexpr int kNumVariables = {len(md['variables'])};",
+        "// name, vr, type, causality, variability, unit,",
+        "// start_real, start_integer, start_boolean, has_start, min, max, has_min, has_max",
+        "constexpr VariableInfo kVariables[kNumVariables] = {",
+    ]
+    for v in md["variables"]:
+        lines.append(
+            f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type'].lower()}, "
+            f"Causality::{v['causality']}, Variability::{v['variability']}, {c_string(v['unit'])}, "
+            f"{start_fields(v)}, {range_fields(v)}}},"
+        )
+    lines += ["};", "", "}  // namespace tb_fmi", ""]
+    return "\n".join(lines)
+
+
+def write_atomically(path, text):
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".value_refs.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def main(argv):
+    if len(argv) != 3:
+        print("usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER", file=sys.stderr)
+        return 2
+    try:
+        md = read_model_description(argv[1])
+    except XmlError as e:
+        print(f"gen_value_refs.py: error: {e}", file=sys.stderr)
+        return 1
+    write_atomically(argv[2], render(md, os.path.basename(argv[1])))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

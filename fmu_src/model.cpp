@@ -1,0 +1,389 @@
+// The adapter between the FMI wrapper and the physics core: value references
+// of modelDescription.xml onto tb::Parameters, tb::DriveInputs, tb::Outputs
+// and tb::BeamModel, and the model part of the FMU state.
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "beam_model.h"
+#include "fmi/model_api.h"
+#include "parameters.h"
+#include "value_refs.h"
+
+namespace tb_fmi {
+
+namespace {
+
+// Everything the model part of an FMU state holds (fmi/fmu_state.h gives the
+// envelope around it).
+struct Snapshot {
+    tb::Parameters params;
+    tb::DriveInputs inputs;  // the values and derivatives set last, not yet applied
+    bool stepping = false;
+    double start_time = 0.0;
+    tb::IntegratorState integrator;  // only when stepping
+};
+
+bool same_parameters(const tb::Parameters& a, const tb::Parameters& b) {
+    return a.L1 == b.L1 && a.L2 == b.L2 && a.rhoA1 == b.rhoA1 && a.rhoA2 == b.rhoA2 && a.EI1 == b.EI1 &&
+           a.EI2 == b.EI2 && a.m_P == b.m_P && a.g == b.g && a.L_max == b.L_max && a.L2e_min == b.L2e_min &&
+           a.L2e0 == b.L2e0 && a.xP0 == b.xP0 && a.n_modes == b.n_modes && a.dt == b.dt && a.zeta == b.zeta &&
+           a.formulation == b.formulation && a.initial_state == b.initial_state && a.tabulate == b.tabulate;
+}
+
+void write_parameters(ByteWriter& w, const tb::Parameters& p) {
+    for (double x : {p.L1, p.L2, p.rhoA1, p.rhoA2, p.EI1, p.EI2, p.m_P, p.g, p.L_max, p.L2e_min, p.L2e0, p.xP0, p.dt,
+                     p.zeta})
+        w.f64(x);
+    w.i32(p.n_modes);
+    w.i32(static_cast<std::int32_t>(p.formulation));
+    w.i32(static_cast<std::int32_t>(p.initial_state));
+    w.boolean(p.tabulate);
+}
+
+void write_inputs(ByteWriter& w, const tb::DriveInputs& in) {
+    w.f64(in.v_P);
+    w.f64(in.v_B);
+    w.f64(in.dv_P);
+    w.f64(in.dv_B);
+    w.boolean(in.has_derivatives);
+}
+
+void write_vector(ByteWriter& w, const std::vector<double>& v) {
+    for (double x : v) w.f64(x);
+}
+
+void write_integrator(ByteWriter& w, const tb::IntegratorState& s) {
+    for (double x : {s.time, s.L2e, s.x_P, s.v_B, s.v_P, s.v, s.a_B}) w.f64(x);
+    w.u32(static_cast<std::uint32_t>(s.q.size()));
+    write_vector(w, s.q);
+    write_vector(w, s.qd);
+    write_vector(w, s.qdd);
+    write_inputs(w, s.last_inputs);
+    w.boolean(s.extension_stopped);
+    w.boolean(s.mass_stopped);
+}
+
+void read_parameters(ByteReader& r, tb::Parameters& p) {
+    for (double* x : {&p.L1, &p.L2, &p.rhoA1, &p.rhoA2, &p.EI1, &p.EI2, &p.m_P, &p.g, &p.L_max, &p.L2e_min, &p.L2e0,
+                      &p.xP0, &p.dt, &p.zeta}) {
+        *x = r.f64();
+        if (r.ok() && !std::isfinite(*x)) r.fail("a parameter is not finite");
+    }
+    p.n_modes = r.i32();
+    const std::int32_t formulation = r.i32();
+    const std::int32_t initial_state = r.i32();
+    p.tabulate = r.boolean();
+    if (!r.ok()) return;
+    // The setters never let these out of their XML ranges, so neither may a state.
+    if (p.n_modes < tb::kMinModes || p.n_modes > tb::kMaxModes)
+        r.fail("n_modes = " + std::to_string(p.n_modes) + " is out of range [" + std::to_string(tb::kMinModes) +
+               ", " + std::to_string(tb::kMaxModes) + "]");
+    else if (formulation != 1 && formulation != 2)
+        r.fail("formulation = " + std::to_string(formulation) + " is out of range {1, 2}");
+    else if (initial_state != 1 && initial_state != 2)
+        r.fail("initial_state = " + std::to_string(initial_state) + " is out of range {1, 2}");
+    p.formulation = static_cast<tb::Formulation>(formulation);
+    p.initial_state = static_cast<tb::InitialState>(initial_state);
+}
+
+void read_inputs(ByteReader& r, tb::DriveInputs& in) {
+    for (double* x : {&in.v_P, &in.v_B, &in.dv_P, &in.dv_B}) {
+        *x = r.f64();
+        if (r.ok() && !std::isfinite(*x)) r.fail("an input or input derivative is not finite");
+    }
+    in.has_derivatives = r.boolean();
+}
+
+void read_vector(ByteReader& r, std::vector<double>& v, std::size_t n) {
+    v.assign(n, 0.0);
+    for (double& x : v) {
+        x = r.f64();
+        if (r.ok() && !std::isfinite(x)) r.fail("a modal coordinate is not finite");
+    }
+}
+
+void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState& s) {
+    for (double* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B}) {
+        *x = r.f64();
+        if (r.ok() && !std::isfinite(*x)) r.fail("the time, a position or a velocity is not finite");
+    }
+    const std::uint32_t n = r.u32();
+    if (r.ok() && n != static_cast<std::uint32_t>(p.n_modes)) {
+        r.fail("the state has " + std::to_string(n) + " modal coordinates, its n_modes is " +
+               std::to_string(p.n_modes));
+        return;
+    }
+    read_vector(r, s.q, n);
+    read_vector(r, s.qd, n);
+    read_vector(r, s.qdd, n);
+    read_inputs(r, s.last_inputs);
+    s.extension_stopped = r.boolean();
+    s.mass_stopped = r.boolean();
+    if (!r.ok()) return;
+    // The same ranges as tb::BeamModel::restore, checked here already so that
+    // fmi2DeSerializeFMUstate rejects such bytes instead of fmi2SetFMUstate.
+    if (!(s.L2e >= p.L2e_min && s.L2e <= p.L2e_max()))
+        r.fail("L2e = " + std::to_string(s.L2e) + " is outside [L2e_min, L2e_max]");
+    else if (!(s.x_P >= 0.0 && s.x_P <= p.L1 + s.L2e))
+        r.fail("x_P = " + std::to_string(s.x_P) + " is off the boom");
+}
+
+std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {
+    read_parameters(r, s.params);
+    read_inputs(r, s.inputs);
+    s.stepping = r.boolean();
+    s.start_time = r.f64();
+    if (!r.ok()) return r.error();
+    if (!std::isfinite(s.start_time)) return "the start time is not finite";
+    if (need == SteppingRequirement::stepping && !s.stepping)
+        return "the state was taken before fmi2ExitInitializationMode but its machine state is after it";
+    if (need == SteppingRequirement::not_stepping && s.stepping)
+        return "the state was taken after fmi2ExitInitializationMode but its machine state is before it";
+    if (s.stepping) {
+        const std::vector<std::string> errors = tb::parameter_errors(s.params);
+        if (!errors.empty()) return "the state's parameters are not admissible: " + errors.front();
+        read_integrator(r, s.params, s.integrator);
+        if (!r.ok()) return r.error();
+    }
+    if (r.remaining() != 0) return std::to_string(r.remaining()) + " unexpected bytes after the model state";
+    return "";
+}
+
+class TelescopicBeamModel final : public Model {
+public:
+    void set_real(ValueRef vr, double value) override {
+        switch (vr) {
+            case vr::v_P: set_input(inputs_.v_P, value); return;
+            case vr::v_B: set_input(inputs_.v_B, value); return;
+            case vr::L1: set_parameter(params_.L1, value); return;
+            case vr::L2: set_parameter(params_.L2, value); return;
+            case vr::rhoA1: set_parameter(params_.rhoA1, value); return;
+            case vr::rhoA2: set_parameter(params_.rhoA2, value); return;
+            case vr::EI1: set_parameter(params_.EI1, value); return;
+            case vr::EI2: set_parameter(params_.EI2, value); return;
+            case vr::m_P: set_parameter(params_.m_P, value); return;
+            case vr::g: set_parameter(params_.g, value); return;
+            case vr::L_max: set_parameter(params_.L_max, value); return;
+            case vr::L2e_min: set_parameter(params_.L2e_min, value); return;
+            case vr::L2e0: set_parameter(params_.L2e0, value); return;
+            case vr::xP0: set_parameter(params_.xP0, value); return;
+            case vr::dt: set_parameter(params_.dt, value); return;
+            case vr::zeta: set_parameter(params_.zeta, value); return;
+            default: throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
+        }
+    }
+
+    void set_integer(ValueRef vr, int value) override {
+        // The wrapper has checked value against the XML's min and max, so the
+        // enum casts below only ever see 1 or 2.
+        switch (vr) {
+            case vr::n_modes: set_parameter(params_.n_modes, value); return;
+            case vr::formulation: set_parameter(params_.formulation, static_cast<tb::Formulation>(value)); return;
+            case vr::initial_state:
+                set_parameter(params_.initial_state, static_cast<tb::InitialState>(value));
+                return;
+            default:
+                throw std::logic_error("set_integer: no settable Integer with value reference " + std::to_string(vr));
+        }
+    }
+
+    void set_boolean(ValueRef vr, bool value) override {
+        if (vr != vr::tabulate)
+            throw std::logic_error("set_boolean: no settable Boolean with value reference " + std::to_string(vr));
+        set_parameter(params_.tabulate, value);
+    }
+
+    double get_real(ValueRef vr) const override {
+        const tb::Outputs& o = outputs();
+        switch (vr) {
+            case vr::v_P: return inputs_.v_P;
+            case vr::v_B: return inputs_.v_B;
+            case vr::u_tip: return o.u_tip;
+            case vr::v_tip: return o.v_tip;
+            case vr::a_tip: return o.a_tip;
+            case vr::u_static: return o.u_static;
+            case vr::u_dyn: return o.u_dyn;
+            case vr::u_P: return o.u_P;
+            case vr::x_P: return o.x_P;
+            case vr::L2e: return o.L2e;
+            case vr::L_tip: return o.L_tip;
+            case vr::f1: return o.f1;
+            case vr::L1: return params_.L1;
+            case vr::L2: return params_.L2;
+            case vr::rhoA1: return params_.rhoA1;
+            case vr::rhoA2: return params_.rhoA2;
+            case vr::EI1: return params_.EI1;
+            case vr::EI2: return params_.EI2;
+            case vr::m_P: return params_.m_P;
+            case vr::g: return params_.g;
+            case vr::L_max: return params_.L_max;
+            case vr::L2e_min: return params_.L2e_min;
+            case vr::L2e0: return params_.L2e0;
+            case vr::xP0: return params_.xP0;
+            case vr::dt: return params_.dt;
+            case vr::zeta: return params_.zeta;
+            default: throw std::logic_error("get_real: no Real with value reference " + std::to_string(vr));
+        }
+    }
+
+    int get_integer(ValueRef vr) const override {
+        switch (vr) {
+            case vr::n_modes: return params_.n_modes;
+            case vr::formulation: return static_cast<int>(params_.formulation);
+            case vr::initial_state: return static_cast<int>(params_.initial_state);
+            default: throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
+        }
+    }
+
+    bool get_boolean(ValueRef vr) const override {
+        switch (vr) {
+            case vr::on_telescopic: return outputs().on_telescopic;
+            case vr::at_end_stop: return outputs().at_end_stop;
+            case vr::tabulate: return params_.tabulate;
+            default: throw std::logic_error("get_boolean: no Boolean with value reference " + std::to_string(vr));
+        }
+    }
+
+    bool set_input_derivative(ValueRef vr, double value) override {
+        // MODEL.md section 2: the derivatives of v_P and v_B are the drive
+        // accelerations; the core applies input + derivative * (t - t_c).
+        double* target = vr == vr::v_P ? &inputs_.dv_P : vr == vr::v_B ? &inputs_.dv_B : nullptr;
+        if (target == nullptr) return false;
+        set_input(*target, value);
+        inputs_.has_derivatives = true;
+        return true;
+    }
+
+    std::vector<std::string> prepare(double start_time) override {
+        if (stepping_ || (beam_ && !dirty_ && start_time == start_time_)) return {};
+        std::vector<std::string> errors = tb::parameter_errors(params_);
+        if (!errors.empty()) return errors;
+        try {
+            // The inputs set so far are the drive speeds at start_time (MODEL.md
+            // section 7: drives already at speed, no ramp from zero).
+            beam_ = std::make_unique<tb::BeamModel>(params_, inputs_, start_time);
+        } catch (const std::exception& e) {
+            beam_.reset();
+            return {std::string("the model could not be built: ") + e.what()};
+        }
+        start_time_ = start_time;
+        dirty_ = false;
+        return {};
+    }
+
+    void start_stepping() override { stepping_ = true; }
+    bool stepping() const override { return stepping_; }
+    double time() const override { return (beam_ && stepping_) ? beam_->time() : start_time_; }
+
+    StepResult step(double h, const Logger& log) override {
+        StepResult result;
+        const bool was_on_telescopic = beam_->outputs().on_telescopic;
+        const bool was_at_stop = beam_->outputs().at_end_stop;
+        tb::StepReport report = beam_->advance(h, inputs_);
+        if (!report.ok) {
+            result.status = StepStatus::error;
+            result.message = std::move(report.message);
+            return result;
+        }
+        if (log.enabled(LogCategory::events)) log_events(log, was_on_telescopic, was_at_stop);
+        if (report.end_stop_hit) {
+            result.status = StepStatus::warning;
+            result.message = std::move(report.message);
+        }
+        return result;
+    }
+
+    void save(ByteWriter& w) const override {
+        write_parameters(w, params_);
+        write_inputs(w, inputs_);
+        w.boolean(stepping_);
+        w.f64(start_time_);
+        if (stepping_) write_integrator(w, beam_->state());
+    }
+
+    std::string check(ByteReader& r, SteppingRequirement need) const override {
+        Snapshot s;
+        return parse_snapshot(r, need, s);
+    }
+
+    std::string restore(ByteReader& r, SteppingRequirement need) override {
+        Snapshot s;
+        std::string error = parse_snapshot(r, need, s);
+        if (!error.empty()) return error;
+        if (!s.stepping) {
+            // Before initialization ends there is no integrator state: the
+            // model is built again from these parameters when it is needed.
+            beam_.reset();
+            dirty_ = true;
+        } else {
+            error = restore_integrator(s);
+            if (!error.empty()) return error;
+            dirty_ = false;
+        }
+        params_ = s.params;
+        inputs_ = s.inputs;
+        stepping_ = s.stepping;
+        start_time_ = s.start_time;
+        return "";
+    }
+
+private:
+    // Before the model is built the outputs read as zeros, never garbage.
+    const tb::Outputs& outputs() const { return beam_ ? beam_->outputs() : no_outputs_; }
+
+    template <class T>
+    void set_parameter(T& field, T value) {
+        field = value;
+        dirty_ = true;
+    }
+
+    void set_input(double& field, double value) {
+        field = value;
+        if (!stepping_) dirty_ = true;  // in initialization the inputs are the start speeds
+    }
+
+    // Reuses the built model when the parameters are the same (a rollback),
+    // otherwise builds one for the state's parameters (a fresh instance).
+    // Leaves beam_ untouched on failure.
+    std::string restore_integrator(const Snapshot& s) {
+        if (beam_ && same_parameters(beam_->parameters(), s.params)) return beam_->restore(s.integrator);
+        std::unique_ptr<tb::BeamModel> fresh;
+        try {
+            fresh = std::make_unique<tb::BeamModel>(s.params, s.integrator.last_inputs, s.start_time);
+        } catch (const std::exception& e) {
+            return std::string("the state's model could not be built: ") + e.what();
+        }
+        std::string error = fresh->restore(s.integrator);
+        if (!error.empty()) return error;
+        beam_ = std::move(fresh);
+        return "";
+    }
+
+    void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop) const {
+        const tb::Outputs& o = beam_->outputs();
+        const std::string at = "t = " + std::to_string(beam_->time()) + " s: ";
+        if (o.on_telescopic != was_on_telescopic)
+            log.log(fmi2OK, LogCategory::events,
+                    at + "the mass crossed the joint x = L1 onto the " +
+                        (o.on_telescopic ? "telescopic" : "constant") + " beam (x_P = " + std::to_string(o.x_P) +
+                        " m)");
+        if (was_at_stop && !o.at_end_stop) log.log(fmi2OK, LogCategory::events, at + "the drives left the end stop");
+    }
+
+    tb::Parameters params_;
+    tb::DriveInputs inputs_;
+    std::unique_ptr<tb::BeamModel> beam_;
+    bool dirty_ = true;  // a parameter or start input changed since beam_ was built
+    bool stepping_ = false;
+    double start_time_ = 0.0;
+    const tb::Outputs no_outputs_{};
+};
+
+}  // namespace
+
+std::unique_ptr<Model> make_model() { return std::make_unique<TelescopicBeamModel>(); }
+
+}  // namespace tb_fmi

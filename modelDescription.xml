@@ -1,0 +1,243 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The one source of the FMU's interface: the build generates the value
+     references (build/generated/value_refs.h) from this file. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="TelescopicBeam"
+  guid="{3453b1a6-c672-4df7-834c-39b249bd5ee1}"
+  description="Two-stage telescopic Euler-Bernoulli boom (constant beam + axially moving telescopic beam) under a moving mass; modal Galerkin with a time-dependent stepped-beam basis, Newmark average acceleration. u is positive upward."
+  version="1.0.0"
+  generationTool="TelescopicBeam CMake build"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="TelescopicBeam"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="N.m2"><BaseUnit kg="1" m="3" s="-2"/></Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error: the call, the variable, its value and the allowed range"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning, e.g. a drive reaching an end stop"/>
+    <Category name="logEvents" description="Model events: end stops, the mass crossing the joint x = L1, FMU state save/restore"/>
+    <Category name="logAll" description="Every fmi2 call with its arguments"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="5" stepSize="0.01"/>
+
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="v_P" valueReference="1" causality="input" variability="continuous"
+      description="Velocity of the moving mass relative to the beam it is on (ground speed v_P on the constant beam, v_P + v_B on the telescopic beam)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="v_B" valueReference="2" causality="input" variability="continuous"
+      description="Extension velocity of the telescopic beam, dL2e/dt (negative retracts)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="u_tip" valueReference="10" causality="output" variability="continuous" initial="calculated"
+      description="Transverse displacement at the tip x = L1 + L2e, positive upward">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="v_tip" valueReference="11" causality="output" variability="continuous" initial="calculated"
+      description="Total time derivative of u at the tip, a material point moving at v_B">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="a_tip" valueReference="12" causality="output" variability="continuous" initial="calculated"
+      description="Second total time derivative of u at the tip">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="u_static" valueReference="13" causality="output" variability="continuous" initial="calculated"
+      description="Static tip deflection of the current configuration (L2e, x_P)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="u_dyn" valueReference="14" causality="output" variability="continuous" initial="calculated"
+      description="Vibration at the tip: u_tip - u_static">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="u_P" valueReference="15" causality="output" variability="continuous" initial="calculated"
+      description="Transverse displacement under the moving mass, u(x_P)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="x_P" valueReference="16" causality="output" variability="continuous" initial="calculated"
+      description="Ground position of the moving mass, measured from the clamped root">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="L2e" valueReference="17" causality="output" variability="continuous" initial="calculated"
+      description="Exposed length of the telescopic beam">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="L_tip" valueReference="18" causality="output" variability="continuous" initial="calculated"
+      description="Tip position L1 + L2e">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="f1" valueReference="19" causality="output" variability="continuous" initial="calculated"
+      description="Lowest natural frequency of the current configuration, with m_e and m_P">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="on_telescopic" valueReference="20" causality="output" variability="discrete" initial="calculated"
+      description="True while the mass is on the telescopic beam (x_P &gt; L1)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="at_end_stop" valueReference="21" causality="output" variability="discrete" initial="calculated"
+      description="True while a drive is held at an end stop (L2e at L2e_min or L2e_max, or the mass at an end of the boom)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="L1" valueReference="100" causality="parameter" variability="fixed" initial="exact"
+      description="Length of the constant beam">
+      <Real unit="m" start="10.7"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="L2" valueReference="101" causality="parameter" variability="fixed" initial="exact"
+      description="Length of the telescopic beam">
+      <Real unit="m" start="10.7"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="rhoA1" valueReference="102" causality="parameter" variability="fixed" initial="exact"
+      description="Mass per length of the constant beam">
+      <Real unit="kg/m" start="85"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="rhoA2" valueReference="103" causality="parameter" variability="fixed" initial="exact"
+      description="Mass per length of the telescopic beam">
+      <Real unit="kg/m" start="46"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="EI1" valueReference="104" causality="parameter" variability="fixed" initial="exact"
+      description="Bending stiffness of the constant beam (the paper prints 35 MPa; 35 MN m2 is the reading that gives a boom of about 1 Hz)">
+      <Real unit="N.m2" start="3.5e7"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="EI2" valueReference="105" causality="parameter" variability="fixed" initial="exact"
+      description="Bending stiffness of the telescopic beam">
+      <Real unit="N.m2" start="3.5e7"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="m_P" valueReference="106" causality="parameter" variability="fixed" initial="exact"
+      description="Moving mass">
+      <Real unit="kg" start="400"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="g" valueReference="107" causality="parameter" variability="fixed" initial="exact"
+      description="Gravitational acceleration, pulling u negative">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="L_max" valueReference="108" causality="parameter" variability="fixed" initial="exact"
+      description="Limit of the total length L1 + L2e">
+      <Real unit="m" start="20"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="L2e_min" valueReference="109" causality="parameter" variability="fixed" initial="exact"
+      description="Retraction stop of the exposed length (the extension stop is L2e_max = min(L2, L_max - L1))">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="L2e0" valueReference="110" causality="parameter" variability="fixed" initial="exact"
+      description="Initial exposed length (8.3 m puts the tip at 19 m)">
+      <Real unit="m" start="8.3"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="xP0" valueReference="111" causality="parameter" variability="fixed" initial="exact"
+      description="Initial ground position of the mass, 0 &lt;= xP0 &lt;= L1 + L2e0">
+      <Real unit="m" start="2"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="dt" valueReference="112" causality="parameter" variability="fixed" initial="exact"
+      description="Internal Newmark step; a communication step is covered by whole steps, the last one shortened">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="zeta" valueReference="113" causality="parameter" variability="fixed" initial="exact"
+      description="Modal damping ratio (0 as in the paper)">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="n_modes" valueReference="120" causality="parameter" variability="fixed" initial="exact"
+      description="Number of stepped-beam eigenfunctions in the Galerkin basis">
+      <Integer start="6" min="1" max="16"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="formulation" valueReference="121" causality="parameter" variability="fixed" initial="exact"
+      description="1: consistent projection of the equation of motion (default); 2: the paper's printed matrices (4 v_B terms, v + v_B on the telescopic beam)">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="initial_state" valueReference="122" causality="parameter" variability="fixed" initial="exact"
+      description="1: static equilibrium of the initial configuration (default); 2: undeformed, at rest">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="tabulate" valueReference="130" causality="parameter" variability="fixed" initial="exact"
+      description="Interpolate what depends on L2e alone from a table built at initialization (false: evaluate directly)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <!-- Co-simulation outputs change only in fmi2DoStep: no direct feedthrough from the inputs. -->
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+    </Outputs>
+    <!-- At initialization the outputs depend on the parameters and, through the drives already at speed, on the inputs. -->
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+    </InitialUnknowns>
+  </ModelStructure>
+
+</fmiModelDescription>
