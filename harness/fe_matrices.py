@@ -27,7 +27,7 @@ import scipy.linalg
 
 from harness.fe_hermite import LENGTH_POWER, hermite_element, hermite_reference
 from harness.fe_mesh import displacement_dof, element_dofs, locate, node_positions
-from harness.kinematics import overlap_mass
+from harness.kinematics import overlap_mass, overlap_mass_rate
 
 # 4 Gauss points integrate degree 7 exactly: every product of the basis and
 # its stretch derivatives here is at most degree 6.
@@ -170,6 +170,30 @@ def gravity_load(ops, p, L2e, x_P=None):
         dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
         F[dofs] += p["m_P"] * N
     return -p["g"] * F
+
+
+def static_deflection_rate(ops, p, L2e, x_P, v_B, v):
+    """q_s = K_bend^-1 F of the configuration (L2e, x_P) and its time derivative
+    when L2e and x_P move at v_B and v: dq_s/dt = K_bend^-1 (dF/dt - dK_bend/dt q_s).
+
+    u = U q_s with this rate is the static deflection field following the
+    configuration, a physical velocity field independent of the basis (unlike
+    q' = 0 when v_B != 0, see start_run)."""
+    Kb = bending_stiffness(ops, L2e)
+    factor = cholesky_banded(Kb)
+    qs = cholesky_solve(factor, gravity_load(ops, p, L2e, x_P))
+    d, S = _scale(ops, L2e)
+    k = ops.length_power
+    # entries scale as L2e^(k_i + k_j - 3)
+    dK_dL = S * ops.K_tele * ((k[:, None] + k[None, :] - 3.0) / L2e ** 4)
+    joint = displacement_dof(ops.mesh.joint_node)
+    dF_dL = (1.0 + k) * d * ops.F_tele          # d/dL2e of L2e * L2e^k
+    dF_dL[joint] += overlap_mass_rate(p, L2e)
+    dofs, N, N1, N2, N_L = point_basis(ops.mesh, L2e, x_P)[:5]
+    dF_dL[dofs] += p["m_P"] * N_L
+    dF_dt = -p["g"] * v_B * dF_dL
+    dF_dt[dofs] -= p["g"] * p["m_P"] * v * N1
+    return qs, cholesky_solve(factor, dF_dt - v_B * (dK_dL @ qs))
 
 
 def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1):

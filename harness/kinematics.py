@@ -19,6 +19,12 @@ def overlap_mass(p, L2e):
     return p["rhoA2"] * (3 * L1 ** 4 - 4 * L1 * a ** 3 + a ** 4) / (8 * L1 ** 3)
 
 
+def overlap_mass_rate(p, L2e):
+    """d m_e / d L2e (da/dL2e = 1)."""
+    L1, a = p["L1"], overlap_start(p, L2e)
+    return p["rhoA2"] * (-12 * L1 * a ** 2 + 4 * a ** 3) / (8 * L1 ** 3)
+
+
 def extension_limits(p):
     """[L2e_min, L2e_max] with L2e_max = min(L2, L_max - L1)."""
     return p["L2e_min"], min(p["L2"], p["L_max"] - p["L1"])

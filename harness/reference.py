@@ -14,10 +14,12 @@ import math
 
 import numpy as np
 import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
 
 from harness.fe_matrices import (bending_stiffness, build_operators, cholesky_banded, cholesky_solve,
                                  gravity_load, lowest_eigenpair, mass_matrix, point_basis,
-                                 project_load, solve_banded, system_matrices)
+                                 project_load, solve_banded, static_deflection_rate, system_matrices)
 from harness.fe_mesh import displacement_dof, uniform_mesh
 from harness.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
                                 on_telescopic, overlap_start)
@@ -93,13 +95,18 @@ def make_operators(p, n_elements=DEFAULT_ELEMENTS):
 def lowest_frequencies(K, M, n):
     """The n lowest frequencies [Hz] of K x = omega^2 M x.
 
-    Solved as M x = mu K x for the largest mu = 1/omega^2: the rounding error
-    of a symmetric eigensolver is eps times the largest eigenvalue, which for
-    K against M is the highest element mode and would swamp omega_1 on a fine
-    mesh; against K it is 1/omega_1^2 itself."""
+    Shift-invert Lanczos about 0 (sparse LU of K): dense LAPACK would both cost
+    seconds on a busy 2-core machine (threaded BLAS) and lose omega_1 to the
+    round-off of the highest element mode, eps * omega_max^2."""
     size = K.shape[0]
-    mu = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[size - n, size - 1])
-    return np.sqrt(1.0 / mu[::-1]) / (2 * math.pi)
+    if n >= size - 1:   # too small for Lanczos: dense, as M x = mu K x, mu = 1/omega^2
+        mu = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[size - n, size - 1])
+        lam = 1.0 / mu[::-1]
+    else:
+        lam = np.sort(scipy.sparse.linalg.eigsh(scipy.sparse.csc_matrix(K), k=n,
+                                                M=scipy.sparse.csc_matrix(M), sigma=0.0,
+                                                which="LM", tol=0.0, return_eigenvectors=False))
+    return np.sqrt(lam) / (2 * math.pi)
 
 
 def natural_frequencies(params, L2e, x_P=None, n=4, n_elements=DEFAULT_ELEMENTS):
@@ -145,13 +152,24 @@ def _loads(run, t, M_C_K_F):
     return F + project_load(run.ops, run.drive.L2e, dist, points)
 
 
+INITIAL_VELOCITIES = ("zero", "quasi_static")
+
+
 def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, qd0=None,
-              a_B0=0.0, a0=0.0, extra_load=None, p=None):
+              a_B0=0.0, a0=0.0, extra_load=None, p=None, initial_velocity="zero"):
     """The initial state of MODEL.md section 5 / kinematics rule 6.
 
     q0 solves K_bend q0 = F (initial_state 1) or is 0 (initial_state 2);
-    q'0 = 0; q''0 from the full equation at t0 with a_B = a = 0. A test may
-    impose q0, qd0 and the drive accelerations at t0 instead."""
+    q''0 from the full equation at t0 with a_B = a = 0. A test may impose q0,
+    qd0 and the drive accelerations at t0 instead.
+
+    initial_velocity "zero" is rule 6 as written: q'0 = 0. With v_B != 0 at t0
+    that is NOT a physical statement independent of the basis: the field's
+    velocity is u_t = U q' + U_L v_B q, so q' = 0 means u_t = U_L v_B q0, which
+    here is the sag stretching with the mesh and in the FMU the sag following
+    its eigenfunctions (and their normalisation). "quasi_static" instead starts
+    on the static deflection that follows the moving configuration, q'0 =
+    d/dt (K_bend^-1 F) (initial_state 1 only), the same physical field in any basis."""
     p = p if p is not None else resolve_parameters(params)
     ops = make_operators(p, n_elements)
     drive = initial_drive_state(p, v_P0, v_B0)
@@ -162,7 +180,13 @@ def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, 
     if q0 is None:
         q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), gravity_load(ops, p, L2e, x))
               if p["initial_state"] == 1 else np.zeros(ops.mesh.n_dof))
-    qd0 = np.zeros(ops.mesh.n_dof) if qd0 is None else np.asarray(qd0, float)
+    if initial_velocity not in INITIAL_VELOCITIES:
+        raise ValueError(f"initial_velocity = {initial_velocity!r}: use one of {INITIAL_VELOCITIES}")
+    if qd0 is None:
+        qd0 = np.zeros(ops.mesh.n_dof)
+        if initial_velocity == "quasi_static" and p["initial_state"] == 1:
+            qd0 = static_deflection_rate(ops, p, L2e, x, drive.v_B, drive.v)[1]
+    qd0 = np.asarray(qd0, float)
     run.q, run.qd = np.asarray(q0, float).copy(), qd0.copy()
     run.qdd = solve_banded(M, F - C @ run.qd - K @ run.q)
     return run
@@ -237,14 +261,17 @@ def energy(run, K=None):
     return 0.5 * run.qd @ M @ run.qd + 0.5 * run.q @ K @ run.q
 
 
-def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None):
+def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None, *,
+                       initial_velocity="zero"):
     """Run the reference through the master's communication grid.
 
     params: FMU parameter names (missing ones take the defaults);
     times: t_0 < t_1 < ...; v_P[k], v_B[k]: the inputs set at t_k (v_*[0] are
     also the inputs before initialization ends: drives at speed at t_0).
-    dt overrides params['dt']. Returns one array per output (OUTPUT_KEYS), one
-    value per entry of times."""
+    dt overrides params['dt']. n_elements: elements on EACH beam.
+    initial_velocity: "zero" (q'0 = 0, kinematics rule 6) or "quasi_static"
+    (see start_run). Returns one array per output (OUTPUT_KEYS), one value per
+    entry of times."""
     params = dict(params or {})
     if dt is not None:
         params["dt"] = dt
@@ -258,7 +285,8 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
         raise ValueError("times and inputs must be finite")
     if np.any(np.diff(times) <= 0):
         raise ValueError("times must be strictly increasing")
-    run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p)
+    run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p,
+                    initial_velocity=initial_velocity)
     rows = [outputs(run)]
     for k in range(times.size - 1):
         advance(run, times[k + 1] - times[k], v_P[k], v_B[k])
