@@ -1,0 +1,135 @@
+"""Shared fixtures: the built FMU (built here when needed) and FMU2Slave
+instances whose log messages the tests can read."""
+
+import fcntl
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILD = ROOT / "build"
+FMU = BUILD / "TelescopicBeam.fmu"
+
+
+def _build_fmu():
+    """Configure (once) and build the FMU; an up-to-date
+    build costs a second. A lock keeps concurrent pytest runs from building
+    over each other."""
+    if shutil.which("cmake") is None:
+        pytest.exit("cmake is not installed: run `make test` (it installs the Debian packages)", returncode=2)
+    BUILD.mkdir(exist_ok=True)
+    with open(BUILD / ".pytest-build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (BUILD / "CMakeCache.txt").exists():
+            _run(["cmake", "-S", str(ROOT), "-B", str(BUILD), "-DCMAKE_BUILD_TYPE=Release",
+                  f"-DPython3_EXECUTABLE={sys.executable}"])
+        _run(["cmake", "--build", str(BUILD), "--target", "fmu", "-j", "2"])
+
+
+def _run(cmd):
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.exit(f"building the FMU failed: {' '.join(cmd)}\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}",
+                    returncode=2)
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    """Path of build/TelescopicBeam.fmu, built if needed."""
+    _build_fmu()
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def so_path(fmu_path):
+    return str(BUILD / "TelescopicBeam.so")
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    from fmpy import read_model_description
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu_path, tmp_path_factory):
+    """The FMU extracted once per session (each FMU2Slave loads the .so from here)."""
+    from fmpy import extract
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+class Slave:
+    """An FMU2Slave with value references by name and every log message kept
+    in `messages` as (status, category, text)."""
+
+    def __init__(self, fmu_dir, model_description, name="test", logging_on=False):
+        from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from ctypes import byref
+
+        from fmpy.logging import addLoggerProxy
+
+        self.md = model_description
+        self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
+        self.messages = []
+        self.freed = False
+        self.fmu = FMU2Slave(guid=model_description.guid, unzipDirectory=fmu_dir,
+                             modelIdentifier=model_description.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        # The FMU passes its text as a "%s" argument; fmpy's native proxy
+        # formats the variadic arguments that ctypes cannot see.
+        addLoggerProxy(byref(self._callbacks))
+        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+
+    def _log(self, env, instance, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def text(self):
+        return "\n".join(m for _, _, m in self.messages)
+
+    def initialize(self, start=0.0, stop=None, **values):
+        self.fmu.setupExperiment(startTime=start, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        self.set(**values)
+        self.fmu.exitInitializationMode()
+
+    def set(self, **values):
+        for name, value in values.items():
+            var = next(v for v in self.md.modelVariables if v.name == name)
+            if var.type == "Real":
+                self.fmu.setReal([self.vr[name]], [value])
+            elif var.type == "Integer":
+                self.fmu.setInteger([self.vr[name]], [value])
+            else:
+                self.fmu.setBoolean([self.vr[name]], [value])
+
+    def real(self, *names):
+        values = self.fmu.getReal([self.vr[n] for n in names])
+        return values[0] if len(names) == 1 else values
+
+    def boolean(self, name):
+        return self.fmu.getBoolean([self.vr[name]])[0]
+
+    def free(self):
+        self.freed = True
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def new_slave(fmu_dir, model_description):
+    """Factory of Slave instances, freed at the end of the test."""
+    made = []
+
+    def make(name="test", logging_on=False):
+        s = Slave(fmu_dir, model_description, name=name, logging_on=logging_on)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        if not s.freed:
+            s.free()
