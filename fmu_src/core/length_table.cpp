@@ -1,7 +1,10 @@
 #include "length_table.h"
 
+#include "modal_matrices.h"
+
 #include <algorithm>
 #include <cmath>
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -28,38 +31,22 @@ const double* read_vector(const double* p, int n, Vec& v) {
 
 }  // namespace
 
-double length_data_deviation(const BasisAtLength& b0, const LengthTerms& t0, const BasisAtLength& b1,
-                             const LengthTerms& t1) {
-    // Each block (a matrix, a vector, one order of one mode's jets) relative to its own largest entry.
-    double err = 0.0;
-    auto block = [&err](const auto& exact, const auto& approx) {
+double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, const LengthTerms& t0,
+                             const BasisAtLength& b1, const LengthTerms& t1) {
+    auto rel = [](const auto& exact, const auto& approx) {
         const double scale = exact.cwiseAbs().maxCoeff();
-        if (scale > 0.0) err = std::max(err, (approx - exact).cwiseAbs().maxCoeff() / scale);
+        return scale > 0.0 ? (approx - exact).cwiseAbs().maxCoeff() / scale : 0.0;
     };
-    for (const auto& pr : {std::make_pair(&t0.Mb, &t1.Mb), std::make_pair(&t0.Kb, &t1.Kb),
-                           std::make_pair(&t0.S1, &t1.S1), std::make_pair(&t0.S2, &t1.S2),
-                           std::make_pair(&t0.G1, &t1.G1), std::make_pair(&t0.G2, &t1.G2),
-                           std::make_pair(&t0.G3, &t1.G3)})
-        block(*pr.first, *pr.second);
-    for (const auto& pr : {std::make_pair(&t0.omega, &t1.omega), std::make_pair(&t0.fb, &t1.fb),
-                           std::make_pair(&t0.UJ, &t1.UJ), std::make_pair(&t0.UJ_L, &t1.UJ_L),
-                           std::make_pair(&t0.UJ_LL, &t1.UJ_LL), std::make_pair(&t0.Ut, &t1.Ut),
-                           std::make_pair(&t0.Ut_L, &t1.Ut_L), std::make_pair(&t0.Ut_LL, &t1.Ut_LL)})
-        block(*pr.first, *pr.second);
-    for (std::size_t i = 0; i < b0.modes.size(); ++i) {
-        Eigen::Matrix<double, 9, 3> e, a;
-        const ModeJet& m0 = b0.modes[i];
-        const ModeJet& m1 = b1.modes[i];
-        e.row(0) << m0.omega.v, m0.omega.d, m0.omega.dd;
-        a.row(0) << m1.omega.v, m1.omega.d, m1.omega.dd;
-        for (int k = 0; k < 8; ++k) {
-            e.row(k + 1) << m0.coef[k].v, m0.coef[k].d, m0.coef[k].dd;
-            a.row(k + 1) << m1.coef[k].v, m1.coef[k].d, m1.coef[k].dd;
-        }
-        for (int c = 0; c < 3; ++c) block(e.col(c), a.col(c));
+    double err = std::max({rel(t0.Ut, t1.Ut), rel(t0.Ut_L, t1.Ut_L), rel(t0.omega, t1.omega)});
+    const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent};
+    const Motion mo{0.5, 1.0, 2.0, 1.0};
+    for (double x : {0.3 * seg.L1, seg.L1, seg.L1 + 0.6 * t0.L2e}) {
+        ModalSystem s0, s1;
+        assemble_system(t0, point_terms(seg, b0, x), mo, lc, s0);
+        assemble_system(t1, point_terms(seg, b1, x), mo, lc, s1);
+        err = std::max({err, rel(s0.M, s1.M), rel(s0.C, s1.C), rel(s0.K, s1.K), rel(s0.F, s1.F)});
     }
-    const double me = std::abs(t1.m_e - t0.m_e) / std::abs(t0.m_e);
-    return std::max(err, me);
+    return err;
 }
 
 std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTerms& t) {
@@ -92,63 +79,79 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
 }
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
-    : b_(b), L2_(L2), n_(n_modes), lo_(L2e_min), hi_(L2e_max) {
-    // Start from panels about 2.5 m wide and halve them until the midpoints
-    // agree, or until halving stops paying: the L2e-derivatives of the modes
-    // come from the panel polynomial, whose round-off grows like 1/width^2, so
-    // beyond some width the deviation is noise, not interpolation error.
-    int panels = std::max(1, static_cast<int>(std::ceil((hi_ - lo_) / 2.5)));
-    std::vector<double> previous;
-    double previous_error = std::numeric_limits<double>::infinity();
-    for (;;) {
-        build(panels);
-        midpoint_error_ = 0.0;
-        const double w = (hi_ - lo_) / panels_;
-        for (int p = 0; p < panels_; ++p)
-            midpoint_error_ = std::max(midpoint_error_, relative_deviation(lo_ + (p + 0.5) * w));
-        if (midpoint_error_ > 0.5 * previous_error) {
-            samples_.swap(previous);
-            panels_ /= 2;
-            midpoint_error_ = previous_error;
-            break;
+    : b_(b), L2_(L2), n_(n_modes) {
+    struct Candidate {
+        double lo, hi;
+        std::vector<double> samples;
+        double error;
+    };
+    auto make = [this](double lo, double hi) {
+        Candidate c{lo, hi, sample_panel(lo, hi), 0.0};
+        c.error = deviation(c.samples, lo, hi, 0.5 * (lo + hi));
+        return c;
+    };
+    // Start from panels about 2.5 m wide; halve a panel while its midpoint
+    // misses the tolerance and halving still pays.
+    const int start = std::max(1, static_cast<int>(std::ceil((L2e_max - L2e_min) / 2.5)));
+    std::vector<Candidate> todo;
+    for (int p = start - 1; p >= 0; --p) {
+        const double w = (L2e_max - L2e_min) / start;
+        todo.push_back(make(L2e_min + p * w, L2e_min + (p + 1) * w));
+    }
+    std::vector<Candidate> done;
+    while (!todo.empty()) {
+        Candidate c = std::move(todo.back());
+        todo.pop_back();
+        if (c.error > kTolerance && c.hi - c.lo > 2.0 * kMinWidth) {
+            const double mid = 0.5 * (c.lo + c.hi);
+            Candidate left = make(c.lo, mid), right = make(mid, c.hi);
+            if (std::max(left.error, right.error) < 0.5 * c.error) {
+                todo.push_back(std::move(right));
+                todo.push_back(std::move(left));
+                continue;
+            }
         }
-        if (midpoint_error_ < kMidpointTolerance || panels >= kMaxPanels) break;
-        previous.swap(samples_);
-        previous_error = midpoint_error_;
-        panels *= 2;
+        done.push_back(std::move(c));
+    }
+    for (Candidate& c : done) {
+        lo_.push_back(c.lo);
+        hi_.push_back(c.hi);
+        samples_.insert(samples_.end(), c.samples.begin(), c.samples.end());
+        midpoint_error_ = std::max(midpoint_error_, c.error);
     }
 }
 
-void LengthTable::build(int panels) {
-    panels_ = panels;
-    samples_.clear();
-    const double w = (hi_ - lo_) / panels_;
-    for (int p = 0; p < panels_; ++p) {
-        // The panel's own nodes give the derivatives too (ChebyshevPanel), so
-        // each node costs one mode solve and one set of integrals.
-        const ChebyshevPanel panel{lo_ + p * w, lo_ + (p + 1) * w, kNodes};
-        for (const BasisAtLength& basis : basis_on_panel(b_, panel, n_)) {
-            const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis));
-            width_ = f.size();
-            samples_.insert(samples_.end(), f.begin(), f.end());
-        }
+std::vector<double> LengthTable::sample_panel(double lo, double hi) {
+    // The panel's own nodes give the derivatives too (ChebyshevPanel), so
+    // each node costs one mode solve and one set of integrals.
+    std::vector<double> out;
+    for (const BasisAtLength& basis : basis_on_panel(b_, ChebyshevPanel{lo, hi, kNodes}, n_)) {
+        const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis));
+        out.insert(out.end(), f.begin(), f.end());
     }
+    width_ = out.size() / kNodes;
+    return out;
 }
 
-double LengthTable::relative_deviation(double L2e) const {
+double LengthTable::deviation(const std::vector<double>& samples, double lo, double hi, double L2e) const {
     const BasisAtLength basis = basis_at_length(b_, L2e, n_);
     BasisAtLength bi;
     LengthTerms ti;
-    evaluate(L2e, bi, ti);
-    return length_data_deviation(basis, length_terms(b_, L2_, basis), bi, ti);
+    evaluate_panel(samples.data(), lo, hi, L2e, bi, ti);
+    return length_data_deviation(b_, basis, length_terms(b_, L2_, basis), bi, ti);
 }
 
 void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
-    const double L = std::min(std::max(L2e, lo_), hi_);
-    const double w = (hi_ - lo_) / panels_;
-    const int p = std::min(panels_ - 1, std::max(0, static_cast<int>((L - lo_) / w)));
-    const double s = 2.0 * (L - lo_ - p * w) / w - 1.0;  // position in the panel, [-1, 1]
-    const double* base = samples_.data() + static_cast<std::size_t>(p) * kNodes * width_;
+    // The panel whose lower end is the last one <= L2e (clamped into the table).
+    const auto it = std::upper_bound(lo_.begin(), lo_.end(), L2e);
+    const std::size_t p = it == lo_.begin() ? 0 : static_cast<std::size_t>(it - lo_.begin()) - 1;
+    const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
+    evaluate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, basis, terms);
+}
+
+void LengthTable::evaluate_panel(const double* base, double lo, double hi, double L, BasisAtLength& basis,
+                                 LengthTerms& terms) const {
+    const double s = 2.0 * (L - lo) / (hi - lo) - 1.0;  // position in the panel, [-1, 1]
     double coeff[kNodes];
     double denom = 0.0;
     int exact = -1;
@@ -174,7 +177,7 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
             for (std::size_t k = 0; k < width_; ++k) flat[k] += c * row[k];
         }
     }
-    unpack_length_data(flat, n_, L2e, basis, terms);
+    unpack_length_data(flat, n_, L, basis, terms);
 }
 
 }  // namespace tb

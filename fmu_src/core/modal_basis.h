@@ -35,8 +35,11 @@ struct ChebyshevPanel {
 std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n);
 
 // Width and points of the centred panel used for one L2e on its own.
-constexpr double kDirectPanelWidth = 0.4;  // [m]; the highest mode varies on ~0.3 m, degree 10 resolves it
-constexpr int kDirectPanelPoints = 11;     // odd: L2e itself is the middle node
+// Measured: with 12 modes at L2e = 0.5 m a 0.4 m panel of 11 points leaves
+// 1e-7 in the moving-domain identity S1 + S1^T + rhoA2 U_tip U_tip^T = 0;
+// 0.2 m with 15 points leaves 1e-13 over the whole range.
+constexpr double kDirectPanelWidth = 0.2;  // [m]
+constexpr int kDirectPanelPoints = 15;     // odd: L2e itself is the middle node
 
 // The basis at one L2e, its derivatives from a centred panel.
 BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n);

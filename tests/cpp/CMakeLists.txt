@@ -1,0 +1,15 @@
+# Unit tests of the physics core (fmu_src/core), GoogleTest from Debian.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(core_tests
+  test_modes.cpp
+  test_reference_figures.cpp
+  test_basis_derivatives.cpp
+  test_table.cpp
+  test_integrator.cpp
+  test_manufactured.cpp
+  test_kinematics.cpp
+  test_parameters.cpp)
+target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main)
+tb_strict(core_tests)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
