@@ -26,7 +26,7 @@ import numpy as np
 import scipy.linalg
 
 from harness.fe_hermite import LENGTH_POWER, hermite_element, hermite_reference
-from harness.fe_mesh import displacement_dof, element_dofs, locate, node_positions
+from harness.fe_mesh import displacement_dof, locate, node_positions
 from harness.kinematics import overlap_mass, overlap_mass_rate
 
 # 4 Gauss points integrate degree 7 exactly: every product of the basis and
@@ -85,7 +85,7 @@ def build_operators(p, mesh):
     n = mesh.n_dof
     xi, w = np.polynomial.legendre.leggauss(N_GAUSS)
     xi, w = 0.5 * (xi + 1.0), 0.5 * w
-    dofs = element_dofs(mesh)
+    dofs = mesh.dofs
     zeros = lambda: np.zeros((n, n))
     M1, K1, F1 = zeros(), zeros(), np.zeros(n)
     A, BL, BLL, Bx, BxL, Bxx, K2, F2 = zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), np.zeros(n)
@@ -124,18 +124,22 @@ def point_basis(mesh, L2e, x):
     """Free DOFs and basis values at a point: (dofs, N, N', N'', N_L, N'_L, N_LL).
 
     On the constant beam (x <= L1) the stretch derivatives are zero."""
-    e, xi = locate(mesh, x, L2e)
-    xs = node_positions(mesh, L2e)
-    h = xs[e + 1] - xs[e]
-    N = hermite_element(xi, h)
-    dofs = element_dofs(mesh)[e]
-    keep = dofs >= 0
-    N0, N1, N2 = N[0][keep], N[1][keep], N[2][keep]
-    if e >= mesh.n_const:
-        N_L, N1_L, N_LL = stretch_derivatives(N0, N1, N2, LENGTH_POWER[keep], x - mesh.L1, L2e)
+    e, xi, h = locate(mesh, x, L2e)
+    # the four cubics and their x-derivatives (fe_hermite, written out for a scalar)
+    x2, x3 = xi * xi, xi * xi * xi
+    N = np.array([1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)])
+    N1 = np.array([(6 * x2 - 6 * xi) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h, 3 * x2 - 2 * xi])
+    N2 = np.array([(12 * xi - 6) / (h * h), (6 * xi - 4) / h, (6 - 12 * xi) / (h * h), (6 * xi - 2) / h])
+    dofs = mesh.dofs[e]
+    if e == 0:   # root element: w, w' of the clamped node are not DOFs
+        dofs, N, N1, N2, k = dofs[2:], N[2:], N1[2:], N2[2:], LENGTH_POWER[2:]
     else:
-        N_L = N1_L = N_LL = np.zeros_like(N0)
-    return dofs[keep], N0, N1, N2, N_L, N1_L, N_LL
+        k = LENGTH_POWER
+    if e >= mesh.n_const:
+        N_L, N1_L, N_LL = stretch_derivatives(N, N1, N2, k, x - mesh.L1, L2e)
+    else:
+        N_L = N1_L = N_LL = np.zeros_like(N)
+    return dofs, N, N1, N2, N_L, N1_L, N_LL
 
 
 def _scale(ops, L2e):
@@ -245,7 +249,7 @@ def project_load(ops, L2e, distributed=None, point_loads=(), n_gauss=8):
         qv = distributed(xq)
         scale = h[:, None] ** LENGTH_POWER[None, :]        # (ne, 4)
         fe = scale * ((qv * w[None, :] * h[:, None]) @ H.T)  # (ne, 4)
-        dofs = element_dofs(mesh)
+        dofs = mesh.dofs
         keep = dofs >= 0
         np.add.at(out, dofs[keep], fe[keep])
     for x, P in point_loads:

@@ -9,6 +9,7 @@ DOFs: node j carries (w_j, w'_j); the root node is clamped (MODEL.md Eq. 8),
 so the free DOF numbers of node j are 2j - 2 and 2j - 1.
 """
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +20,13 @@ class Mesh:
     L1: float
     x_const: np.ndarray   # nodes of the constant beam, 0 .. L1
     s_tele: np.ndarray    # reference nodes of the exposed telescopic part, 0 .. 1
+
+    def __post_init__(self):
+        # plain-float copies for the per-step point location (bisect on tuples
+        # is far cheaper than numpy calls on scalars)
+        object.__setattr__(self, "x_nodes_const", tuple(float(v) for v in self.x_const))
+        object.__setattr__(self, "s_nodes_tele", tuple(float(v) for v in self.s_tele))
+        object.__setattr__(self, "dofs", element_dofs(self))
 
     @property
     def n_const(self):
@@ -79,7 +87,7 @@ def is_telescopic_element(mesh, e):
 
 
 def locate(mesh, x, L2e):
-    """Element and local coordinate xi of a point x on the boom.
+    """Element e, local coordinate xi and element length h of a point x on the boom.
 
     x <= L1 belongs to the constant beam (MODEL.md section 2: the mass at the
     joint is on the constant beam), x > L1 to the telescopic beam. A point on
@@ -89,10 +97,12 @@ def locate(mesh, x, L2e):
     if not (0.0 <= x <= tip):
         raise ValueError(f"point x = {x!r} m is off the boom [0, {tip!r}]")
     if x <= mesh.L1:
-        e = int(np.clip(np.searchsorted(mesh.x_const, x, side="left") - 1, 0, mesh.n_const - 1))
-        xa, h = mesh.x_const[e], mesh.x_const[e + 1] - mesh.x_const[e]
-        return e, (x - xa) / h
+        nodes = mesh.x_nodes_const
+        e = min(max(bisect.bisect_left(nodes, x) - 1, 0), len(nodes) - 2)
+        h = nodes[e + 1] - nodes[e]
+        return e, (x - nodes[e]) / h, h
+    nodes = mesh.s_nodes_tele
     s = (x - mesh.L1) / L2e
-    k = int(np.clip(np.searchsorted(mesh.s_tele, s, side="left") - 1, 0, mesh.n_tele - 1))
-    ds = mesh.s_tele[k + 1] - mesh.s_tele[k]
-    return mesh.n_const + k, min(max((s - mesh.s_tele[k]) / ds, 0.0), 1.0)
+    k = min(max(bisect.bisect_left(nodes, s) - 1, 0), len(nodes) - 2)
+    ds = nodes[k + 1] - nodes[k]
+    return mesh.n_const + k, min(max((s - nodes[k]) / ds, 0.0), 1.0), L2e * ds

@@ -66,9 +66,9 @@ def initial_drive_state(p, v_P0, v_B0):
     v_B, ext_held = _blocked_extension_velocity(p, L2e, v_B0)
     v = ground_speed(p, x, v_P0, v_B)
     mass_held = False
-    if x <= 0.0 and v < 0:
+    if x <= 0.0 and v_P0 < 0:
         v, mass_held = 0.0, True
-    elif x >= p["L1"] + L2e and v > v_B:
+    elif x >= p["L1"] + L2e and v_P0 > 0:
         v, mass_held = v_B, True
     return DriveState(L2e, v_B, x, v, ext_held, mass_held)
 
@@ -78,16 +78,20 @@ def kinematic_step(p, s, h, v_P_in, v_B_in):
 
     Returns (new DriveState, a_B, a, stop_hit) where a_B and a are the slopes
     of the piecewise linear velocities over the step (rule 4) and stop_hit says
-    a stop clamped a position in this step (the FMU logs a warning then)."""
+    a drive newly came up against a stop in this step (the FMU warns then).
+
+    Landing exactly on a stop with the drive still pushing counts as reaching
+    it, and the mass is held at an end of the boom only while its own drive
+    v_P pushes outwards (a mass riding at the tip with v_P = 0 is merely kept
+    on the boom): the same reading of the contract as fmu_src/core/kinematics.cpp."""
     lo, hi = extension_limits(p)
     # Rules 1-2: the input applies at t_{n+1}; trapezoidal extension; clamps.
     v_B1, ext_held = _blocked_extension_velocity(p, s.L2e, v_B_in)
     L2e1 = s.L2e + 0.5 * h * (s.v_B + v_B1)
-    stop_hit = False
-    if L2e1 > hi:
-        L2e1, v_B1, ext_held, stop_hit = hi, 0.0, True, True
-    elif L2e1 < lo:
-        L2e1, v_B1, ext_held, stop_hit = lo, 0.0, True, True
+    if L2e1 > hi or (L2e1 >= hi and v_B1 > 0):
+        L2e1, v_B1, ext_held = hi, 0.0, True
+    elif L2e1 < lo or (L2e1 <= lo and v_B1 < 0):
+        L2e1, v_B1, ext_held = lo, 0.0, True
 
     # Rule 3: predict on the current side; on a crossing redo with the new side.
     L1 = p["L1"]
@@ -102,10 +106,12 @@ def kinematic_step(p, s, h, v_P_in, v_B_in):
             x1, v1 = L1, 0.0
     mass_held = False
     tip1 = L1 + L2e1
-    if x1 < 0.0:
-        x1, v1, mass_held, stop_hit = 0.0, 0.0, True, True
-    elif x1 > tip1:
-        x1, v1, mass_held, stop_hit = tip1, v_B1, True, True
+    if x1 <= 0.0 and v_P_in < 0:
+        v1, mass_held = 0.0, True
+    elif x1 >= tip1 and v_P_in > 0:
+        v1, mass_held = v_B1, True          # it rides with the telescopic beam
+    x1 = min(max(x1, 0.0), tip1)
+    stop_hit = (ext_held and not s.extension_held) or (mass_held and not s.mass_held)
 
     # Rule 4: accelerations of the step.
     a_B = (v_B1 - s.v_B) / h

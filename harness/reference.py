@@ -25,9 +25,9 @@ from harness.kinematics import (DriveState, extension_limits, initial_drive_stat
                                 on_telescopic, overlap_start)
 
 # Elements on EACH beam (constant beam and exposed telescopic part). Static
-# sags are nodally exact on any Hermite mesh; 10 + 10 puts f1..f4 of MODEL.md
-# section 8 within 1e-6 and the tip history within micrometres of a mesh
-# twice as fine (see tests/test_reference_tables.py).
+# sags are nodally exact on any Hermite mesh; 10 + 10 puts f1 within 1e-6 of
+# the converged value (f4 within 2e-4) and a Table 1 tip history within about
+# 0.01 mm of a mesh four times finer, at about 1 s per 5 s of simulated time.
 DEFAULT_ELEMENTS = 10
 
 DEFAULTS = {
@@ -143,12 +143,11 @@ class Run:
     cache: dict = field(default_factory=dict)
 
 
-def _loads(run, t, M_C_K_F):
-    """F plus the optional extra load of a verification test at time t."""
-    F = M_C_K_F[3]
+def _total_load(run, F):
+    """F plus the optional extra load of a verification test at the run's time and configuration."""
     if run.extra_load is None:
         return F
-    dist, points = run.extra_load(t, run.drive.L2e, run.drive.x_P)
+    dist, points = run.extra_load(run.time, run.drive.L2e, run.drive.x_P)
     return F + project_load(run.ops, run.drive.L2e, dist, points)
 
 
@@ -176,7 +175,7 @@ def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, 
     run = Run(p, ops, float(t0), drive, None, None, None, extra_load)
     L2e, x = drive.L2e, drive.x_P
     M, C, K, F = system_matrices(ops, p, L2e, x, drive.v_B, a_B0, drive.v, a0, p["formulation"])
-    F = _loads(run, run.time, (M, C, K, F))
+    F = _total_load(run, F)
     if q0 is None:
         q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), gravity_load(ops, p, L2e, x))
               if p["initial_state"] == 1 else np.zeros(ops.mesh.n_dof))
@@ -200,7 +199,7 @@ def newmark_step(run, h, v_P_in, v_B_in):
     run.time += h
     M, C, K, F = system_matrices(run.ops, run.p, drive.L2e, drive.x_P, drive.v_B, a_B, drive.v, a,
                                  run.p["formulation"])
-    F = _loads(run, run.time, (M, C, K, F))
+    F = _total_load(run, F)
     q, qd, qdd = run.q, run.qd, run.qdd
     q_pred = q + h * qd + 0.25 * h * h * qdd
     qd_pred = qd + 0.5 * h * qdd

@@ -55,13 +55,16 @@ def test_extension_end_stop_clamps_and_holds():
     s1, a_B, _, hit = kinematic_step(P, s, H, 0.0, 0.5)
     assert hit and s1.L2e == HI and s1.v_B == 0.0 and s1.extension_held
     assert a_B == pytest.approx(-0.5 / H)
-    s2, a_B, _, hit = kinematic_step(P, s1, H, 0.0, 0.5)      # still pushing: applied as 0
+    s2, a_B, _, hit = kinematic_step(P, s1, H, 0.0, 0.5)      # still pushing: applied as 0, no new hit
     assert s2.L2e == HI and s2.v_B == 0.0 and s2.extension_held and a_B == 0.0 and not hit
     s3, _, _, _ = kinematic_step(P, s2, H, 0.0, -0.5)         # reversing leaves the stop
     assert s3.L2e < HI and s3.v_B == -0.5 and not s3.extension_held
     low = DriveState(L2e=LO + 1e-4, v_B=-0.5, x_P=3.0, v=0.0)
     s4, _, _, hit = kinematic_step(P, low, H, 0.0, -0.5)
     assert hit and s4.L2e == LO and s4.v_B == 0.0
+    exact = DriveState(L2e=HI - 0.5 * H * 0.5, v_B=0.25, x_P=3.0, v=0.0)   # lands on HI, still pushing
+    s5, _, _, hit = kinematic_step(P, exact, H, 0.0, 0.25)
+    assert s5.L2e == HI and s5.v_B == 0.0 and s5.extension_held and hit
 
 
 def test_mass_end_stops():
@@ -72,6 +75,10 @@ def test_mass_end_stops():
     s = DriveState(L2e=7.0, v_B=0.5, x_P=tip - 1e-4, v=2.0)
     s1, _, _, hit = kinematic_step(P, s, H, 1.5, 0.5)
     assert hit and s1.x_P == L1 + s1.L2e and s1.v == 0.5 and s1.mass_held   # rides with the beam
+    s2, _, _, hit = kinematic_step(P, s1, H, 1.5, 0.5)
+    assert not hit and s2.mass_held and s2.x_P == L1 + s2.L2e and s2.v == 0.5
+    s3, _, _, hit = kinematic_step(P, s2, H, 0.0, 0.5)      # drive off: kept on the tip, not held
+    assert not s3.mass_held and s3.x_P == pytest.approx(L1 + s3.L2e, abs=1e-12) and s3.v == 0.5
 
 
 def test_initial_state_drives_at_speed_and_stops_apply():
