@@ -24,6 +24,7 @@ import functools
 
 import numpy as np
 import scipy.linalg
+import scipy.linalg.lapack
 
 from harness.fe_hermite import LENGTH_POWER, hermite_element, hermite_reference
 from harness.fe_mesh import displacement_dof, locate, node_positions
@@ -123,7 +124,20 @@ def build_operators(p, mesh):
 def point_basis(mesh, L2e, x):
     """Free DOFs and basis values at a point: (dofs, N, N', N'', N_L, N'_L, N_LL).
 
-    On the constant beam (x <= L1) the stretch derivatives are zero."""
+    On the constant beam (x <= L1) the stretch derivatives are zero. The last
+    point is remembered: a step evaluates the same (L2e, x_P) several times."""
+    key = (L2e, x)
+    memo = mesh.point_memo
+    if memo.get("key") == key:
+        return memo["value"]
+    value = _point_basis(mesh, L2e, x)
+    for array in value:
+        array.flags.writeable = False    # shared through the memo
+    memo["key"], memo["value"] = key, value
+    return value
+
+
+def _point_basis(mesh, L2e, x):
     e, xi, h = locate(mesh, x, L2e)
     # the four cubics and their x-derivatives (fe_hermite, written out for a scalar)
     x2, x3 = xi * xi, xi * xi * xi
@@ -274,26 +288,39 @@ def _band_index(n, upper_only):
     return i, j
 
 
+_GBSV, _PBTRF, _PBTRS = scipy.linalg.lapack.get_lapack_funcs(("gbsv", "pbtrf", "pbtrs"),
+                                                              (np.zeros(1),))
+
+
 def solve_banded(A, b):
-    """A x = b for a (possibly unsymmetric) matrix of the FE bandwidth."""
+    """A x = b for a (possibly unsymmetric) matrix of the FE bandwidth (LAPACK gbsv)."""
     n = A.shape[0]
     i, j = _band_index(n, False)
-    ab = np.zeros((2 * BANDWIDTH + 1, n))
-    ab[BANDWIDTH + i - j, j] = A[i, j]
-    return scipy.linalg.solve_banded((BANDWIDTH, BANDWIDTH), ab, b, check_finite=False)
+    ab = np.zeros((3 * BANDWIDTH + 1, n))          # gbsv wants BANDWIDTH extra rows for pivoting
+    ab[2 * BANDWIDTH + i - j, j] = A[i, j]
+    _, _, x, info = _GBSV(BANDWIDTH, BANDWIDTH, ab, b)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"banded solve failed (LAPACK gbsv info = {info})")
+    return x
 
 
 def cholesky_banded(A):
-    """Banded Cholesky factor of a symmetric positive definite FE matrix."""
+    """Banded Cholesky factor (upper, LAPACK pbtrf) of a symmetric positive definite FE matrix."""
     n = A.shape[0]
     i, j = _band_index(n, True)
     ab = np.zeros((BANDWIDTH + 1, n))
     ab[BANDWIDTH + i - j, j] = A[i, j]
-    return scipy.linalg.cholesky_banded(ab, check_finite=False)
+    factor, info = _PBTRF(ab)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"matrix not positive definite (LAPACK pbtrf info = {info})")
+    return factor
 
 
 def cholesky_solve(factor, b):
-    return scipy.linalg.cho_solve_banded((factor, False), b, check_finite=False)
+    x, info = _PBTRS(factor, b)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"banded Cholesky solve failed (LAPACK pbtrs info = {info})")
+    return x
 
 
 def lowest_eigenpair(K, M, guess=None, rel_tol=1e-14, max_iter=200, K_factor=None):

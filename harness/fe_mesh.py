@@ -27,6 +27,7 @@ class Mesh:
         object.__setattr__(self, "x_nodes_const", tuple(float(v) for v in self.x_const))
         object.__setattr__(self, "s_nodes_tele", tuple(float(v) for v in self.s_tele))
         object.__setattr__(self, "dofs", element_dofs(self))
+        object.__setattr__(self, "point_memo", {})   # fe_matrices.point_basis's last point
 
     @property
     def n_const(self):
