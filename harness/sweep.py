@@ -1,0 +1,356 @@
+"""The `sweep` job: a grid (or a list) of drive speeds and FMU parameters for one
+start, destination and initial tip, each run reduced to the figures of merit
+of harness.metrics, written to DIR/sweep.csv, its Pareto front of time against
+vibration to DIR/pareto.csv, and heat maps beside them.
+
+Axes: `--vP`, `--vB` and every `--set NAME=...` take a value, a list a,b,c or
+a range start:stop:count (count points, ends included); the runs are their
+Cartesian product, times the rows of `--list FILE` (a CSV whose columns are
+v_P, v_B or FMU parameters). A motion whose mass can never reach the
+destination (cases.motion_duration) is a row with status "unreachable", not an
+error; an end stop is the end_stop figure of merit.
+
+Everything the user can get wrong is checked before the first run: the grid,
+the parameter names and values, the geometry, an existing sweep.csv of
+another sweep, the scheduler address. The CSV is rewritten atomically after
+every batch, so an interrupted sweep restarted with the same arguments runs
+only what is missing (and the runs that failed).
+"""
+
+import csv
+import io
+import itertools
+import json
+import math
+import os
+import sys
+
+from harness.cases import check_geometry, motion_duration
+from harness.errors import HarnessError
+from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, plan_motion
+from harness.io import write_text
+from harness.metrics import METRICS
+from harness.simulate import load_fmu, parse_assignments, run_parameters
+
+SWEEP_CSV = "sweep.csv"
+PARETO_CSV = "pareto.csv"
+SETTINGS_JSON = "sweep.json"
+
+OK, UNREACHABLE, ERROR = "ok", "unreachable", "error"
+METRIC_KEYS = tuple(key for key, _, _, _ in METRICS)
+TIME_KEY = "time_to_destination"
+DEFAULT_VIBRATION = "u_dyn_peak_motion"
+DRIVES = ("v_P", "v_B")
+
+
+# ------------------------------------------------------------------ the grid
+def parse_axis(label, text):
+    """Values of one axis from 'x', 'a,b,c' or 'start:stop:count'."""
+    text = str(text).strip()
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError
+            start, stop = float(parts[0]), float(parts[1])
+            count = int(parts[2])
+            if count < 1:
+                raise HarnessError(f"empty grid: {label} range '{text}' has {count} points")
+            if count == 1 and start != stop:
+                raise HarnessError(f"{label} range '{text}': one point cannot span {start:g} to {stop:g}")
+            values = [start + (stop - start) * k / (count - 1) for k in range(count)] if count > 1 else [start]
+        else:
+            values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise HarnessError(f"{label} expects a value, a list a,b,c or a range start:stop:count, "
+                           f"got '{text}'") from None
+    if not values:
+        raise HarnessError(f"empty grid: no value for {label}")
+    if not all(math.isfinite(v) for v in values):
+        raise HarnessError(f"{label} values must be finite, got '{text}'")
+    return values
+
+
+def parse_set_axes(assignments):
+    """{name: values} from repeated --set NAME=VALUES."""
+    axes = {}
+    for text in assignments or ():
+        name, sep, values = text.partition("=")
+        name = name.strip()
+        if not sep or not name:
+            raise HarnessError(f"--set expects NAME=VALUES, got '{text}'")
+        if name in DRIVES:
+            raise HarnessError(f"{name} is a drive: give it with --{name.replace('_', '')}")
+        axes[name] = parse_axis(name, values)
+    return axes
+
+
+def read_list(path):
+    """(column names, rows of floats) of a --list CSV."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
+    except OSError as exc:
+        raise HarnessError(f"cannot read the run list {path}: {exc.strerror}") from None
+    if len(rows) < 2:
+        raise HarnessError(f"empty grid: the run list {path} has no runs")
+    names = [n.strip() for n in rows[0]]
+    if len(set(names)) != len(names):
+        raise HarnessError(f"the run list {path} repeats a column")
+    values = []
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != len(names):
+            raise HarnessError(f"{path} line {line}: {len(row)} values for {len(names)} columns")
+        try:
+            values.append([float(c) for c in row])
+        except ValueError:
+            raise HarnessError(f"{path} line {line}: not a number in {row}") from None
+        if not all(math.isfinite(v) for v in values[-1]):
+            raise HarnessError(f"{path} line {line}: values must be finite")
+    return names, values
+
+
+def grid_points(axes, listed=None):
+    """(column names, list of value tuples): the rows of the list (if any) times
+    the Cartesian product of the axes the list does not give."""
+    list_names, list_rows = listed if listed else ([], [()])
+    axis_names = [n for n in axes if n not in list_names]
+    names = list(list_names) + axis_names
+    ordered = [n for n in DRIVES if n in names] + [n for n in names if n not in DRIVES]
+    points = []
+    for row in list_rows:
+        for combo in itertools.product(*(axes[n] for n in axis_names)):
+            values = dict(zip(list_names, row))
+            values.update(zip(axis_names, combo))
+            points.append(tuple(values[n] for n in ordered))
+    if not points:
+        raise HarnessError("empty grid: no runs to do")
+    return ordered, points
+
+
+# ------------------------------------------------------------------ planning
+def _typed_overrides(fmu, names, values):
+    """FMU start values of one point, checked by the harness's own --set parser."""
+    texts = []
+    for name, value in zip(names, values):
+        if name in DRIVES:
+            continue
+        variable = fmu.parameters.get(name)
+        integral = variable is not None and variable.type in ("Integer", "Enumeration", "Boolean")
+        texts.append(f"{name}={int(value) if integral and float(value).is_integer() else repr(value)}")
+    return parse_assignments(fmu, texts)
+
+
+def plan_points(fmu, names, points, start, dest, tip0, ramp, settle):
+    """[(Motion or None, unreachable reason or None)] for every point.
+    A geometry off the boom is bad input (HarnessError); a destination the
+    drives never reach is a result."""
+    plans = []
+    for values in points:
+        point = dict(zip(names, values))
+        overrides = _typed_overrides(fmu, names, values)
+        parameters = run_parameters(fmu, overrides)
+        x0 = parameters["xP0"] if start is None else start
+        tip = parameters["L1"] + parameters["L2e0"] if tip0 is None else tip0
+        label = run_label(point)
+        try:
+            check_geometry(x0, dest, tip, parameters)
+        except HarnessError as exc:
+            raise HarnessError(f"run {label}: {exc}") from None
+        v_P, v_B = point.get("v_P", 0.0), point.get("v_B", 0.0)
+        try:
+            motion_duration(v_P, v_B, x0, dest, tip, parameters)
+        except HarnessError as exc:
+            plans.append((None, str(exc)))
+            continue
+        motion = plan_motion(label, v_P, v_B, x0, dest, tip, parameters, ramp, settle, overrides)
+        plans.append((motion, None))
+    return plans
+
+
+def run_label(point):
+    return " ".join(f"{n}={v:g}" for n, v in point.items())
+
+
+# ------------------------------------------------------------------ rows and files
+def columns(names):
+    return list(names) + ["status"] + list(METRIC_KEYS) + ["error"]
+
+
+def point_key(names, row):
+    """Identity of a run for resuming: its axis values, exactly as written."""
+    return tuple(repr(float(row[n])) for n in names)
+
+
+def result_row(names, values, status, metrics=None, error=""):
+    row = dict(zip(names, (float(v) for v in values)))
+    row["status"] = status
+    for key in METRIC_KEYS:
+        row[key] = float(metrics[key]) if metrics else float("nan")
+    row["error"] = error or ""
+    return row
+
+
+def format_rows(header, rows):
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    for row in rows:
+        writer.writerow([repr(row[c]) if isinstance(row[c], float) else row[c] for c in header])
+    return buffer.getvalue()
+
+
+def read_rows(path):
+    """Rows of a sweep.csv or pareto.csv: numbers as floats, status and error as text."""
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        rows = []
+        for raw in reader:
+            rows.append({k: (v if k in ("status", "error") else float(v)) for k, v in raw.items()})
+        return reader.fieldnames or [], rows
+
+
+def _settings(fmu_digest, names, start, dest, tip0, ramp, settle):
+    return {"fmu_sha256": fmu_digest, "columns": list(names), "start": start, "dest": dest,
+            "tip0": tip0, "ramp": ramp, "settle": settle}
+
+
+def load_previous(out, settings, keys):
+    """{key: row} of the finished runs of an earlier, interrupted run of this
+    same sweep in `out`; HarnessError when `out` holds another sweep."""
+    csv_path = os.path.join(out, SWEEP_CSV)
+    if not os.path.isfile(csv_path):
+        return {}
+    settings_path = os.path.join(out, SETTINGS_JSON)
+    try:
+        with open(settings_path, encoding="utf-8") as f:
+            previous = json.load(f)
+    except (OSError, ValueError):
+        previous = None
+    if previous != settings:
+        differs = ("no " + SETTINGS_JSON if previous is None else
+                   ", ".join(k for k in settings if previous.get(k) != settings[k]))
+        raise HarnessError(f"{csv_path} holds another sweep ({differs} differs): "
+                           f"give another --out or remove it")
+    header, rows = read_rows(csv_path)
+    if header != columns(settings["columns"]):
+        raise HarnessError(f"{csv_path} has other columns than this sweep: give another --out or remove it")
+    done = {}
+    for row in rows:
+        key = point_key(settings["columns"], row)
+        if key not in keys:
+            raise HarnessError(f"{csv_path} holds runs outside this grid: give another --out or remove it")
+        if row["status"] in (OK, UNREACHABLE):
+            done[key] = row
+    return done
+
+
+# ------------------------------------------------------------------ the driver
+def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, start=None, dest=None,
+              tip0=None, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, scheduler=None, workers=None,
+              batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True):
+    """Run (or finish) one sweep and write its files. Returns a summary dict
+    with the rows, the Pareto rows and the paths written."""
+    from harness import pareto, sweep_dask
+    if dest is None:
+        raise HarnessError("give the destination of the mass with --dest")
+    if vibration not in METRIC_KEYS or vibration in (TIME_KEY, "end_stop"):
+        raise HarnessError(f"--vibration must be one of the figures of merit, got '{vibration}'")
+    if workers is not None and workers < 0:
+        raise HarnessError(f"--workers must be 0 (serial) or more, got {workers}")
+    if batch is not None and batch < 1:
+        raise HarnessError(f"--batch must be at least 1, got {batch}")
+    axes = {"v_P": parse_axis("--vP", vP), "v_B": parse_axis("--vB", vB)}
+    axes.update(parse_set_axes(assignments))
+    listed = read_list(list_path) if list_path else None
+    names, points = grid_points(axes, listed)
+
+    fmu = load_fmu(fmu_path)
+    plans = plan_points(fmu, names, points, start, dest, tip0, ramp, settle)
+    payload = sweep_dask.fmu_payload(fmu_path)
+    settings = _settings(payload[0], names, start, dest, tip0, ramp, settle)
+    keys = [tuple(repr(float(v)) for v in values) for values in points]
+    if len(set(keys)) != len(keys):
+        raise HarnessError("the grid repeats a run (the same values twice)")
+    done = load_previous(out, settings, set(keys))
+
+    rows = [None] * len(points)
+    pending = []
+    for index, (values, (motion, reason)) in enumerate(zip(points, plans)):
+        if keys[index] in done:
+            rows[index] = done[keys[index]]
+        elif motion is None:
+            rows[index] = result_row(names, values, UNREACHABLE, error=reason)
+        else:
+            pending.append((index, motion))
+    header = columns(names)
+    csv_path = os.path.join(out, SWEEP_CSV)
+
+    def write_sweep():
+        write_text(csv_path, format_rows(header, [r for r in rows if r is not None]))
+
+    def on_batch(results):
+        for index, metrics, error in results:
+            status = OK if error is None else ERROR
+            rows[index] = result_row(names, points[index], status, metrics, error)
+        write_sweep()
+        bar.update(len(results))
+
+    from tqdm import tqdm
+    if pending:
+        client_context = (sweep_dask.dask_client(scheduler, workers) if (scheduler or workers != 0)
+                          else _no_client())
+        with client_context as client:  # connecting fails before any run
+            write_text(os.path.join(out, SETTINGS_JSON), json.dumps(settings, indent=2) + "\n")
+            write_sweep()
+            n_workers = sweep_dask.worker_count(client) if client is not None else 1
+            size = batch or sweep_dask.default_batch_size(len(pending), n_workers)
+            batches = sweep_dask.batches_of(pending, size)
+            with tqdm(total=len(pending), desc="sweep", unit="run", disable=not progress) as bar:
+                if client is None:
+                    sweep_dask.run_serial(payload, batches, on_batch, batch_function)
+                else:
+                    sweep_dask.run_dask(client, payload, batches, on_batch, batch_function)
+    else:
+        write_text(os.path.join(out, SETTINGS_JSON), json.dumps(settings, indent=2) + "\n")
+        write_sweep()
+
+    front = pareto.front_rows(rows, TIME_KEY, vibration, OK)
+    pareto_path = os.path.join(out, PARETO_CSV)
+    write_text(pareto_path, format_rows(header, front))
+    drawn = []
+    if figures:
+        from harness.sweep_figures import draw_sweep
+        drawn = draw_sweep(rows, names, front, vibration, out)
+    return {"rows": rows, "front": front, "names": names, "paths": [csv_path, pareto_path] + drawn,
+            "executed": len(pending)}
+
+
+class _no_client:
+    def __enter__(self):
+        return None
+
+    def __exit__(self, *exc):
+        return False
+
+
+def summary_text(result):
+    rows = result["rows"]
+    count = {s: sum(1 for r in rows if r["status"] == s) for s in (OK, UNREACHABLE, ERROR)}
+    lines = list(result["paths"])
+    lines.append(f"{len(rows)} runs ({result['executed']} simulated now): {count[OK]} ok, "
+                 f"{count[UNREACHABLE]} unreachable, {count[ERROR]} failed; "
+                 f"Pareto front: {len(result['front'])} runs")
+    return "\n".join(lines), count[ERROR]
+
+
+def sweep_command(a):
+    """CLI entry: exit 0, or 1 when some runs failed (they are in sweep.csv)."""
+    result = run_sweep(a.fmu, a.out, a.vP, a.vB, a.set, a.list, a.start, a.dest, a.tip0, a.ramp, a.settle,
+                       a.scheduler, a.workers, a.batch, a.vibration)
+    text, failed = summary_text(result)
+    print(text)
+    if failed:
+        print(f"sweep finished with {failed} failed runs (status 'error' in sweep.csv)", file=sys.stderr)
+        return 1
+    return 0
