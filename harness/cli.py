@@ -53,7 +53,28 @@ def build_parser():
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="an FMU parameter (repeatable)")
     p.add_argument("--csv", help="also write the run's series to this CSV")
+    _sweep_parser(sub)
     return parser
+
+
+def _sweep_parser(sub):
+    from harness.sweep import DEFAULT_VIBRATION
+    p = sub.add_parser("sweep", help="a grid of v_P, v_B and FMU parameters on dask.distributed; "
+                                     "sweep.csv, pareto.csv and heat maps")
+    _common(p)
+    p.add_argument("--vP", default="0", help="v_P [m/s]: a value, a,b,c or start:stop:count (write --vP=-2:-0.5:7)")
+    p.add_argument("--vB", default="0", help="v_B [m/s]: a value, a,b,c or start:stop:count")
+    p.add_argument("--start", type=float, help="initial ground position of the mass [m] (default: FMU xP0)")
+    p.add_argument("--dest", type=float, help="destination of the mass [m] (required)")
+    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m] (default: FMU L1 + L2e0)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUES",
+                   help="an FMU parameter: a value, a list or a range (repeatable)")
+    p.add_argument("--list", help="CSV of runs, columns v_P, v_B and/or FMU parameters")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
+    p.add_argument("--batch", type=int, help="runs per task (default: about four tasks per worker)")
+    p.add_argument("--vibration", default=DEFAULT_VIBRATION,
+                   help=f"figure of merit for the Pareto front against time (default {DEFAULT_VIBRATION})")
 
 
 def _table(a):
@@ -96,7 +117,12 @@ def _run(a):
     return 0
 
 
-COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run}
+def _sweep(a):
+    from harness.sweep import sweep_command
+    return sweep_command(a)
+
+
+COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep}
 
 
 def main(argv=None):
