@@ -71,20 +71,12 @@ def node_positions(mesh, L2e):
     return np.concatenate([mesh.x_const, mesh.L1 + L2e * mesh.s_tele[1:]])
 
 
-def element_lengths(mesh, L2e):
-    return np.diff(node_positions(mesh, L2e))
-
-
 def element_dofs(mesh):
     """(n_elements, 4) free DOF numbers of each element, -1 for a clamped DOF."""
     e = np.arange(mesh.n_elements)
     dofs = np.stack([2 * e - 2, 2 * e - 1, 2 * e, 2 * e + 1], axis=1)
     dofs[dofs < 0] = -1
     return dofs
-
-
-def is_telescopic_element(mesh, e):
-    return e >= mesh.n_const
 
 
 def locate(mesh, x, L2e):

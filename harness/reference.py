@@ -7,6 +7,13 @@ instead of the stepped beam's eigenfunctions, so that an error in the FMU's
 eigenfunctions or matrices cannot hide in both.
 
 Public entry points: simulate_reference, natural_frequencies, static_tip_sag.
+
+Known limit of the contract it follows: q'0 = 0 (kinematics rule 6) with the
+drives at speed (v_B != 0 at t0) means a different initial velocity field in
+every basis (start_run), so there the two solvers start apart by 1-2 mm of
+tip vibration; and Newmark average acceleration keeps undamped whatever that
+start puts into the element modes, so a_tip of such a run is mesh-dependent.
+From rest, or with initial_velocity="quasi_static", both converge.
 """
 
 from dataclasses import dataclass, field
@@ -253,10 +260,10 @@ def outputs(run):
             "at_end_stop": d.extension_held or d.mass_held}
 
 
-def energy(run, K=None):
+def energy(run):
     """1/2 q'Mq' + 1/2 qKq with the current M and K_bend (conserved when nothing moves, g = 0)."""
     M = mass_matrix(run.ops, run.p, run.drive.L2e, run.drive.x_P)
-    K = bending_stiffness(run.ops, run.drive.L2e) if K is None else K
+    K = bending_stiffness(run.ops, run.drive.L2e)
     return 0.5 * run.qd @ M @ run.qd + 0.5 * run.q @ K @ run.q
 
 

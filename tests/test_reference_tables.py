@@ -1,6 +1,5 @@
 """The reference solver against the figures of MODEL.md section 8 (paper's boom)."""
 
-import numpy as np
 import pytest
 
 from harness.kinematics import overlap_mass
