@@ -56,7 +56,9 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
         for (const Jet& c : md.coef) f.insert(f.end(), {c.v, c.d, c.dd});
     }
     f.push_back(t.m_e);
-    for (const Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) add_matrix(f, *m);
+    // Mb = I and Kb = diag(omega^2) by orthonormality of the eigenfunctions
+    // (tests hold the quadrature to that within 1e-12): only omega is stored.
+    for (const Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) add_matrix(f, *m);
     for (const Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) add_vector(f, *v);
     return f;
 }
@@ -74,8 +76,10 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
     }
     t.L2e = L2e;
     t.m_e = *p++;
-    for (Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) p = read_matrix(p, n, *m);
+    for (Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) p = read_matrix(p, n, *m);
     for (Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) p = read_vector(p, n, *v);
+    t.Mb.setIdentity(n, n);
+    t.Kb = t.omega.array().square().matrix().asDiagonal();
 }
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
@@ -119,6 +123,59 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         samples_.insert(samples_.end(), c.samples.begin(), c.samples.end());
         midpoint_error_ = std::max(midpoint_error_, c.error);
     }
+    // Node derivatives of each panel polynomial (its Chebyshev differentiation).
+    derivatives_.assign(samples_.size(), 0.0);
+    for (std::size_t p = 0; p < lo_.size(); ++p) {
+        Eigen::MatrixXd D1, D2;
+        ChebyshevPanel{lo_[p], hi_[p], kNodes}.differentiation(D1, D2);
+        const Eigen::Map<const Eigen::MatrixXd> F(samples_.data() + p * kNodes * width_, width_, kNodes);
+        Eigen::Map<Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
+        dF = F * D1.transpose();
+    }
+    // The grid: halve the spacing until every cell midpoint agrees with the
+    // panels; when that would not fit the memory cap, steps use the panels.
+    const double range = L2e_max - L2e_min;
+    for (double h = range / std::ceil(range / 0.05);; h *= 0.5) {
+        const std::size_t bytes = 2 * (static_cast<std::size_t>(std::lround(range / h)) + 1) * width_ * sizeof(double);
+        if (bytes > kMaxGridBytes) {
+            grid_.clear();
+            grid_.shrink_to_fit();
+            cells_ = 0;
+            h_ = 0.0;
+            grid_error_ = 0.0;
+            break;
+        }
+        build_grid(h);
+        grid_error_ = 0.0;
+        for (std::size_t k = 0; k < cells_; ++k) {
+            const double L = grid_lo_ + (k + 0.5) * h_;
+            BasisAtLength b0, b1;
+            LengthTerms t0, t1;
+            evaluate_panels(L, b0, t0);
+            evaluate(L, b1, t1);
+            grid_error_ = std::max(grid_error_, length_data_deviation(b_, b0, t0, b1, t1));
+        }
+        if (grid_error_ < kGridTolerance) break;
+    }
+}
+
+void LengthTable::build_grid(double h) {
+    grid_lo_ = lo_.front();
+    cells_ = static_cast<std::size_t>(std::lround((hi_.back() - grid_lo_) / h));
+    h_ = (hi_.back() - grid_lo_) / cells_;
+    grid_.assign((cells_ + 1) * 2 * width_, 0.0);
+    for (std::size_t k = 0; k <= cells_; ++k) {
+        const double L = std::min(grid_lo_ + k * h_, hi_.back());
+        const std::size_t p = panel_of(L);
+        double* row = grid_.data() + k * 2 * width_;
+        interpolate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, row);
+        interpolate_panel(derivatives_.data() + p * kNodes * width_, lo_[p], hi_[p], L, row + width_);
+    }
+}
+
+std::size_t LengthTable::panel_of(double L2e) const {
+    const auto it = std::upper_bound(lo_.begin(), lo_.end(), L2e);
+    return it == lo_.begin() ? 0 : static_cast<std::size_t>(it - lo_.begin()) - 1;
 }
 
 std::vector<double> LengthTable::sample_panel(double lo, double hi) {
@@ -142,42 +199,56 @@ double LengthTable::deviation(const std::vector<double>& samples, double lo, dou
 }
 
 void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
-    // The panel whose lower end is the last one <= L2e (clamped into the table).
-    const auto it = std::upper_bound(lo_.begin(), lo_.end(), L2e);
-    const std::size_t p = it == lo_.begin() ? 0 : static_cast<std::size_t>(it - lo_.begin()) - 1;
+    if (cells_ == 0) return evaluate_panels(L2e, basis, terms);
+    const double L = std::min(std::max(L2e, grid_lo_), grid_lo_ + cells_ * h_);
+    const double u = (L - grid_lo_) / h_;
+    const std::size_t k = std::min(cells_ - 1, static_cast<std::size_t>(u));
+    const double t = u - k, t2 = t * t, t3 = t2 * t;
+    // Cubic Hermite basis on the cell [L_k, L_k+1] (derivatives scaled by h).
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h_, h01 = -2 * t3 + 3 * t2,
+                 h11 = (t3 - t2) * h_;
+    const double* a = grid_.data() + k * 2 * width_;
+    const double* b = a + 2 * width_;
+    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
+    double flat[kMaxWidth];
+    for (std::size_t j = 0; j < width_; ++j)
+        flat[j] = h00 * a[j] + h10 * a[width_ + j] + h01 * b[j] + h11 * b[width_ + j];
+    unpack_length_data(flat, n_, L2e, basis, terms);
+}
+
+void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
+    const std::size_t p = panel_of(L2e);
     const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
     evaluate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, basis, terms);
 }
 
 void LengthTable::evaluate_panel(const double* base, double lo, double hi, double L, BasisAtLength& basis,
                                  LengthTerms& terms) const {
+    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
+    double flat[kMaxWidth];
+    interpolate_panel(base, lo, hi, L, flat);
+    unpack_length_data(flat, n_, L, basis, terms);
+}
+
+void LengthTable::interpolate_panel(const double* base, double lo, double hi, double L, double* flat) const {
     const double s = 2.0 * (L - lo) / (hi - lo) - 1.0;  // position in the panel, [-1, 1]
     double coeff[kNodes];
     double denom = 0.0;
-    int exact = -1;
     for (int j = 0; j < kNodes; ++j) {
         const double dx = s - cheb_node(j, kNodes);
         if (dx == 0.0) {
-            exact = j;
-            break;
+            std::copy(base + j * width_, base + (j + 1) * width_, flat);
+            return;
         }
         coeff[j] = cheb_weight(j, kNodes) / dx;
         denom += coeff[j];
     }
-    // Interpolate into a stack buffer of the largest layout, then unpack.
-    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 7 * kMaxModes * kMaxModes + 8 * kMaxModes;
-    double flat[kMaxWidth];
-    if (exact >= 0) {
-        std::copy(base + exact * width_, base + (exact + 1) * width_, flat);
-    } else {
-        std::fill(flat, flat + width_, 0.0);
-        for (int j = 0; j < kNodes; ++j) {
-            const double c = coeff[j] / denom;
-            const double* row = base + j * width_;
-            for (std::size_t k = 0; k < width_; ++k) flat[k] += c * row[k];
-        }
+    std::fill(flat, flat + width_, 0.0);
+    for (int j = 0; j < kNodes; ++j) {
+        const double c = coeff[j] / denom;
+        const double* row = base + j * width_;
+        for (std::size_t k = 0; k < width_; ++k) flat[k] += c * row[k];
     }
-    unpack_length_data(flat, n_, L, basis, terms);
 }
 
 }  // namespace tb

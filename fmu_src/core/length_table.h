@@ -7,6 +7,12 @@
 // midpoints agree with direct evaluation to 1e-9 relative, or until halving
 // stops paying (the L2e-derivatives come from the panel polynomial, whose
 // round-off grows like 1/width^2).
+//
+// Evaluating a degree-15 panel polynomial over every entry costs ~16 x width
+// operations per step, so the panels are resampled once, at initialization,
+// onto a uniform grid of values and L2e-derivatives: a step then costs one
+// cubic Hermite (4 x width). The grid spacing is halved until the Hermite
+// interpolant meets the same 1e-9 at every cell midpoint.
 #pragma once
 
 #include <vector>
@@ -29,20 +35,35 @@ class LengthTable {
 public:
     LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max);
 
+    // The fast path of every step: cubic Hermite on the uniform grid (the
+    // panels when the grid would exceed kMaxGridBytes).
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
+    // The Chebyshev panels themselves (the grid's source).
+    void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
+    double grid_spacing() const { return h_; }  // 0: no grid, steps use the panels
+    double grid_error() const { return grid_error_; }
+    std::size_t memory_bytes() const { return sizeof(double) * (samples_.size() + derivatives_.size() + grid_.size()); }
     // Largest deviation from direct evaluation seen at the final panels' midpoints.
     double midpoint_error() const { return midpoint_error_; }
 
     static constexpr double kTolerance = 1e-9;
     static constexpr double kMinWidth = 0.05;  // [m]
     static constexpr int kNodes = 16;          // Chebyshev points per panel (degree 15)
+    // The grid is judged on the assembled system like the panels; issue 5 asks
+    // for 1e-8 against direct evaluation, the panels hold 1e-9 of that.
+    static constexpr double kGridTolerance = 5e-9;
+    static constexpr std::size_t kMaxGridBytes = 64u << 20;
 
 private:
     std::vector<double> sample_panel(double lo, double hi);  // sets width_
     void evaluate_panel(const double* samples, double lo, double hi, double L2e, BasisAtLength& basis,
                         LengthTerms& terms) const;
+    // Barycentric interpolation of one panel's node rows into out[0..width_).
+    void interpolate_panel(const double* rows, double lo, double hi, double L2e, double* out) const;
+    std::size_t panel_of(double L2e) const;
+    void build_grid(double h);
     double deviation(const std::vector<double>& samples, double lo, double hi, double L2e) const;
 
     BeamSegments b_;
@@ -50,8 +71,13 @@ private:
     int n_;
     std::size_t width_ = 0;        // doubles per sample
     std::vector<double> lo_, hi_;  // panels, ascending
-    std::vector<double> samples_;  // [panel][node][width_]
+    std::vector<double> samples_;      // [panel][node][width_]
+    std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
     double midpoint_error_ = 0.0;
+    double grid_lo_ = 0.0, h_ = 0.0;
+    std::size_t cells_ = 0;
+    std::vector<double> grid_;  // [point][value row, derivative row] each width_
+    double grid_error_ = 0.0;
 };
 
 }  // namespace tb
