@@ -31,12 +31,19 @@ def _common(parser, fmu=True, out=True, windows=True):
                             help=f"rest window after the ramp [s] (default {DEFAULT_SETTLE:g})")
 
 
+def _startup(parser):
+    parser.add_argument("--startup", type=float, default=0.0,
+                        help="accelerate both drives from rest over this time [s] "
+                             "(default 0: at speed from t = 0, as MODEL.md section 7)")
+
+
 def build_parser():
     parser = _Parser(prog="python -m harness",
                      description="Table 1 of the telescopic-boom paper through the TelescopicBeam FMU.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("table", help="simulate the 14 cases of Table 1, one CSV each")
     _common(p)
+    _startup(p)
     p = sub.add_parser("figures", help="redraw Figs. 3-6 and the u_dyn figure from the CSVs")
     _common(p, fmu=False, windows=False)
     p = sub.add_parser("validate", help="FMU against the reference solver and the paper's claims; writes report.md")
@@ -44,6 +51,7 @@ def build_parser():
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
     p = sub.add_parser("run", help="one case or a custom motion; prints the figures of merit")
     _common(p, out=False)
+    _startup(p)
     p.add_argument("case", nargs="?", help="a Table 1 case name, e.g. MOTB-PBM-3")
     p.add_argument("--vP", type=float, help="mass velocity relative to its beam [m/s]")
     p.add_argument("--vB", type=float, help="extension velocity [m/s]")
@@ -79,7 +87,7 @@ def _sweep_parser(sub):
 
 def _table(a):
     from harness.table import run_table
-    run_table(a.fmu, a.out, a.ramp, a.settle)
+    run_table(a.fmu, a.out, a.ramp, a.settle, a.startup)
     return 0
 
 
@@ -98,7 +106,7 @@ def _validate(a):
     result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
     print(write_report(result, a.out))
     if not result.passed:
-        worst = max(result.comparisons, key=lambda c: c.max_du_tip)
+        worst = max(result.checked, key=lambda c: c.max_du_tip)
         print(f"validation FAILED: {worst.name} differs from the reference by "
               f"{worst.max_du_tip * 1e3:.3f} mm on u_tip (tolerance {TOLERANCE * 1e3:g} mm)", file=sys.stderr)
         return 1
@@ -113,7 +121,7 @@ def _run(a):
     if not a.case and "dest" not in custom:
         raise HarnessError("give a case name or a custom motion with at least --dest")
     print(run_one(a.fmu, a.case, a.vP or 0.0, a.vB or 0.0, a.start, a.dest, a.tip0,
-                  a.ramp, a.settle, a.set, a.csv))
+                  a.ramp, a.settle, a.set, a.csv, a.startup))
     return 0
 
 

@@ -46,13 +46,13 @@ def _draw_lines(ax, number, motions, series, quantity, factor):
 
 def draw_paper_figure(number, motions, series, path):
     """Fig. `number` (3-6): u_tip [mm] and v_tip [mm/s] against t [s]."""
-    fig, (ax_u, ax_v) = plt.subplots(2, 1, figsize=(8, 7.5), sharex=True, layout="constrained")
+    fig, (ax_u, ax_v) = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True, layout="constrained")
     _draw_lines(ax_u, number, motions, series, "u_tip", 1e3)
     _draw_lines(ax_v, number, motions, series, "v_tip", 1e3)
     ax_u.set_ylabel("a) tip displacement u_tip [mm]")
     ax_v.set_ylabel("b) tip velocity v_tip [mm/s]")
     ax_v.set_xlabel("time t [s]")
-    ax_u.legend(loc="best", fontsize=8)
+    ax_u.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)  # outside: no line hidden
     fig.suptitle(FIGURE_TITLES[number] + "\n(u positive upward; ramp "
                  f"{motions[0].ramp:g} s, then settle {motions[0].settle:g} s)", fontsize=10)
     _save(fig, path)
@@ -60,14 +60,15 @@ def draw_paper_figure(number, motions, series, path):
 
 def draw_u_dyn_figure(motions, series, path):
     """u_dyn = u_tip - u_static [mm] for all 14 cases, one panel per paper figure."""
-    fig, axes = plt.subplots(2, 2, figsize=(12, 8), sharex=False, layout="constrained")
+    fig, axes = plt.subplots(4, 1, figsize=(10, 13), sharex=True, layout="constrained")
     for ax, number in zip(axes.flat, FIGURES):
         _draw_lines(ax, number, motions, series, "u_dyn", 1e3)
         ax.set_title(FIGURE_TITLES[number], fontsize=9)
-        ax.set_xlabel("time t [s]")
-        ax.set_ylabel("u_dyn = u_tip - u_static [mm]")
-        ax.legend(loc="best", fontsize=7)
-    fig.suptitle("Vibration about the static sag of the current configuration", fontsize=11)
+        ax.set_ylabel("u_dyn [mm]")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    axes[-1].set_xlabel("time t [s]")
+    fig.suptitle("Vibration u_dyn = u_tip - u_static about the static sag of the current configuration",
+                 fontsize=11)
     _save(fig, path)
 
 

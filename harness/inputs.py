@@ -11,6 +11,15 @@ moving during the ramp, by (ground speed x ramp / 2), 0.15 m for 1.5 m/s and
 the default 0.2 s ramp. An extending telescopic beam keeps extending too; in
 the Table 1 cases that end at the 20 m limit it is already at its end stop at
 arrival, so its deceleration is the end stop of the model, not the ramp.
+
+Optionally (`startup` > 0) both drives accelerate linearly from rest over
+`startup` seconds instead of being at speed at t = 0. Both drive velocities
+are then scaled by the same factor f(t), so the mass and the beam follow the
+constant-speed path at the "drive time" tau = integral of f dt, and the
+arrival comes S/2 later (or at sqrt(2 S T) if it falls inside the start-up).
+With the drives at rest at t = 0 the initial state is the same physical state
+in any basis; with them at speed, "q'(0) = 0" gives a basis-dependent initial
+velocity field u_t(x, 0) = v_B dU/dL2e q(0) (see the report).
 """
 
 from dataclasses import dataclass, field
@@ -37,6 +46,7 @@ class Motion:
     t_arrival: float    # when the mass reaches dest and the ramp starts [s]
     ramp: float         # deceleration ramp [s]
     settle: float       # rest window after the ramp [s]
+    startup: float = 0.0  # acceleration from rest at the start [s]; 0: at speed from t = 0
     parameters: dict = field(default_factory=dict)  # FMU start values of this run (L2e0, xP0, --set)
 
     @property
@@ -44,40 +54,59 @@ class Motion:
         return self.t_arrival + self.ramp + self.settle
 
 
+def arrival_with_startup(duration, startup):
+    """Arrival time when both drives ramp up from rest over `startup` seconds and
+    the constant-speed motion takes `duration`: solve tau(t) = duration with
+    tau = t^2 / (2 S) during the start-up and tau = t - S / 2 after it."""
+    if startup <= 0:
+        return duration
+    if duration >= startup / 2:
+        return duration + startup / 2
+    return math.sqrt(2 * startup * duration)
+
+
 def plan_motion(name, v_P, v_B, start, dest, tip0, geometry, ramp=DEFAULT_RAMP,
-                settle=DEFAULT_SETTLE, overrides=None):
+                settle=DEFAULT_SETTLE, overrides=None, startup=0.0):
     """A Motion for drives v_P, v_B taking the mass from `start` to `dest`.
 
     `geometry` holds L1, L2, L_max, L2e_min of the run (FMU defaults with any
     override applied). Raises HarnessError for a run that cannot be done."""
     for label, value in (("v_P", v_P), ("v_B", v_B), ("start", start), ("destination", dest),
-                         ("tip0", tip0), ("ramp", ramp), ("settle", settle)):
+                         ("tip0", tip0), ("ramp", ramp), ("settle", settle), ("startup", startup)):
         if not math.isfinite(value):
             raise HarnessError(f"{label} must be a finite number, got {value}")
     if ramp <= 0:
         raise HarnessError(f"ramp must be positive, got {ramp:g} s")
     if settle < 0:
         raise HarnessError(f"settle must not be negative, got {settle:g} s")
+    if startup < 0:
+        raise HarnessError(f"startup must not be negative, got {startup:g} s")
     L1 = geometry["L1"]
     check_geometry(start, dest, tip0, geometry)
-    t_arrival = motion_duration(v_P, v_B, start, dest, tip0, geometry)
+    t_arrival = arrival_with_startup(motion_duration(v_P, v_B, start, dest, tip0, geometry), startup)
     x0 = min(start_position(start, dest, L1), tip0)
     parameters = dict(overrides or {})
     parameters["L2e0"] = tip0 - L1
     parameters["xP0"] = min(x0, L1 + parameters["L2e0"])  # guard the rounding of tip0 - L1
-    return Motion(name, v_P, v_B, x0, dest, tip0, t_arrival, ramp, settle, parameters)
+    return Motion(name, v_P, v_B, x0, dest, tip0, t_arrival, ramp, settle, startup, parameters)
 
 
 def drive_table(motion):
     """Structured array (time, v_P, v_B) that fmpy interpolates linearly."""
-    t_a = motion.t_arrival
-    rows = [(0.0, motion.v_P, motion.v_B),
-            (t_a, motion.v_P, motion.v_B),
-            (t_a + motion.ramp, 0.0, 0.0)]
+    t_a, S = motion.t_arrival, motion.startup
+    if S > 0:
+        f = min(1.0, t_a / S)  # share of full speed reached at arrival
+        rows = [(0.0, 0.0, 0.0)]
+        if S < t_a:
+            rows.append((S, motion.v_P, motion.v_B))
+        rows.append((t_a, f * motion.v_P, f * motion.v_B))
+    else:
+        rows = [(0.0, motion.v_P, motion.v_B), (t_a, motion.v_P, motion.v_B)]
+    if t_a == 0.0:
+        rows = rows[-1:]  # already there: only the ramp and the rest
+    rows.append((t_a + motion.ramp, 0.0, 0.0))
     if motion.settle > 0:
         rows.append((motion.t_end, 0.0, 0.0))
-    if t_a == 0.0:
-        rows = rows[1:]  # already there: only the ramp and the rest
     dtype = [("time", np.float64), ("v_P", np.float64), ("v_B", np.float64)]
     return np.array(rows, dtype=dtype)
 

@@ -7,18 +7,18 @@ from harness.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.io import write_text
 from harness.metrics import METRICS
 from harness.simulate import COMMUNICATION_STEP
-from harness.validate import (CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
-                              CONVERGENCE_SETTLE, EXTRA_SETTLE, TOLERANCE)
+from harness.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
+                              CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
+                              STARTUP_SETTLE, TOLERANCE)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
                    "u_dyn_peak_settle", "v_tip_rms_motion", "a_tip_peak_motion", "sag_start", "sag_end",
                    "end_stop")
-FORMULATION_NAMES = {1: "formulation 1 (consistent)", 2: "formulation 2 (as printed)"}
 
 
 def _row(cells):
-    return "| " + " | ".join(str(c) for c in cells) + " |"
+    return "| " + " | ".join(str(c).replace("|", "\\|") for c in cells) + " |"
 
 
 def _table(header, rows):
@@ -50,30 +50,35 @@ def _verdict(claim):
 
 
 def _claims_section(validation):
-    c1, c2 = validation.claims[1], validation.claims[2]
+    variants = list(CLAIM_VARIANTS)
+    first = validation.claims[variants[0]]
+    rows = [[c.number, c.statement] + [_verdict(validation.claims[v][i]) for v in variants]
+            for i, c in enumerate(first)]
     lines = ["## The paper's claims", "",
              "Vibration = peak-to-peak of u_dyn during the motion; a trend of the displacement is "
              "the change of the static sag u_static between the start and the arrival "
-             "(MODEL.md section 7).", "",
-             _table(["#", "claim", FORMULATION_NAMES[1], FORMULATION_NAMES[2]],
-                    [[a.number, a.statement, _verdict(a), _verdict(b)] for a, b in zip(c1, c2)]),
-             ""]
-    for formulation in (1, 2):
-        lines += [f"### The numbers, {FORMULATION_NAMES[formulation]}", ""]
-        for claim in validation.claims[formulation]:
+             "(MODEL.md section 7). The last column repeats Table 1 with both drives accelerating from "
+             "rest (see the validation section: it shows whether a verdict hangs on the initial "
+             "condition).", "",
+             _table(["#", "claim"] + [CLAIM_VARIANTS[v] for v in variants], rows), ""]
+    for variant in variants:
+        lines += [f"### The numbers, {CLAIM_VARIANTS[variant]}", ""]
+        for claim in validation.claims[variant]:
             lines.append(f"{claim.number}. {_verdict(claim)}: {claim.evidence}")
         lines.append("")
     return lines
 
 
 def _formulation_table(validation):
-    m1, m2 = validation.metrics[1], validation.metrics[2]
+    m1, m2, m3 = (validation.metrics[v] for v in CLAIM_VARIANTS)
     rows = []
     for case in CASES:
-        a, b = m1[case.name]["u_dyn_p2p_motion"], m2[case.name]["u_dyn_p2p_motion"]
+        a, b, c = (m[case.name]["u_dyn_p2p_motion"] for m in (m1, m2, m3))
         change = f"{100 * (b - a) / a:+.1f} %" if a > 0 else "n/a"
-        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}", f"{a * 1e3:.3f}", f"{b * 1e3:.3f}", change])
-    return _table(["case", "v_P, v_B", "formulation 1 [mm]", "formulation 2 [mm]", "2 vs 1"], rows)
+        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}", f"{a * 1e3:.3f}", f"{b * 1e3:.3f}", change,
+                     f"{c * 1e3:.3f}"])
+    return _table(["case", "v_P, v_B", "formulation 1 [mm]", "formulation 2 [mm]", "2 vs 1",
+                   "formulation 1 from rest [mm]"], rows)
 
 
 def _comparison_rows(comparisons):
@@ -81,44 +86,92 @@ def _comparison_rows(comparisons):
     for c in comparisons:
         rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}",
                      f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
+                     f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
                      "pass" if c.passed else "**FAIL**"])
     return rows
 
 
 COMPARISON_HEADER = ["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_static [mm]",
-                     "max abs dx_P [m]", "max abs dL2e [m]", "within tolerance"]
+                     "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]", "within tolerance"]
+
+
+def _comparison_table(comparisons):
+    return _table(COMPARISON_HEADER, _comparison_rows(comparisons))
+
+
+def _diagnosis(validation):
+    """What the failures have in common, when the start-up check explains them."""
+    failed = [c for c in validation.checked if not c.passed]
+    if not failed:
+        return []
+    startup = validation.group("startup")
+    startup_ok = bool(startup) and all(c.passed for c in startup)
+    moving = {c.name for c in CASES if c.v_B != 0}
+    initial_velocity_gap = all(abs(c.v_tip0_fmu - c.v_tip0_ref) > 1e-4 for c in failed)
+    lines = ["### Diagnosis of the disagreement", ""]
+    if startup_ok and initial_velocity_gap and all(c.name in moving for c in failed):
+        worst = max(startup, key=lambda c: c.max_du_tip)
+        lines += [
+            f"All {len(failed)} failing runs have the telescopic beam moving at t = 0, and in all of them "
+            "the two solvers start with different tip velocities (column v_tip(0)) although both "
+            "implement the same rule, static equilibrium with q'(0) = 0 (MODEL.md section 5). With a "
+            "basis that depends on L2e the physical velocity is u_t = U q' + v_B (dU/dL2e) q, so "
+            "q'(0) = 0 leaves u_t(x, 0) = v_B (dU/dL2e) q(0), and dU/dL2e is a property of the basis: "
+            "the eigenfunctions of the FMU change with L2e differently from the stretching finite-element "
+            "mesh of the reference (whose tip node is the material tip, so its v_tip(0) is 0). The two "
+            "solvers are given different physical initial conditions, and the free vibration this "
+            "difference excites is the disagreement.", "",
+            f"The start-up check confirms it: the {len(startup)} worst of these runs again, with both drives "
+            f"accelerating from rest over "
+            f"{STARTUP:g} s (then the initial state is the same in both bases) agree within "
+            f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, formulation {worst.formulation}), so every "
+            "v_B and a_B term of the two solvers agrees. Resolving it needs MODEL.md to define the initial "
+            "velocity field physically (for example u_t(x, 0) = 0, projected onto each basis) or to start "
+            "the drives from rest; the tolerance is not widened to hide it.", ""]
+    else:
+        lines += ["The failures are not explained by the initial condition alone (the start-up check "
+                  "does not pass, or the initial tip velocities agree): see the tables above.", ""]
+    return lines
 
 
 def _validation_section(validation):
-    verdict = "PASS" if validation.passed else "FAIL"
-    failed = [c for c in validation.comparisons if not c.passed]
-    worst = max(validation.comparisons, key=lambda c: c.max_du_tip)
-    table_names = {c.name for c in CASES}
+    checked = validation.checked
+    verdict = "PASS" if all(c.passed for c in checked) else "FAIL"
+    failed = [c for c in checked if not c.passed]
+    worst = max(checked, key=lambda c: c.max_du_tip)
     lines = ["## Validation: FMU against the finite-element reference", "",
-             f"**{verdict}**: {len(validation.comparisons) - len(failed)} of {len(validation.comparisons)} "
-             f"runs agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole history at the FMU's "
-             f"default n_modes = {validation.n_modes}; the largest difference is "
-             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, formulation {worst.formulation}, "
-             f"t = {worst.t_max_du_tip:.3f} s).", "",
+             f"**{verdict}**: {len(checked) - len(failed)} of {len(checked)} "
+             f"runs (Table 1, the extra runs and formulation 2) agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole "
+             f"history at the FMU's default n_modes = {validation.n_modes}; the largest difference is "
+             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
              "The reference (harness/reference.py) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
              "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
              f"at the same communication points ({COMMUNICATION_STEP * 1e3:g} ms) and implement the "
              "same discrete kinematics: dx_P and dL2e show that they moved the mass and the beam "
-             "identically. du_static compares the static tip sag of the current configuration.", ""]
-    if validation.reference_settings:
-        lines += [f"Reference settings: {validation.reference_settings}.", ""]
-    lines += ["### Table 1 cases", "",
-              _table(COMPARISON_HEADER, _comparison_rows(
-                  [c for c in validation.comparisons if c.name in table_names])), "",
-              f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
+             "identically. du_static compares the static tip sag of the current configuration.", "",
+             f"### Table 1 cases (settle {validation.settle:g} s)", "",
+             _comparison_table(validation.group("table")), "",
+             f"### Extra runs (drives from rest over {STARTUP:g} s, settle {EXTRA_SETTLE:g} s)", ""]
     lines += [f"- {name}: {text}" for name, text in validation.extra_descriptions.items()]
-    lines += ["", _table(COMPARISON_HEADER, _comparison_rows(
-        [c for c in validation.comparisons if c.name not in table_names])), ""]
+    lines += ["", _comparison_table(validation.group("extra")), "",
+              f"### Formulation 2 (as printed): drives from rest over {STARTUP:g} s, settle "
+              f"{PRINTED_SETTLE:g} s", "",
+              _comparison_table(validation.group("printed")), ""]
+    if validation.group("startup"):
+        lines += [f"### Start-up check of the failing runs: drives accelerating from rest over {STARTUP:g} s "
+                  f"(settle {STARTUP_SETTLE:g} s)", "",
+                  f"The worst failing runs (up to {STARTUP_RUNS}) again, with the only change that both "
+                  "drives ramp up from rest, so that "
+                  "the initial state (static equilibrium, at rest) is the same physical state in both bases. "
+                  "This check diagnoses; it does not count towards the verdict.", "",
+                  _comparison_table(validation.group("startup")), ""]
+    lines += _diagnosis(validation)
     lines += ["### Convergence", "",
-              f"{CONVERGENCE_CASE} with a {CONVERGENCE_SETTLE:g} s settle window. As n_modes grows, "
-              "FMU and reference run at the same dt = 1 ms, so the difference is that of the two "
-              "spatial discretisations:", "",
+              f"{CONVERGENCE_CASE} with the drives accelerating from rest over {STARTUP:g} s (so that the "
+              f"difference measures the discretisations, not the initial condition) and a "
+              f"{CONVERGENCE_SETTLE:g} s settle window. As n_modes grows, FMU and reference run at the same "
+              "dt = 1 ms, so the difference is that of the two spatial discretisations:", "",
               _table(["n_modes", "max abs du_tip [mm]"],
                      [[n, f"{d * 1e3:.4f}"] for n, d in validation.convergence_modes]), "",
               f"As dt shrinks (FMU at n_modes = {CONVERGENCE_DT_MODES}, communication step = dt; "
@@ -171,10 +224,11 @@ def render_report(validation, out):
     lines += ["## Figures of merit, formulation 1", "",
               "Motion: 0 <= t <= arrival. Settle: from the end of the ramp to the end of the run. "
               "Sag = -u (positive downward); 'sag at end' is the static sag of the final configuration.",
-              "", _metrics_table(validation.metrics[1]), ""]
+              "", _metrics_table(validation.metrics["table"]), ""]
     lines += _claims_section(validation)
     lines += ["## Formulation 2 against formulation 1", "",
-              "Peak-to-peak u_dyn during the motion under both formulations:", "",
+              "Peak-to-peak u_dyn during the motion under both formulations, and under formulation 1 "
+              "with the drives starting from rest:", "",
               _formulation_table(validation), ""]
     lines += _validation_section(validation)
     return "\n".join(lines) + "\n"

@@ -9,7 +9,7 @@ from harness.table import plan_case
 
 
 def run_one(fmu_path, case_name=None, v_P=0.0, v_B=0.0, start=None, dest=None, tip0=None,
-            ramp=0.2, settle=3.0, assignments=(), csv=None):
+            ramp=0.2, settle=3.0, assignments=(), csv=None, startup=0.0):
     """Simulate one motion and return the text to print. A case name takes the
     drives and positions from Table 1; otherwise `dest` is required and start
     and tip0 default to the FMU's xP0 and L1 + L2e0."""
@@ -18,15 +18,17 @@ def run_one(fmu_path, case_name=None, v_P=0.0, v_B=0.0, start=None, dest=None, t
     overrides = parse_assignments(fmu, assignments)
     parameters = run_parameters(fmu, overrides)
     if case is not None:
-        motion = plan_case(case, parameters, ramp, settle, overrides)
+        motion = plan_case(case, parameters, ramp, settle, overrides, startup)
     else:
         start = parameters["xP0"] if start is None else start
         tip0 = parameters["L1"] + parameters["L2e0"] if tip0 is None else tip0
-        motion = plan_motion("custom", v_P, v_B, start, dest, tip0, parameters, ramp, settle, overrides)
+        motion = plan_motion("custom", v_P, v_B, start, dest, tip0, parameters, ramp, settle, overrides,
+                             startup)
     series = simulate_motion(fmu, motion)
     if csv:
         write_csv(csv, series)
     header = (f"{motion.name}: v_P = {motion.v_P:g} m/s, v_B = {motion.v_B:g} m/s, "
               f"x_P {motion.start:g} -> {motion.dest:g} m, tip at {motion.tip0:g} m, "
-              f"arrival {motion.t_arrival:.3f} s, ramp {ramp:g} s, settle {settle:g} s")
+              f"arrival {motion.t_arrival:.3f} s, ramp {ramp:g} s, settle {settle:g} s"
+              + (f", start-up {startup:g} s" if startup else ""))
     return header + "\n" + format_metrics(figures_of_merit(series, motion))

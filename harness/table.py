@@ -7,6 +7,7 @@ cases already written complete and the others as they were.
 """
 
 import json
+import multiprocessing
 import os
 
 from harness.cases import CASES
@@ -18,31 +19,41 @@ from harness.simulate import load_fmu, run_parameters, simulate_motion
 MANIFEST = "table.json"
 
 
-def plan_case(case, parameters, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, overrides=None):
+def plan_case(case, parameters, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, overrides=None, startup=0.0):
     """Motion of a Table 1 case under the run's parameters (FMU defaults + overrides)."""
     return plan_motion(case.name, case.v_P, case.v_B, case.z_P0, case.z_a, case.tip0,
-                       parameters, ramp, settle, overrides)
+                       parameters, ramp, settle, overrides, startup)
 
 
-def plan_table(fmu, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, overrides=None):
+def plan_table(fmu, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, overrides=None, startup=0.0):
     overrides = dict(overrides or {})
     parameters = run_parameters(fmu, overrides)
-    return [plan_case(c, parameters, ramp, settle, overrides) for c in CASES]
+    return [plan_case(c, parameters, ramp, settle, overrides, startup) for c in CASES]
 
 
 def csv_path(out, name):
     return os.path.join(out, f"{name}.csv")
 
 
-def run_table(fmu_path, out, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, progress=True):
+def _simulate_case(args):
+    """One case in a worker process: simulate and write its CSV."""
+    fmu_path, motion, out = args
+    write_csv(csv_path(out, motion.name), simulate_motion(load_fmu(fmu_path), motion))
+    return motion.name
+
+
+def run_table(fmu_path, out, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, startup=0.0, progress=True,
+              workers=None):
     """Simulate the 14 cases and write out/<case>.csv and out/table.json."""
     from tqdm import tqdm
     fmu = load_fmu(fmu_path)
-    motions = plan_table(fmu, ramp, settle)  # every plan checked before the first run
-    bar = tqdm(motions, desc="Table 1", unit="case", disable=not progress)
-    for motion in bar:
-        bar.set_postfix_str(motion.name)
-        write_csv(csv_path(out, motion.name), simulate_motion(fmu, motion))
+    motions = plan_table(fmu, ramp, settle, startup=startup)  # every plan checked before the first run
+    workers = workers or min(2, os.cpu_count() or 1)
+    jobs = [(fmu_path, m, out) for m in sorted(motions, key=lambda m: -m.t_end)]  # longest first
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        for _ in tqdm(pool.imap_unordered(_simulate_case, jobs), total=len(jobs), desc="Table 1",
+                      unit="case", disable=not progress):
+            pass
     manifest = {m.name: _motion_record(m) for m in motions}
     write_text(os.path.join(out, MANIFEST), json.dumps(manifest, indent=2) + "\n")
     return motions

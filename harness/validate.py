@@ -8,11 +8,24 @@ stretching mesh), with the same drive values at the same communication points.
 The FMU passes when its u_tip agrees with the reference to TOLERANCE over the
 whole history (motion, ramp and settle) at its default n_modes.
 
-A convergence study on one case shows how the difference falls as n_modes
-grows (same dt in both, so only the spatial discretisations differ) and as
-dt shrinks (FMU at communication step = dt against a reference at the
-finest dt). The paper's claims are judged on the FMU's runs under
-formulation 1 (consistent) and formulation 2 (as printed).
+Formulation 2 (as printed) is checked on four cases with v_B != 0 (one per
+figure; the formulations differ only in v_B terms). The extra runs and the
+formulation-2 runs start with the drives accelerating from rest (STARTUP), so
+that they test what they are meant to test (the joint, the stops, the printed
+matrices) and not the initial condition, which the Table 1 runs test.
+
+Each run that fails is repeated with both drives accelerating from rest over
+STARTUP seconds (the start-up check). With the drives at speed at t = 0 the
+initial condition "q' = 0" of MODEL.md section 5 means a different physical
+velocity field in each basis (u_t = v_B dU/dL2e q, with each basis' own
+dependence on L2e); from rest it is the same state in both, so the check
+separates a difference of initial condition from one of the equations of motion.
+
+A convergence study on one case, started from rest so that it measures the
+discretisations, shows how the difference falls as n_modes grows (same dt in
+both) and as dt shrinks (FMU at communication step = dt against a reference at
+a finer dt). The paper's claims are judged on the FMU's runs under formulation
+1 (consistent) and formulation 2.
 """
 
 import dataclasses
@@ -22,13 +35,13 @@ import os
 
 import numpy as np
 
-from harness.cases import CASES
+from harness.cases import CASES, case_by_name
 from harness.claims import evaluate_claims
 from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
 from harness.inputs import plan_motion
 from harness.metrics import figures_of_merit
 from harness.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
-from harness.table import plan_table
+from harness.table import plan_case, plan_table
 
 TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
 
@@ -36,31 +49,51 @@ TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
 EXTRA_RUNS = (
     ("CROSS-OUT", 1.5, 0.5, 8.0, 13.0, 17.0, "mass crosses x = L1 outward while the beam extends"),
     ("CROSS-IN", -1.5, -0.5, 14.0, 8.0, 18.5, "mass crosses x = L1 inward while the beam retracts"),
-    ("STOP-EXTEND", 1.5, 0.5, 2.0, 8.0, 19.0, "extension reaches the 20 m stop at t = 2 s, mid-motion"),
-    ("STOP-RETRACT", -1.5, -0.5, 8.0, 2.0, 12.0, "retraction reaches L2e_min = 0.5 m at t = 1.6 s, mid-motion"),
+    ("STOP-EXTEND", 1.5, 0.5, 2.0, 8.0, 19.0, "extension reaches the 20 m stop mid-motion"),
+    ("STOP-RETRACT", -1.5, -0.5, 8.0, 2.0, 12.0, "retraction reaches L2e_min = 0.5 m mid-motion"),
 )
 EXTRA_SETTLE = 1.0  # s
+
+# Formulation 2 against the reference
+PRINTED_CASES = ("MOCB-PFM-2", "MOCB-PBM-3", "MOTB-PFM-2", "MOTB-PBM-3")
+PRINTED_SETTLE = 0.5    # s
+
+# Start-up check of the failing runs (the worst few): drives from rest
+STARTUP = 0.2           # s
+STARTUP_SETTLE = 0.5    # s
+STARTUP_RUNS = 6        # at most this many, to bound the time a failing validation takes
 
 # Convergence study
 CONVERGENCE_CASE = "MOTB-PFM-2"
 CONVERGENCE_SETTLE = 0.5  # s
-CONVERGENCE_MODES = (2, 4, 6, 8, 10, 12)
+CONVERGENCE_MODES = (2, 4, 6, 8, 12)
 CONVERGENCE_STEPS = (4e-3, 2e-3, 1e-3, 5e-4)
 CONVERGENCE_REFERENCE_DT = 2.5e-4
 CONVERGENCE_DT_MODES = 12
+
+GROUPS = ("table", "extra", "printed", "startup")  # the last diagnoses failures of the others
+
+# The claims are judged on the Table 1 runs of each variant (FMU only for the last two).
+CLAIM_VARIANTS = {
+    "table": "formulation 1 (consistent)",
+    "printed-table": "formulation 2 (as printed)",
+    "from-rest": f"formulation 1, drives from rest over {STARTUP:g} s",
+}
 
 
 @dataclass
 class Comparison:
     """FMU minus reference over one run."""
     name: str
+    group: str              # one of GROUPS
     formulation: int
     max_du_tip: float       # m
     t_max_du_tip: float     # s
     max_du_static: float    # m
     max_dx_P: float         # m
     max_dL2e: float         # m
-    samples: int
+    v_tip0_fmu: float       # m/s, tip velocity at t = 0
+    v_tip0_ref: float       # m/s
 
     @property
     def passed(self):
@@ -73,17 +106,24 @@ class Validation:
     n_modes: int
     ramp: float
     settle: float
-    comparisons: list = field(default_factory=list)       # Comparison, Table 1 and extra runs
+    comparisons: list = field(default_factory=list)        # Comparison of every group
     extra_descriptions: dict = field(default_factory=dict)
-    metrics: dict = field(default_factory=dict)           # formulation -> case -> figures of merit
-    claims: dict = field(default_factory=dict)            # formulation -> [ClaimResult]
+    metrics: dict = field(default_factory=dict)            # CLAIM_VARIANTS key -> case -> figures of merit
+    claims: dict = field(default_factory=dict)             # CLAIM_VARIANTS key -> [ClaimResult]
     convergence_modes: list = field(default_factory=list)  # (n_modes, max |du_tip|)
     convergence_steps: list = field(default_factory=list)  # (dt, max |du_tip|)
-    reference_settings: str = ""
+
+    def group(self, name):
+        return [c for c in self.comparisons if c.group == name]
+
+    @property
+    def checked(self):
+        """The comparisons the verdict rests on (the start-up check only diagnoses)."""
+        return [c for c in self.comparisons if c.group != "startup"]
 
     @property
     def passed(self):
-        return all(c.passed for c in self.comparisons)
+        return all(c.passed for c in self.checked)
 
 
 def _with_parameters(motion, **values):
@@ -91,7 +131,7 @@ def _with_parameters(motion, **values):
     return dataclasses.replace(motion, parameters={**motion.parameters, **values})
 
 
-def compare(name, formulation, fmu_series, ref_series):
+def compare(name, formulation, fmu_series, ref_series, group="table"):
     """Comparison of two series sampled at the same times."""
     t = np.asarray(fmu_series["time"])
     t_ref = np.asarray(ref_series["time"])
@@ -103,8 +143,8 @@ def compare(name, formulation, fmu_series, ref_series):
     def worst(key):
         return float(np.max(np.abs(np.asarray(fmu_series[key]) - np.asarray(ref_series[key]))))
 
-    return Comparison(name, formulation, float(du[k]), float(t[k]), worst("u_static"),
-                      worst("x_P"), worst("L2e"), len(t))
+    return Comparison(name, group, formulation, float(du[k]), float(t[k]), worst("u_static"),
+                      worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]))
 
 
 def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
@@ -118,54 +158,54 @@ def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
 
 
 def _job(args):
-    """One run through both solvers (in a worker process): metrics of the FMU run and the comparison."""
-    fmu_path, motion, formulation, with_reference = args
+    """One run (in a worker process): the FMU's figures of merit and, when asked,
+    its comparison with the reference."""
+    fmu_path, motion, formulation, group = args
     fmu = load_fmu(fmu_path)
     motion = _with_parameters(motion, formulation=formulation)
     fmu_series = simulate_motion(fmu, motion)
     metrics = figures_of_merit(fmu_series, motion)
     comparison = None
-    if with_reference:
+    if group in GROUPS:
         ref = reference_run(run_parameters(fmu, {}), motion)
-        comparison = compare(motion.name, formulation, fmu_series, ref)
-    return motion.name, formulation, metrics, comparison
+        comparison = compare(motion.name, formulation, fmu_series, ref, group)
+    return motion.name, formulation, group, metrics, comparison
 
 
 def extra_motions(fmu, ramp):
     parameters = run_parameters(fmu, {})
-    return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE)
+    return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE, startup=STARTUP)
             for name, v_P, v_B, start, dest, tip0, _ in EXTRA_RUNS]
 
 
 def _map(jobs, workers, progress, desc):
     from tqdm import tqdm
+    # The longest runs first, so that two workers finish together.
+    jobs = sorted(jobs, key=lambda j: -j[1].t_end)
     if workers > 1:
         with multiprocessing.get_context("fork").Pool(workers) as pool:
-            return list(tqdm(pool.imap(_job, jobs), total=len(jobs), desc=desc, unit="run",
+            return list(tqdm(pool.imap_unordered(_job, jobs), total=len(jobs), desc=desc, unit="run",
                              disable=not progress))
     return [_job(j) for j in tqdm(jobs, desc=desc, unit="run", disable=not progress)]
 
 
 def convergence(fmu, ramp):
-    """max |u_tip FMU - u_tip reference| on CONVERGENCE_CASE as n_modes grows and as dt shrinks."""
-    from harness.table import plan_case
-    case = next(c for c in CASES if c.name == CONVERGENCE_CASE)
+    """max |u_tip FMU - u_tip reference| on CONVERGENCE_CASE, started from rest,
+    as n_modes grows and as dt shrinks."""
     base = run_parameters(fmu, {})
-    motion = plan_case(case, base, ramp, CONVERGENCE_SETTLE)
-    ref = reference_run(base, motion, COMMUNICATION_STEP)
-    by_modes = []
-    for n in CONVERGENCE_MODES:
-        m = _with_parameters(motion, n_modes=n)
-        by_modes.append((n, compare(case.name, 1, simulate_motion(fmu, m), ref).max_du_tip))
+    motion = plan_case(case_by_name(CONVERGENCE_CASE), base, ramp, CONVERGENCE_SETTLE, startup=STARTUP)
+    ref = reference_run(base, motion)
+    by_modes = [(n, compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n)),
+                            ref).max_du_tip) for n in CONVERGENCE_MODES]
     fine = reference_run(base, motion, CONVERGENCE_REFERENCE_DT, dt=CONVERGENCE_REFERENCE_DT)
     fine_t = np.asarray(fine["time"])
     by_steps = []
     for dt in CONVERGENCE_STEPS:
-        m = _with_parameters(motion, n_modes=CONVERGENCE_DT_MODES, dt=dt)
-        s = simulate_motion(fmu, m, step=dt)
-        # compare at the FMU's communication points, all of which are on the fine grid
+        s = simulate_motion(fmu, _with_parameters(motion, n_modes=CONVERGENCE_DT_MODES, dt=dt), step=dt)
+        # compare at the FMU's communication points, all of which lie on the fine grid
         idx = np.rint(np.asarray(s["time"]) / CONVERGENCE_REFERENCE_DT).astype(int)
-        assert np.max(np.abs(fine_t[idx] - s["time"])) < 1e-9
+        if np.max(np.abs(fine_t[idx] - s["time"])) > 1e-9:
+            raise ValueError("convergence grids do not nest")
         du = np.abs(np.asarray(s["u_tip"]) - np.asarray(fine["u_tip"])[idx])
         by_steps.append((dt, float(du.max())))
     return by_modes, by_steps
@@ -175,18 +215,39 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     """All comparisons, the claims under both formulations and the convergence study."""
     fmu = load_fmu(fmu_path)
     workers = workers or min(2, os.cpu_count() or 1)
+    base = run_parameters(fmu, {})
     table = plan_table(fmu, ramp, settle)
     extras = extra_motions(fmu, ramp)
-    jobs = [(fmu_path, m, 1, True) for m in table + extras]
-    jobs += [(fmu_path, m, 2, True) for m in table]
+    printed = [plan_case(case_by_name(n), base, ramp, PRINTED_SETTLE, startup=STARTUP) for n in PRINTED_CASES]
+    jobs = [(fmu_path, m, 1, "table") for m in table]
+    jobs += [(fmu_path, m, 1, "extra") for m in extras]
+    jobs += [(fmu_path, m, 2, "printed") for m in printed]
+    jobs += [(fmu_path, m, 2, "printed-table") for m in table]
+    jobs += [(fmu_path, m, 1, "from-rest") for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
     result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
-    for name, formulation, metrics, comparison in _map(jobs, workers, progress, "validate"):
-        result.metrics.setdefault(formulation, {})[name] = metrics
+    outcomes = _map(jobs, workers, progress, "validate")
+    # the start-up check of each failing run, same drives and formulation, from rest
+    by_name = {m.name: m for m in table}
+    failing = sorted((o[4] for o in outcomes if o[4] is not None and o[4].group == "table" and not o[4].passed),
+                     key=lambda c: -c.max_du_tip)[:STARTUP_RUNS]
+    diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup") for c in failing]
+    if diagnostics:
+        outcomes += _map(diagnostics, workers, progress, "start-up check")
+    order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
+    for name, formulation, group, metrics, comparison in sorted(outcomes, key=lambda o: order[o[:3]]):
+        if group in CLAIM_VARIANTS:
+            result.metrics.setdefault(group, {})[name] = metrics
         if comparison is not None:
             result.comparisons.append(comparison)
-    for formulation in (1, 2):
-        table_metrics = {c.name: result.metrics[formulation][c.name] for c in CASES}
-        result.claims[formulation] = evaluate_claims(table_metrics)
+    for variant in CLAIM_VARIANTS:
+        result.claims[variant] = evaluate_claims(result.metrics[variant])
     result.convergence_modes, result.convergence_steps = convergence(fmu, ramp)
     return result
+
+
+def restarted(motion, parameters):
+    """The same run with the drives accelerating from rest over STARTUP seconds."""
+    return plan_motion(motion.name, motion.v_P, motion.v_B, motion.start, motion.dest, motion.tip0,
+                       {**parameters, **motion.parameters}, motion.ramp, STARTUP_SETTLE,
+                       motion.parameters, startup=STARTUP)

@@ -42,3 +42,22 @@ def test_bad_windows(ramp, settle, fragment):
 def test_stop_time_rounds_up_to_the_grid():
     m = Motion("x", 1.0, 0.0, 0.0, 1.0, 19.0, 1.00049, 0.2, 0.0)
     assert communication_times(m, 1e-3)[-1] == pytest.approx(1.201)
+
+
+def _ground_path(table, t, x0, L1=10.7):
+    """x_P(t) by fine explicit integration of the ground-speed rule (on one beam here)."""
+    v_P, v_B = sample_drives(table, t)
+    v = np.where(x0 > L1, v_P + v_B, v_P)
+    return x0 + np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
+
+
+@pytest.mark.parametrize("startup", [0.0, 0.5, 1.0, 3.0, 6.0])
+def test_startup_ramp_delays_arrival(startup):
+    # MOTB-PBM-2: 3 m at 1 m/s on the telescopic beam; ramp up over `startup` seconds
+    m = plan_motion("x", -1.5, 0.5, 18.5, 15.5, 18.5, GEOMETRY, settle=0.0, startup=startup)
+    table = drive_table(m)
+    assert table["v_P"][0] == (0.0 if startup else -1.5)
+    t = np.linspace(0.0, m.t_arrival, 200001)
+    x = _ground_path(table, t, 18.5)
+    assert x[-1] == pytest.approx(15.5, abs=1e-6)   # the mass is at its destination at arrival
+    assert np.all(x[:-1] > 15.5 - 1e-9)
