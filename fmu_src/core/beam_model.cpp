@@ -1,5 +1,6 @@
 #include "beam_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -45,19 +46,50 @@ struct BeamModel::Impl {
         assemble_system(lt, pt, Motion{d.v_B, aB, d.v, a}, load, sys);
     }
 
+    // Static solution K_bend q = F of the configuration (L2e, x_P).
+    Vec static_solution(double L2e, double x_P) {
+        const LengthTerms& lt = source.terms(L2e);
+        const PointTerms pt = point_terms(seg, source.basis(L2e), x_P);
+        return lt.Kb.ldlt().solve(Vec(-p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U)));
+    }
+
+    // d/dt of the static solution along the initial motion of the drives. With
+    // the drives at speed, q' = 0 would describe a different velocity field in
+    // every basis (u_t = U q' + U_L v_B q); following the static shape,
+    // u_t = d(u_static)/dt, is the same field in any basis and is q' = 0 when
+    // the drives are at rest (MODEL.md section 5).
+    Vec quasi_static_rate(const DriveState& d) {
+        const int n = p.n_modes;
+        Vec rate = Vec::Zero(n);
+        if (d.v_B != 0.0) {
+            const double delta = 1e-4;  // [m]: truncation delta^2, round-off eps/delta, both < 1e-8
+            const double lo = std::max(p.L2e_min, d.L2e - delta), hi = std::min(lim.L2e_max, d.L2e + delta);
+            // The mass keeps its ground position while only the extension changes.
+            rate += (static_solution(hi, d.x_P) - static_solution(lo, d.x_P)) / (hi - lo) * d.v_B;
+        }
+        if (d.v != 0.0) {
+            // dF/dx_P = -g m_P U'(x_P): U' is continuous across the joint.
+            const LengthTerms& lt = source.terms(d.L2e);
+            const PointTerms pt = point_terms(seg, source.basis(d.L2e), d.x_P);
+            rate += lt.Kb.ldlt().solve(Vec(-p.g * p.m_P * pt.Ux)) * d.v;
+        }
+        return rate;
+    }
+
     void initialize(const DriveInputs& in) {
         drive = initial_drive_state(p.L2e0, p.xP0, in.v_P, in.v_B, lim);
         last_inputs = in;
         a_B = 0.0;
-        assemble_at(drive, 0.0, 0.0);
-        const LengthTerms& lt = source.terms(drive.L2e);
         const int n = p.n_modes;
-        nm.qd.setZero(n);
-        if (p.initial_state == InitialState::static_equilibrium)
-            nm.q = lt.Kb.ldlt().solve(sys.F);  // K_bend q0 = F (MODEL.md section 5)
-        else
+        if (p.initial_state == InitialState::static_equilibrium) {
+            nm.q = static_solution(drive.L2e, drive.x_P);  // K_bend q0 = F (MODEL.md section 5)
+            nm.qd = quasi_static_rate(drive);
+        } else {
             nm.q.setZero(n);
-        nm.qdd = sys.M.ldlt().solve(sys.F - sys.C * nm.qd - sys.K * nm.q);
+            nm.qd.setZero(n);
+        }
+        assemble_at(drive, 0.0, 0.0);
+        nm.qdd = sys.M.partialPivLu().solve(sys.F - sys.C * nm.qd - sys.K * nm.q);
         update_outputs();
     }
 

@@ -1,6 +1,7 @@
 // Newmark average acceleration and the model's time stepping.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "basis_source.h"
@@ -63,6 +64,32 @@ TEST(Integrator, DefaultStartIsTheStaticSagOfTheTable) {
     EXPECT_NEAR(-m.outputs().u_tip / 0.273354, 1.0, 1e-3);
     EXPECT_DOUBLE_EQ(m.outputs().u_dyn, 0.0);
     EXPECT_NEAR(m.outputs().L_tip, 19.0, 1e-12);
+}
+
+TEST(Integrator, StartAtSpeedFollowsTheStaticShape) {
+    // Drives at speed from t0: the beam starts on its static shape and moves
+    // with it, so v_tip(0) = d u_static / dt along the motion. The rate comes
+    // here from u_static of models built at the neighbouring configurations.
+    for (const auto& c : {std::array<double, 4>{6.3, 12.0, 1.5, 0.5}, std::array<double, 4>{8.3, 5.0, -1.5, -0.5},
+                          std::array<double, 4>{7.8, 17.0, -1.5, 0.5}}) {
+        Parameters p;
+        p.L2e0 = c[0];
+        p.xP0 = c[1];
+        DriveInputs in;
+        in.v_P = c[2];
+        in.v_B = c[3];
+        const BeamModel m(p, in);
+        const double v = c[1] > p.L1 ? c[2] + c[3] : c[2], eps = 1e-3;
+        auto u_static_at = [&](double s) {
+            Parameters q = p;
+            q.L2e0 = c[0] + s * c[3] * eps;
+            q.xP0 = c[1] + s * v * eps;
+            return BeamModel(q).outputs().u_static;
+        };
+        const double rate = (u_static_at(1.0) - u_static_at(-1.0)) / (2.0 * eps);
+        EXPECT_NEAR(m.outputs().v_tip, rate, 1e-6 * std::abs(rate) + 1e-9) << "L2e0 " << c[0];
+        EXPECT_DOUBLE_EQ(m.outputs().u_dyn, 0.0);
+    }
 }
 
 TEST(Integrator, CommunicationStepsOnTheInternalGridGiveTheSameRun) {
