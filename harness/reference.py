@@ -8,12 +8,12 @@ eigenfunctions or matrices cannot hide in both.
 
 Public entry points: simulate_reference, natural_frequencies, static_tip_sag.
 
-Known limit of the contract it follows: q'0 = 0 (kinematics rule 6) with the
-drives at speed (v_B != 0 at t0) means a different initial velocity field in
-every basis (start_run), so there the two solvers start apart by 1-2 mm of
-tip vibration; and Newmark average acceleration keeps undamped whatever that
-start puts into the element modes, so a_tip of such a run is mesh-dependent.
-From rest, or with initial_velocity="quasi_static", both converge.
+The start with the drives at speed: q'0 = 0 (kinematics rule 6 as first
+written) means a different initial velocity field in every basis when v_B != 0
+at t0 (start_run), which put the two solvers 1-2 mm apart; so both start on
+the static deflection that follows the moving configuration, q'0 = d/dt
+(K_bend^-1 F) (initial_velocity="quasi_static", the default, as the FMU does).
+"zero" keeps the literal rule for comparison.
 """
 
 from dataclasses import dataclass, field
@@ -162,7 +162,7 @@ INITIAL_VELOCITIES = ("zero", "quasi_static")
 
 
 def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, qd0=None,
-              a_B0=0.0, a0=0.0, extra_load=None, p=None, initial_velocity="zero"):
+              a_B0=0.0, a0=0.0, extra_load=None, p=None, initial_velocity="quasi_static"):
     """The initial state of MODEL.md section 5 / kinematics rule 6.
 
     q0 solves K_bend q0 = F (initial_state 1) or is 0 (initial_state 2);
@@ -268,15 +268,15 @@ def energy(run):
 
 
 def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None, *,
-                       initial_velocity="zero"):
+                       initial_velocity="quasi_static"):
     """Run the reference through the master's communication grid.
 
     params: FMU parameter names (missing ones take the defaults);
     times: t_0 < t_1 < ...; v_P[k], v_B[k]: the inputs set at t_k (v_*[0] are
     also the inputs before initialization ends: drives at speed at t_0).
     dt overrides params['dt']. n_elements: elements on EACH beam.
-    initial_velocity: "zero" (q'0 = 0, kinematics rule 6) or "quasi_static"
-    (see start_run). Returns one array per output (OUTPUT_KEYS), one value per
+    initial_velocity: "quasi_static" (default, as the FMU: q'0 = d/dt K_bend^-1 F)
+    or "zero" (q'0 = 0, the literal rule 6; see start_run). Returns one array per output (OUTPUT_KEYS), one value per
     entry of times."""
     params = dict(params or {})
     if dt is not None:

@@ -18,7 +18,13 @@ def test_outputs_at_t0_are_the_static_equilibrium():
     assert out["u_dyn"][0] == pytest.approx(0.0, abs=1e-15)
     assert out["L_tip"][0] == pytest.approx(19.0)
     assert out["f1"][0] == pytest.approx(R.natural_frequencies({}, 8.3, x_P=2.0, n=1, n_elements=4)[0], rel=1e-10)
-    assert out["u_P"][0] < 0 and out["v_tip"][0] == 0.0
+    assert out["u_P"][0] < 0
+    # Started on the static shape that follows the moving mass: v_tip = d u_static / dt
+    # (static_tip_sag is positive downward).
+    eps = 1e-4
+    rate = -(R.static_tip_sag({}, 8.3, x_P=2.0 + 1.5 * eps, n_elements=4)
+             - R.static_tip_sag({}, 8.3, x_P=2.0 - 1.5 * eps, n_elements=4)) / (2 * eps)
+    assert out["v_tip"][0] == pytest.approx(rate, rel=1e-6)
     assert out["on_telescopic"].dtype == bool and out["at_end_stop"].dtype == bool
 
 
@@ -74,7 +80,7 @@ def test_quasi_static_start_follows_the_moving_configuration():
           - static_deflection_rate(ops, p, L2e - d * v_B, x - d * v, v_B, v)[0]) / (2 * d)
     assert np.allclose(rate, fd, rtol=0, atol=1e-5 * np.abs(rate).max())
     t = np.round(np.arange(0, 1.0001, 0.01), 12)
-    zero = R.simulate_reference({}, t, 0.0, 0.5, n_elements=5)
+    zero = R.simulate_reference({}, t, 0.0, 0.5, n_elements=5, initial_velocity="zero")
     quasi = R.simulate_reference({}, t, 0.0, 0.5, n_elements=5, initial_velocity="quasi_static")
     assert np.abs(quasi["u_dyn"]).max() < 0.1 * np.abs(zero["u_dyn"]).max()
 
