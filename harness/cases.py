@@ -9,7 +9,6 @@ handles a crossing of x = L1 and the end stops, for custom motions.
 """
 
 from dataclasses import dataclass
-import math
 
 from harness.errors import HarnessError
 

@@ -61,7 +61,8 @@ def figures_of_merit(series, motion):
     u_dyn = np.asarray(series["u_dyn"])
     u_static = np.asarray(series["u_static"])
     in_motion = t <= motion.t_arrival + WINDOW_SLACK
-    settling = t >= motion.t_arrival + motion.ramp - WINDOW_SLACK
+    # no settle window: its figures are NaN rather than those of the last sample
+    settling = (t >= motion.t_arrival + motion.ramp - WINDOW_SLACK) & (motion.settle > 0)
     k_arrival = int(np.nonzero(in_motion)[0][-1])
     v_tip = np.asarray(series["v_tip"])
     a_tip = np.asarray(series["a_tip"])
@@ -93,6 +94,8 @@ def format_metrics(values):
         value = values[key]
         if key == "end_stop":
             text = "yes" if value else "no"
+        elif np.isnan(value):
+            text = "n/a"
         else:
             text = f"{value * factor:.4g} {unit}"
         lines.append(f"{label:<{width}}  {text}")

@@ -30,6 +30,8 @@ def _table(header, rows):
 def _metric_cell(key, value):
     if key == "end_stop":
         return "yes" if value else "no"
+    if value != value:  # NaN: the window is empty
+        return "n/a"
     factor = next(f for k, _, _, f in METRICS if k == key)
     return f"{value * factor:.3g}" if key != "time_to_destination" else f"{value:.3f}"
 
@@ -113,21 +115,18 @@ def _diagnosis(validation):
         worst = max(startup, key=lambda c: c.max_du_tip)
         lines += [
             f"All {len(failed)} failing runs have the telescopic beam moving at t = 0, and in all of them "
-            "the two solvers start with different tip velocities (column v_tip(0)) although both "
-            "implement the same rule, static equilibrium with q'(0) = 0 (MODEL.md section 5). With a "
-            "basis that depends on L2e the physical velocity is u_t = U q' + v_B (dU/dL2e) q, so "
-            "q'(0) = 0 leaves u_t(x, 0) = v_B (dU/dL2e) q(0), and dU/dL2e is a property of the basis: "
-            "the eigenfunctions of the FMU change with L2e differently from the stretching finite-element "
-            "mesh of the reference (whose tip node is the material tip, so its v_tip(0) is 0). The two "
-            "solvers are given different physical initial conditions, and the free vibration this "
+            "the two solvers start with different tip velocities (column v_tip(0)). With a basis that "
+            "depends on L2e the physical velocity is u_t = U q' + v_B (dU/dL2e) q, and dU/dL2e is a "
+            "property of the basis (the FMU's eigenfunctions change with L2e differently from the "
+            "reference's stretching mesh), so an initial rule stated on q' alone, such as q'(0) = 0, "
+            "gives the two solvers different physical initial conditions; the free vibration this "
             "difference excites is the disagreement.", "",
             f"The start-up check confirms it: the {len(startup)} worst of these runs again, with both drives "
-            f"accelerating from rest over "
-            f"{STARTUP:g} s (then the initial state is the same in both bases) agree within "
-            f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, formulation {worst.formulation}), so every "
-            "v_B and a_B term of the two solvers agrees. Resolving it needs MODEL.md to define the initial "
-            "velocity field physically (for example u_t(x, 0) = 0, projected onto each basis) or to start "
-            "the drives from rest; the tolerance is not widened to hide it.", ""]
+            f"accelerating from rest over {STARTUP:g} s (then the initial state is the same in both bases), "
+            f"agree within {worst.max_du_tip * 1e3:.4f} mm ({worst.name}, formulation {worst.formulation}), "
+            "so the equations of motion of the two solvers agree. Resolving it needs both solvers to start "
+            "from the same physical velocity field (MODEL.md section 5); the tolerance is not widened to "
+            "hide it.", ""]
     else:
         lines += ["The failures are not explained by the initial condition alone (the start-up check "
                   "does not pass, or the initial tip velocities agree): see the tables above.", ""]
@@ -152,11 +151,10 @@ def _validation_section(validation):
              "identically. du_static compares the static tip sag of the current configuration.", "",
              f"### Table 1 cases (settle {validation.settle:g} s)", "",
              _comparison_table(validation.group("table")), "",
-             f"### Extra runs (drives from rest over {STARTUP:g} s, settle {EXTRA_SETTLE:g} s)", ""]
+             f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
     lines += [f"- {name}: {text}" for name, text in validation.extra_descriptions.items()]
     lines += ["", _comparison_table(validation.group("extra")), "",
-              f"### Formulation 2 (as printed): drives from rest over {STARTUP:g} s, settle "
-              f"{PRINTED_SETTLE:g} s", "",
+              f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
               _comparison_table(validation.group("printed")), ""]
     if validation.group("startup"):
         lines += [f"### Start-up check of the failing runs: drives accelerating from rest over {STARTUP:g} s "
@@ -168,10 +166,9 @@ def _validation_section(validation):
                   _comparison_table(validation.group("startup")), ""]
     lines += _diagnosis(validation)
     lines += ["### Convergence", "",
-              f"{CONVERGENCE_CASE} with the drives accelerating from rest over {STARTUP:g} s (so that the "
-              f"difference measures the discretisations, not the initial condition) and a "
-              f"{CONVERGENCE_SETTLE:g} s settle window. As n_modes grows, FMU and reference run at the same "
-              "dt = 1 ms, so the difference is that of the two spatial discretisations:", "",
+              f"{CONVERGENCE_CASE} as in Table 1 with a {CONVERGENCE_SETTLE:g} s settle window. As n_modes "
+              "grows, FMU and reference run at the same dt = 1 ms, so the difference is that of the two "
+              "spatial discretisations:", "",
               _table(["n_modes", "max abs du_tip [mm]"],
                      [[n, f"{d * 1e3:.4f}"] for n, d in validation.convergence_modes]), "",
               f"As dt shrinks (FMU at n_modes = {CONVERGENCE_DT_MODES}, communication step = dt; "
@@ -195,31 +192,57 @@ def _figures_section(out):
     return lines
 
 
+def _summary(validation):
+    checked = validation.checked
+    failed = [c for c in checked if not c.passed]
+    worst = max(checked, key=lambda c: c.max_du_tip)
+    if failed:
+        groups = sorted({c.group for c in failed})
+        verdict = (f"**FAIL**: {len(failed)} of {len(checked)} runs differ from the reference by more than "
+                   f"{TOLERANCE * 1e3:g} mm on u_tip (worst {worst.max_du_tip * 1e3:.3f} mm, {worst.name}; "
+                   f"groups: {', '.join(groups)}). See the diagnosis in the validation section.")
+    else:
+        verdict = (f"**PASS**: all {len(checked)} runs agree with the reference within {TOLERANCE * 1e3:g} mm "
+                   f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}).")
+    lines = ["## Summary", "", f"- Validation of the FMU: {verdict}"]
+    for variant, name in CLAIM_VARIANTS.items():
+        claims = validation.claims[variant]
+        holding = [c.number for c in claims if c.holds]
+        failing = [c.number for c in claims if not c.holds]
+        text = f"{len(holding)} of {len(claims)} hold"
+        if failing:
+            text += f" (not: {', '.join(str(n) for n in failing)})"
+        lines.append(f"- The paper's claims, {name}: {text}.")
+    return lines + [""]
+
+
 def render_report(validation, out):
     lines = ["# TelescopicBeam: the paper's Table 1 through the FMU", "",
              "Generated by `python -m harness validate`. Sections: how the cases are run, the figures, "
              "the figures of merit, the paper's claims under both formulations, and the validation of "
-             "the FMU against the independent finite-element reference.", "",
-             "## How the cases are run", "",
-             f"- FMU: `{validation.fmu_path}`, default parameters (the paper's values), n_modes = "
-             f"{validation.n_modes}; fmpy `simulate_fmu` with a communication step of "
-             f"{COMMUNICATION_STEP * 1e3:g} ms (equal to the internal step dt, so the drive table is "
-             "followed exactly).",
-             "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
-             "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
-             "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",
-             "- Start: static equilibrium, drives already at speed. At arrival both drives decelerate "
-             f"linearly to zero over {validation.ramp:g} s, then rest for {validation.settle:g} s. "
-             "Arrival is when the ramp starts: the mass moves on during the ramp by half its ground "
-             "speed times the ramp (0.15 m at 1.5 m/s).",
-             f"- MOTB-PFM starts the mass at the joint x = L1. The model counts x_P = L1 as the constant "
-             f"beam, where the ground speed is v_P alone, so MOTB-PFM-4 (v_P = 0) would never move; the "
-             f"harness starts these cases {JOINT_OFFSET * 1e6:g} micrometre past the joint, on the "
-             "telescopic beam.",
-             "- Four cases extend to exactly the 20 m limit at arrival (MOCB-PFM-2, MOCB-PBM-2, "
-             "MOTB-PFM-4, MOTB-PBM-2): their telescopic drive stops on the model's end stop, within "
-             "one internal step, not over the ramp. This shows in the settle window (column 'end stop "
-             "reached').", ""]
+             "the FMU against the independent finite-element reference.", ""]
+    lines += _summary(validation)
+    lines += ["## How the cases are run", "",
+              f"- FMU: `{validation.fmu_path}`, default parameters (the paper's values), n_modes = "
+              f"{validation.n_modes}; fmpy `simulate_fmu` with a communication step of "
+              f"{COMMUNICATION_STEP * 1e3:g} ms (equal to the internal step dt, so the drive table is "
+              "followed exactly).",
+              "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
+              "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
+              "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",
+              "- Start: static equilibrium, drives already at speed. At arrival both drives decelerate "
+              f"linearly to zero over {validation.ramp:g} s, then rest for {validation.settle:g} s. "
+              "Arrival is when the ramp starts: the mass moves on during the ramp by half its ground "
+              f"speed times the ramp ({1.5 * validation.ramp / 2:g} m at 1.5 m/s).",
+              "- MOTB-PFM starts the mass at the joint x = L1. The model counts x_P = L1 as the constant "
+              "beam, where the ground speed is v_P alone, so MOTB-PFM-4 (v_P = 0) would never move; the "
+              f"harness starts these cases {JOINT_OFFSET * 1e6:g} micrometre past the joint, on the "
+              "telescopic beam.",
+              "- Four cases extend to exactly the 20 m limit at arrival (MOCB-PFM-2, MOCB-PBM-2, "
+              "MOTB-PFM-4, MOTB-PBM-2): their telescopic drive stops on the model's end stop, within "
+              "one internal step, not over the ramp, which shows in the settle window (column 'end stop "
+              "reached'). MODEL.md says every extending case ends at the limit; with the ground-speed "
+              "rule MOTB-PFM-2 (1.5 s at 0.5 m/s from 17 m) ends at 17.75 m.", ""]
     lines += _figures_section(out)
     lines += ["## Figures of merit, formulation 1", "",
               "Motion: 0 <= t <= arrival. Settle: from the end of the ramp to the end of the run. "

@@ -9,23 +9,24 @@ The FMU passes when its u_tip agrees with the reference to TOLERANCE over the
 whole history (motion, ramp and settle) at its default n_modes.
 
 Formulation 2 (as printed) is checked on four cases with v_B != 0 (one per
-figure; the formulations differ only in v_B terms). The extra runs and the
-formulation-2 runs start with the drives accelerating from rest (STARTUP), so
-that they test what they are meant to test (the joint, the stops, the printed
-matrices) and not the initial condition, which the Table 1 runs test.
+figure; the formulations differ only in v_B terms).
 
-Each run that fails is repeated with both drives accelerating from rest over
-STARTUP seconds (the start-up check). With the drives at speed at t = 0 the
-initial condition "q' = 0" of MODEL.md section 5 means a different physical
-velocity field in each basis (u_t = v_B dU/dL2e q, with each basis' own
-dependence on L2e); from rest it is the same state in both, so the check
-separates a difference of initial condition from one of the equations of motion.
+Each Table 1 run that fails is repeated with both drives accelerating from
+rest over STARTUP seconds (the start-up check, a diagnosis that does not count
+towards the verdict). With the drives at speed at t = 0 the initial velocity
+field depends on how each solver states it: the physical velocity is
+u_t = U q' + v_B (dU/dL2e) q, and dU/dL2e belongs to the basis, so a rule
+stated on q' alone (q'(0) = 0, the first reading of MODEL.md section 5) is a
+different field in each basis. From rest the initial state is the same in
+both, so the check separates a difference of initial condition from one of the
+equations of motion.
 
-A convergence study on one case, started from rest so that it measures the
-discretisations, shows how the difference falls as n_modes grows (same dt in
-both) and as dt shrinks (FMU at communication step = dt against a reference at
-a finer dt). The paper's claims are judged on the FMU's runs under formulation
-1 (consistent) and formulation 2.
+A convergence study on one case shows how the difference falls as n_modes
+grows (same dt in both, so only the spatial discretisations differ) and as dt
+shrinks (FMU at communication step = dt against a reference at a finer dt).
+The paper's claims are judged on the FMU's Table 1 runs under formulation 1
+(consistent), formulation 2 (as printed) and formulation 1 with the drives
+starting from rest.
 """
 
 import dataclasses
@@ -35,7 +36,7 @@ import os
 
 import numpy as np
 
-from harness.cases import CASES, case_by_name
+from harness.cases import case_by_name
 from harness.claims import evaluate_claims
 from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
 from harness.inputs import plan_motion
@@ -174,26 +175,30 @@ def _job(args):
 
 def extra_motions(fmu, ramp):
     parameters = run_parameters(fmu, {})
-    return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE, startup=STARTUP)
+    return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE)
             for name, v_P, v_B, start, dest, tip0, _ in EXTRA_RUNS]
 
 
-def _map(jobs, workers, progress, desc):
+def _longest_first(jobs):
+    """So that the workers finish together."""
+    return sorted(jobs, key=lambda j: -j[1].t_end)
+
+
+def _map(pool, jobs, progress, desc):
     from tqdm import tqdm
-    # The longest runs first, so that two workers finish together.
-    jobs = sorted(jobs, key=lambda j: -j[1].t_end)
-    if workers > 1:
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
-            return list(tqdm(pool.imap_unordered(_job, jobs), total=len(jobs), desc=desc, unit="run",
-                             disable=not progress))
-    return [_job(j) for j in tqdm(jobs, desc=desc, unit="run", disable=not progress)]
+    return list(tqdm(pool.imap_unordered(_job, _longest_first(jobs)), total=len(jobs), desc=desc, unit="run",
+                     disable=not progress))
+
+
+def _convergence_job(fmu_path, ramp):
+    return convergence(load_fmu(fmu_path), ramp)
 
 
 def convergence(fmu, ramp):
-    """max |u_tip FMU - u_tip reference| on CONVERGENCE_CASE, started from rest,
-    as n_modes grows and as dt shrinks."""
+    """max |u_tip FMU - u_tip reference| on CONVERGENCE_CASE (as Table 1, drives at
+    speed from t = 0) as n_modes grows and as dt shrinks."""
     base = run_parameters(fmu, {})
-    motion = plan_case(case_by_name(CONVERGENCE_CASE), base, ramp, CONVERGENCE_SETTLE, startup=STARTUP)
+    motion = plan_case(case_by_name(CONVERGENCE_CASE), base, ramp, CONVERGENCE_SETTLE)
     ref = reference_run(base, motion)
     by_modes = [(n, compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n)),
                             ref).max_du_tip) for n in CONVERGENCE_MODES]
@@ -218,7 +223,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     base = run_parameters(fmu, {})
     table = plan_table(fmu, ramp, settle)
     extras = extra_motions(fmu, ramp)
-    printed = [plan_case(case_by_name(n), base, ramp, PRINTED_SETTLE, startup=STARTUP) for n in PRINTED_CASES]
+    printed = [plan_case(case_by_name(n), base, ramp, PRINTED_SETTLE) for n in PRINTED_CASES]
     jobs = [(fmu_path, m, 1, "table") for m in table]
     jobs += [(fmu_path, m, 1, "extra") for m in extras]
     jobs += [(fmu_path, m, 2, "printed") for m in printed]
@@ -226,14 +231,18 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     jobs += [(fmu_path, m, 1, "from-rest") for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
     result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
-    outcomes = _map(jobs, workers, progress, "validate")
-    # the start-up check of each failing run, same drives and formulation, from rest
-    by_name = {m.name: m for m in table}
-    failing = sorted((o[4] for o in outcomes if o[4] is not None and o[4].group == "table" and not o[4].passed),
-                     key=lambda c: -c.max_du_tip)[:STARTUP_RUNS]
-    diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup") for c in failing]
-    if diagnostics:
-        outcomes += _map(diagnostics, workers, progress, "start-up check")
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        # the convergence study runs on one worker beside the others
+        study = pool.apply_async(_convergence_job, (fmu_path, ramp))
+        outcomes = _map(pool, jobs, progress, "validate")
+        # the start-up check of the worst failing Table 1 runs, same drives and formulation, from rest
+        by_name = {m.name: m for m in table}
+        failing = sorted((o[4] for o in outcomes if o[4] is not None and o[4].group == "table" and not o[4].passed),
+                         key=lambda c: -c.max_du_tip)[:STARTUP_RUNS]
+        diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup") for c in failing]
+        if diagnostics:
+            outcomes += _map(pool, diagnostics, progress, "start-up check")
+        result.convergence_modes, result.convergence_steps = study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
     for name, formulation, group, metrics, comparison in sorted(outcomes, key=lambda o: order[o[:3]]):
         if group in CLAIM_VARIANTS:
@@ -242,7 +251,6 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
             result.comparisons.append(comparison)
     for variant in CLAIM_VARIANTS:
         result.claims[variant] = evaluate_claims(result.metrics[variant])
-    result.convergence_modes, result.convergence_steps = convergence(fmu, ramp)
     return result
 
 

@@ -44,3 +44,11 @@ def test_arrival_interpolates_between_samples():
     t = np.array([0.0, 1.0, 2.0])
     assert arrival_time_measured(t, np.array([8.0, 6.0, 4.0]), 8.0, 5.0) == pytest.approx(1.5)
     assert np.isnan(arrival_time_measured(t, np.array([8.0, 7.0, 6.0]), 8.0, 5.0))
+
+
+def test_no_settle_window_gives_nan():
+    motion, s = _series()
+    import dataclasses
+    m = figures_of_merit(s, dataclasses.replace(motion, settle=0.0))
+    assert np.isnan(m["u_dyn_p2p_settle"]) and np.isnan(m["a_tip_peak_settle"])
+    assert "n/a" in format_metrics(m)

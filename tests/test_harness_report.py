@@ -1,6 +1,5 @@
 """report.md from a synthetic validation, and the exit code of `validate`."""
 
-import pytest
 
 from harness import cli
 from harness.cases import CASES
