@@ -283,6 +283,9 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
             rows[index] = result_row(names, values, UNREACHABLE, error=reason)
         else:
             pending.append((index, motion))
+    # Longest runs first (their simulated time is known from the plan): the
+    # last tasks are then short, and no worker waits long for the slowest one.
+    pending.sort(key=lambda item: -item[1].t_end)
     header = columns(names)
     csv_path = os.path.join(out, SWEEP_CSV)
 

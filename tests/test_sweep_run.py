@@ -148,12 +148,14 @@ def crash_on_run_zero(digest, data, batch):
 def test_dying_worker_loses_only_its_batch(fmu_path, tmp_path, serial):
     result = sweep(fmu_path, tmp_path, workers=2, batch=2, batch_function=crash_on_run_zero)
     rows = result["rows"]
-    assert [r["status"] for r in rows] == [ERROR, ERROR, OK, OK]
-    assert all("worker died" in r["error"] for r in rows[:2])
-    assert all(math.isnan(r["time_to_destination"]) for r in rows[:2])
-    assert rows[2:] == serial["rows"][2:]
+    lost = [k for k, r in enumerate(rows) if r["status"] == ERROR]
+    assert len(lost) == 2 and 0 in lost  # run 0 and its batch-mate
+    assert all("worker died" in rows[k]["error"] for k in lost)
+    assert all(math.isnan(rows[k]["time_to_destination"]) for k in lost)
+    assert [r for k, r in enumerate(rows) if k not in lost] == \
+        [r for k, r in enumerate(serial["rows"]) if k not in lost]
     _, written = read_rows(tmp_path / "sweep.csv")
-    assert [r["status"] for r in written] == [ERROR, ERROR, OK, OK]
+    assert [r["status"] for r in written] == [r["status"] for r in rows]
 
 
 class Interrupt:
@@ -176,7 +178,7 @@ def test_interrupted_sweep_resumes_from_the_rows_written(fmu_path, tmp_path, ser
     with pytest.raises(KeyboardInterrupt):
         sweep(fmu_path, tmp_path, workers=0, batch=1, batch_function=first)
     _, partial = read_rows(tmp_path / "sweep.csv")
-    assert len(partial) == 1 and partial[0] == serial["rows"][0]
+    assert len(partial) == 1 and partial[0] in serial["rows"]
     second = Interrupt()
     resumed = sweep(fmu_path, tmp_path, workers=0, batch=1, batch_function=second)
     assert second.runs == 3 and resumed["executed"] == 3
