@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "basis_source.h"
+#include "fundamental_frequency.h"
 #include "kinematics.h"
 #include "modal_matrices.h"
 #include "newmark.h"
@@ -25,6 +26,7 @@ struct BeamModel::Impl {
     DriveInputs last_inputs;
     double a_B = 0.0;  // extension acceleration of the last internal step (for a_tip)
     ModalSystem sys;
+    PointTerms point;  // at the mass, of the last assembly
     Outputs out;
 
     explicit Impl(const Parameters& prm)
@@ -42,8 +44,8 @@ struct BeamModel::Impl {
 
     void assemble_at(const DriveState& d, double aB, double a) {
         const LengthTerms& lt = source.terms(d.L2e);
-        const PointTerms pt = point_terms(seg, source.basis(d.L2e), d.x_P);
-        assemble_system(lt, pt, Motion{d.v_B, aB, d.v, a}, load, sys);
+        point = point_terms(seg, source.basis(d.L2e), d.x_P);
+        assemble_system(lt, point, Motion{d.v_B, aB, d.v, a}, load, sys);
     }
 
     // Static solution K_bend q = F of the configuration (L2e, x_P).
@@ -98,9 +100,10 @@ struct BeamModel::Impl {
                std::isfinite(drive.x_P);
     }
 
+    // After assemble_at at the current drive state (point is at x_P).
     void update_outputs() {
         const LengthTerms& lt = source.terms(drive.L2e);
-        const PointTerms pt = point_terms(seg, source.basis(drive.L2e), drive.x_P);
+        const PointTerms& pt = point;
         const double vB = drive.v_B;
         Outputs o;
         o.u_tip = lt.Ut.dot(nm.q);
@@ -116,8 +119,7 @@ struct BeamModel::Impl {
         o.L_tip = p.L1 + drive.L2e;
         Mat M = lt.Mb;
         M.noalias() += lt.m_e * lt.UJ * lt.UJ.transpose() + p.m_P * pt.U * pt.U.transpose();
-        Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(lt.Kb, M, Eigen::EigenvaluesOnly);
-        o.f1 = std::sqrt(std::max(0.0, ges.eigenvalues()[0])) / (2.0 * std::acos(-1.0));
+        o.f1 = std::sqrt(std::max(0.0, lowest_eigenvalue(lt.Kb, M))) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
         out = o;
@@ -156,6 +158,7 @@ struct BeamModel::Impl {
                 drive = drive0;
                 nm = nm0;
                 a_B = aB0;
+                point = point_terms(seg, source.basis(drive.L2e), drive.x_P);
                 rep.ok = false;
                 rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
                               " s; outputs keep their last finite values";
@@ -246,6 +249,7 @@ std::string BeamModel::restore(const IntegratorState& s) {
     m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
     m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
     m.last_inputs = s.last_inputs;
+    m.point = point_terms(m.seg, m.source.basis(m.drive.L2e), m.drive.x_P);
     m.update_outputs();
     return "";
 }

@@ -105,14 +105,15 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
         for (std::size_t k = 0; k < r.x.size(); ++k) {
             // Nodes of the telescopic part sit strictly inside it, never at x = L1.
             for (int i = 0; i < n; ++i) {
-                const Jet u = field(b, basis, i, r.x[k], 0);
-                U[i] = u.v;
-                U_L[i] = u.d;
-                U_LL[i] = u.dd;
-                const Jet ux = field(b, basis, i, r.x[k], 1);
-                Ux[i] = ux.v;
-                Ux_L[i] = ux.d;
-                Uxx[i] = field(b, basis, i, r.x[k], 2).v;
+                const ModeJet& md = basis.modes[i];
+                Jet f[3];
+                shape_derivatives<Jet>(b, md.omega, md.coef, Jet(L, 1.0, 0.0), Jet(r.x[k]), tele, 3, f);
+                U[i] = f[0].v;
+                U_L[i] = f[0].d;
+                U_LL[i] = f[0].dd;
+                Ux[i] = f[1].v;
+                Ux_L[i] = f[1].d;
+                Uxx[i] = f[2].v;
             }
             const double w = r.w[k];
             t.Mb.noalias() += (w * rhoA) * U * U.transpose();
@@ -146,11 +147,12 @@ PointTerms point_terms(const BeamSegments& b, const BasisAtLength& basis, double
     p.telescopic = x > b.L1;
     for (Vec* v : {&p.U, &p.U_L, &p.U_LL, &p.Ux, &p.Ux_L, &p.Uxx}) v->resize(n);
     for (int i = 0; i < n; ++i) {
-        const Jet u = field(b, basis, i, x, 0);
-        const Jet ux = field(b, basis, i, x, 1);
-        p.U[i] = u.v; p.U_L[i] = u.d; p.U_LL[i] = u.dd;
-        p.Ux[i] = ux.v; p.Ux_L[i] = ux.d;
-        p.Uxx[i] = field(b, basis, i, x, 2).v;
+        const ModeJet& md = basis.modes[i];
+        Jet f[3];
+        shape_derivatives<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(x), p.telescopic, 3, f);
+        p.U[i] = f[0].v; p.U_L[i] = f[0].d; p.U_LL[i] = f[0].dd;
+        p.Ux[i] = f[1].v; p.Ux_L[i] = f[1].d;
+        p.Uxx[i] = f[2].v;
     }
     return p;
 }

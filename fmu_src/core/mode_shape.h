@@ -26,12 +26,13 @@ struct ModeJet {
     std::array<Jet, 8> coef;
 };
 
-// d^m U / dx^m of the eigenfunction at x (x <= L1: constant beam, else the
-// exposed telescopic part). S is double or Jet; with Jet, l2 carries d/dL = 1
+// d^m U / dx^m, m = 0 .. orders-1, of the eigenfunction at x (x <= L1: constant
+// beam, else the exposed telescopic part), from one evaluation of the
+// transcendental functions. S is double or Jet; with Jet, l2 carries d/dL = 1
 // and x may move with L2e too (the tip: x = L1 + L2e).
 template <class S>
-S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, 8>& coef, const S& l2, const S& x,
-                   bool telescopic, int m) {
+void shape_derivatives(const BeamSegments& b, const S& omega, const std::array<S, 8>& coef, const S& l2, const S& x,
+                       bool telescopic, int orders, S* out) {
     using std::exp;
     using std::sqrt;
     const double kappa = telescopic ? std::pow(b.rhoA2 / b.EI2, 0.25) : std::pow(b.rhoA1 / b.EI1, 0.25);
@@ -41,20 +42,27 @@ S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, 8>
     const int o = telescopic ? 4 : 0;
     S s, c;
     sincos(beta * xi, s, c);
-    // cos(th + m pi/2), sin(th + m pi/2), (-1)^m exp(-th), exp(-b (l - xi))
-    S cosm, sinm;
-    switch (m & 3) {
-        case 0: cosm = c; sinm = s; break;
-        case 1: cosm = -s; sinm = c; break;
-        case 2: cosm = -c; sinm = -s; break;
-        default: cosm = s; sinm = -c; break;
-    }
-    S e3 = exp(-(beta * xi));
-    if (m % 2) e3 = -e3;
+    const S e3 = exp(-(beta * xi));
     const S e4 = exp(-(beta * (len - xi)));
-    S sum = coef[o] * cosm + coef[o + 1] * sinm + coef[o + 2] * e3 + coef[o + 3] * e4;
-    for (int k = 0; k < m; ++k) sum = sum * beta;
-    return sum;
+    // Each x-derivative turns (cos, sin) into (-sin, cos) and multiplies by beta.
+    const S a1 = coef[o] * c + coef[o + 1] * s;       // even orders: cos part
+    const S a2 = coef[o + 1] * c - coef[o] * s;       // odd orders
+    const S p3 = coef[o + 2] * e3, p4 = coef[o + 3] * e4;
+    S scale = S(1.0);
+    for (int m = 0; m < orders; ++m) {
+        const S trig = (m % 4 == 0) ? a1 : (m % 4 == 1) ? a2 : (m % 4 == 2) ? -a1 : -a2;
+        const S expo = (m % 2) ? p4 - p3 : p3 + p4;
+        out[m] = scale * (trig + expo);
+        scale = scale * beta;
+    }
+}
+
+template <class S>
+S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, 8>& coef, const S& l2, const S& x,
+                   bool telescopic, int m) {
+    S out[4];
+    shape_derivatives(b, omega, coef, l2, x, telescopic, m + 1, out);
+    return out[m];
 }
 
 inline double mode_value(const BeamSegments& b, double L2e, const Mode& md, double x, int m) {

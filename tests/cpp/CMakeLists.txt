@@ -9,7 +9,9 @@ add_executable(core_tests
   test_integrator.cpp
   test_manufactured.cpp
   test_kinematics.cpp
-  test_parameters.cpp)
+  test_parameters.cpp
+  test_fundamental_frequency.cpp
+  test_no_allocation.cpp)
 target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main)
 tb_strict(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
