@@ -94,7 +94,7 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
     for (Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) m->setZero(n, n);
     t.fb.setZero(n);
 
-    const QuadratureRule g = gauss_legendre(12);
+    const QuadratureRule& g = gauss_legendre_12();
     const double wmax = t.omega[n - 1];
     for (int seg = 0; seg < 2; ++seg) {
         const bool tele = seg == 1;

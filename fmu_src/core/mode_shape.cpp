@@ -12,7 +12,7 @@ int quadrature_panels(double beta_max, double length) {
 }
 
 double modal_mass_of_shape(const BeamSegments& b, double L2e, const Mode& md) {
-    const QuadratureRule g = gauss_legendre(12);
+    const QuadratureRule& g = gauss_legendre_12();
     const double b1 = std::pow(md.omega * md.omega * b.rhoA1 / b.EI1, 0.25);
     const double b2 = std::pow(md.omega * md.omega * b.rhoA2 / b.EI2, 0.25);
     double mass = 0.0;

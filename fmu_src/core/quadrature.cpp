@@ -33,6 +33,11 @@ QuadratureRule gauss_legendre(int n) {
     return r;
 }
 
+const QuadratureRule& gauss_legendre_12() {
+    static const QuadratureRule rule = gauss_legendre(12);
+    return rule;
+}
+
 QuadratureRule composite_rule(const QuadratureRule& base, int panels, double a, double b) {
     QuadratureRule r;
     const double h = (b - a) / panels;
