@@ -1,0 +1,90 @@
+"""`python -m bench`: build the native parts, run every benchmark of issue 5
+on one core and write results/bench.md (atomically).
+
+    python -m bench [--fmu build/TelescopicBeam.fmu] [--out results/bench.md] [--skip-sweep]
+
+A benchmark that fails is reported in bench.md and on stderr, the others
+still run, and the exit status is 1.
+"""
+
+import argparse
+import datetime
+import os
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
+
+from bench import fmpy_rtf, machine, native, reference_ratio, step_cost, sweep_scaling, table_time  # noqa: E402
+from bench.fmu_snapshot import Snapshot  # noqa: E402
+from bench.native import BenchError  # noqa: E402
+from bench.report import render  # noqa: E402
+
+
+def _write_atomic(path, text):
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=".bench.", suffix=".md.tmp", dir=directory)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m bench", description="Benchmarks of issue 5.")
+    parser.add_argument("--fmu", default=os.path.join(ROOT, "build", "TelescopicBeam.fmu"))
+    parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench.md"))
+    parser.add_argument("--skip-sweep", action="store_true", help="leave out the sweep scaling (needs 2 cores)")
+    a = parser.parse_args(argv)
+
+    began = time.perf_counter()
+    started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")
+    load_start = machine.load_average()
+    machine.pin_to_bench_core()
+    results, failures = {}, []
+    with tempfile.TemporaryDirectory(prefix="bench-") as work:
+        try:
+            snapshot = Snapshot(a.fmu, os.path.join(work, "fmu"))
+            info = machine.describe(ROOT, snapshot.fmu)
+            driver = native.build_step_driver(os.path.join(work, "native"))
+            null_fmu = native.build_null_fmu(snapshot.fmu, os.path.join(work, "native"))
+        except BenchError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
+
+        def section(name, key, call):
+            t0 = time.perf_counter()
+            try:
+                results[key] = call()
+            except (BenchError, RuntimeError, OSError, ValueError) as exc:
+                failures.append((name, str(exc).splitlines()[0] if str(exc) else type(exc).__name__))
+                print(f"bench: {name} FAILED: {exc}", file=sys.stderr, flush=True)
+                return
+            print(f"bench: {name} done in {time.perf_counter() - t0:.1f} s", flush=True)
+
+        def steps():
+            costs, direct = step_cost.measure_all(driver, snapshot)
+            results["direct"] = direct
+            return costs
+
+        section("internal-step cost and initialization", "step_costs", steps)
+        section("real-time factor through fmpy", "fmpy", lambda: fmpy_rtf.measure_all(snapshot, null_fmu))
+        section("Table 1 wall time", "table", lambda: table_time.measure_all(ROOT, snapshot.fmu))
+        section("reference solver at matched accuracy", "reference",
+                lambda: reference_ratio.measure(snapshot, driver))
+        if not a.skip_sweep:
+            section("sweep scaling", "sweep", lambda: sweep_scaling.measure(ROOT, snapshot.fmu))
+
+        text = render(info, results, failures, started, time.perf_counter() - began, load_start,
+                      machine.load_average())
+    _write_atomic(a.out, text)
+    print(a.out)
+    return 1 if failures else 0

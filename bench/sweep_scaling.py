@@ -1,0 +1,53 @@
+"""Runs per second of the parameter sweep, serial against a LocalCluster of two
+workers, by calling bench/bench_sweep.py (the sweep engineer's benchmark) when
+it exists. It needs both cores, so it is the one benchmark not pinned to one;
+and it runs once (its own cluster start-up is part of what it measures), so
+its numbers are single runs, not medians.
+"""
+
+from dataclasses import dataclass
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+GRID = 4           # points per axis: 16 runs each way keeps it under a minute
+TIMEOUT = 240      # s
+
+
+@dataclass
+class SweepResult:
+    available: bool
+    note: str
+    rows: list         # (execution, runs simulated, wall s, runs/s) as printed
+    efficiency: str    # as printed, e.g. "45 %"
+
+
+def measure(root, fmu):
+    script = os.path.join(root, "bench", "bench_sweep.py")
+    if not os.path.isfile(script):
+        return SweepResult(False, "bench/bench_sweep.py does not exist: skipped", [], "")
+    with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
+        out = os.path.join(tmp, "bench_sweep.md")
+        command = ["taskset", "-c", f"0-{max(0, (os.cpu_count() or 1) - 1)}", sys.executable, "-m",
+                   "bench.bench_sweep", "--n", str(GRID), "--out", out,
+                   "--fmu", fmu]
+        try:
+            done = subprocess.run(command, cwd=root, capture_output=True, text=True, timeout=TIMEOUT)
+        except subprocess.TimeoutExpired:
+            return SweepResult(False, f"bench/bench_sweep.py took more than {TIMEOUT} s: skipped", [], "")
+        if done.returncode != 0 or not os.path.isfile(out):
+            last = (done.stderr.strip().splitlines() or ["no output"])[-1]
+            return SweepResult(False, f"bench/bench_sweep.py failed ({last}): skipped", [], "")
+        with open(out, encoding="utf-8") as f:
+            text = f.read()
+    rows = []
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and cells[0] and not cells[0].startswith("---") and cells[0] != "execution":
+            rows.append(tuple(cells))
+    m = re.search(r"efficiency on 2 workers:\s*([0-9.]+\s*%)", text)
+    if not rows or m is None:
+        return SweepResult(False, "bench/bench_sweep.py wrote a report this runner cannot read: skipped", [], "")
+    return SweepResult(True, f"{GRID} x {GRID} runs each way, one run each (not a median)", rows, m.group(1))
