@@ -59,9 +59,12 @@ def _claims_section(validation):
     lines = ["## The paper's claims", "",
              "Vibration = peak-to-peak of u_dyn during the motion; a trend of the displacement is "
              "the change of the static sag u_static between the start and the arrival "
-             "(MODEL.md section 7). The last column repeats Table 1 with both drives accelerating from "
-             "rest (see the validation section: it shows whether a verdict hangs on the initial "
-             "condition).", "",
+             "(MODEL.md section 7). Started at speed on the moving static shape, the boom follows its "
+             "static deflection closely during the motion: the vibration there is a fraction of a "
+             "millimetre and some verdicts rest on differences of a few hundredths of a millimetre "
+             "(see the numbers below). Two more columns show whether a verdict hangs on that: Table 1 "
+             "with both drives accelerating from rest, and the reference solver's own runs in place "
+             "of the FMU's.", "",
              _table(["#", "claim"] + [CLAIM_VARIANTS[v] for v in variants], rows), ""]
     for variant in variants:
         lines += [f"### The numbers, {CLAIM_VARIANTS[variant]}", ""]
@@ -72,15 +75,17 @@ def _claims_section(validation):
 
 
 def _formulation_table(validation):
-    m1, m2, m3 = (validation.metrics[v] for v in CLAIM_VARIANTS)
+    m1, m2, m3, m4 = (validation.metrics[v] for v in CLAIM_VARIANTS)
     rows = []
     for case in CASES:
-        a, b, c = (m[case.name]["u_dyn_p2p_motion"] for m in (m1, m2, m3))
+        a, b, c, d = (m[case.name]["u_dyn_p2p_motion"] for m in (m1, m2, m3, m4))
         change = f"{100 * (b - a) / a:+.1f} %" if a > 0 else "n/a"
-        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}", f"{a * 1e3:.3f}", f"{b * 1e3:.3f}", change,
-                     f"{c * 1e3:.3f}"])
-    return _table(["case", "v_P, v_B", "formulation 1 [mm]", "formulation 2 [mm]", "2 vs 1",
-                   "formulation 1 from rest [mm]"], rows)
+        rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}", f"{a * 1e3:.3f}", f"{d * 1e3:.3f}",
+                     f"{b * 1e3:.3f}", change, f"{c * 1e3:.3f}",
+                     f"{m1[case.name]['u_dyn_p2p_settle'] * 1e3:.2f}"])
+    return _table(["case", "v_P, v_B", "formulation 1 [mm]", "reference, formulation 1 [mm]",
+                   "formulation 2 [mm]", "2 vs 1", "formulation 1 from rest [mm]",
+                   "formulation 1, settle window [mm]"], rows)
 
 
 def _comparison_rows(comparisons):
@@ -230,7 +235,9 @@ def render_report(validation, out):
               "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
               "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
               "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",
-              "- Start: static equilibrium, drives already at speed. At arrival both drives decelerate "
+              "- Start: the FMU's initial state (initial_state = 1: static equilibrium of the initial "
+              "configuration) with both drives already at speed; the tip velocity this gives at t = 0 is "
+              "the column v_tip(0) of the validation tables. At arrival both drives decelerate "
               f"linearly to zero over {validation.ramp:g} s, then rest for {validation.settle:g} s. "
               "Arrival is when the ramp starts: the mass moves on during the ramp by half its ground "
               f"speed times the ramp ({1.5 * validation.ramp / 2:g} m at 1.5 m/s).",
@@ -249,9 +256,9 @@ def render_report(validation, out):
               "Sag = -u (positive downward); 'sag at end' is the static sag of the final configuration.",
               "", _metrics_table(validation.metrics["table"]), ""]
     lines += _claims_section(validation)
-    lines += ["## Formulation 2 against formulation 1", "",
-              "Peak-to-peak u_dyn during the motion under both formulations, and under formulation 1 "
-              "with the drives starting from rest:", "",
+    lines += ["## Vibration during the motion, variant by variant", "",
+              "Peak-to-peak u_dyn during the motion in each variant of the claims table, and for "
+              "comparison in the settle window after the stop (formulation 1):", "",
               _formulation_table(validation), ""]
     lines += _validation_section(validation)
     return "\n".join(lines) + "\n"

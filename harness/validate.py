@@ -74,11 +74,14 @@ CONVERGENCE_DT_MODES = 12
 
 GROUPS = ("table", "extra", "printed", "startup")  # the last diagnoses failures of the others
 
-# The claims are judged on the Table 1 runs of each variant (FMU only for the last two).
+# The claims are judged on the Table 1 runs of each variant: the FMU's, and the
+# reference's own runs of the Table 1 comparisons (whether a verdict survives a
+# change of solver).
 CLAIM_VARIANTS = {
     "table": "formulation 1 (consistent)",
     "printed-table": "formulation 2 (as printed)",
     "from-rest": f"formulation 1, drives from rest over {STARTUP:g} s",
+    "reference": "formulation 1, the FE reference instead of the FMU",
 }
 
 
@@ -166,11 +169,13 @@ def _job(args):
     motion = _with_parameters(motion, formulation=formulation)
     fmu_series = simulate_motion(fmu, motion)
     metrics = figures_of_merit(fmu_series, motion)
-    comparison = None
+    comparison = ref_metrics = None
     if group in GROUPS:
         ref = reference_run(run_parameters(fmu, {}), motion)
         comparison = compare(motion.name, formulation, fmu_series, ref, group)
-    return motion.name, formulation, group, metrics, comparison
+        if group == "table":
+            ref_metrics = figures_of_merit(ref, motion)
+    return motion.name, formulation, group, metrics, comparison, ref_metrics
 
 
 def extra_motions(fmu, ramp):
@@ -244,9 +249,11 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
             outcomes += _map(pool, diagnostics, progress, "start-up check")
         result.convergence_modes, result.convergence_steps = study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
-    for name, formulation, group, metrics, comparison in sorted(outcomes, key=lambda o: order[o[:3]]):
+    for name, formulation, group, metrics, comparison, ref_metrics in sorted(outcomes, key=lambda o: order[o[:3]]):
         if group in CLAIM_VARIANTS:
             result.metrics.setdefault(group, {})[name] = metrics
+        if ref_metrics is not None:
+            result.metrics.setdefault("reference", {})[name] = ref_metrics
         if comparison is not None:
             result.comparisons.append(comparison)
     for variant in CLAIM_VARIANTS:
