@@ -9,6 +9,7 @@ MOTB-PFM-2's drives for 5 s.
 """
 
 from dataclasses import dataclass
+import os
 import time
 
 import numpy as np
@@ -56,7 +57,7 @@ def time_loop(unzipdir, model_description, outputs, step, reps=REPS):
 def measure_all(snapshot, null_fmu_path):
     import fmpy
     from fmpy.model_description import read_model_description
-    null_dir = fmpy.extract(null_fmu_path)
+    null_dir = fmpy.extract(null_fmu_path, unzipdir=os.path.join(os.path.dirname(null_fmu_path), "null-extracted"))
     null_md = read_model_description(null_fmu_path)
     results = []
     for step in STEPS:

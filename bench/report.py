@@ -47,7 +47,7 @@ def _step_section(costs, direct):
     return lines + [""]
 
 
-def _rtf_section(loops):
+def _rtf_section(loops, costs):
     lines = ["## 2. Real-time factor through fmpy", "",
              f"One whole `fmpy.simulate_fmu` call per repetition (extracted FMU, model description read once; "
              f"instantiation, initialization, inputs v_P, v_B from a table, all {12} outputs recorded), "
@@ -69,6 +69,10 @@ def _rtf_section(loops):
                          f"({per_step:.0f} us per communication step above the null FMU, initialization "
                          f"included); fmpy alone costs "
                          f"{null[0].wall_s.median / (step_cost.T_END / step) * 1e6:.0f} us per communication step.")
+    init6 = [c for c in costs or [] if c.n_modes == 6]
+    if init6:
+        lines.append(f"- Of the model's part, initialization at n_modes = 6 takes {init6[0].init_ms.median:.0f} ms wall "
+                     f"(section 1) in every call, against {step_cost.T_END * 1e3:g} ms of simulated time.")
     return lines + [""]
 
 
@@ -137,7 +141,7 @@ def render(info, results, failures, started, elapsed, load_start, load_end):
     if results.get("step_costs"):
         lines += _step_section(results["step_costs"], results.get("direct"))
     if results.get("fmpy"):
-        lines += _rtf_section(results["fmpy"])
+        lines += _rtf_section(results["fmpy"], results.get("step_costs"))
     if results.get("table"):
         lines += _table_section(results["table"])
     if results.get("reference"):
