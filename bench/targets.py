@@ -20,6 +20,13 @@ def _state(met):
     return {True: "met", False: "not met", None: "not measured"}[met]
 
 
+def _straddle(summary, limit):
+    """A note when the repetitions fall on both sides of the target."""
+    if summary.low <= limit <= summary.high:
+        return f"; the repetitions straddle the target (min {summary.low:.3g}, max {summary.high:.3g})"
+    return ""
+
+
 def judge(results):
     verdicts = []
     steps = {c.n_modes: c for c in results.get("step_costs") or []}
@@ -28,7 +35,8 @@ def judge(results):
         w, c = c8.ns_per_step.median, c8.ns_per_step_cpu.median
         verdicts.append(Verdict("internal step at n_modes = 8, dt = 1 ms: <= 2 us (aim 1 us)",
                                 f"{w / 1e3:.2f} us wall, {c / 1e3:.2f} us CPU "
-                                f"(real-time factor of the model alone {1e6 / w:.0f})", w <= 2000.0,
+                                f"(real-time factor of the model alone {1e6 / w:.0f})"
+                                f"{_straddle(c8.ns_per_step.scaled(1e-3), 2.0)}", w <= 2000.0,
                                 c <= 2000.0))
     else:
         verdicts.append(Verdict("internal step at n_modes = 8, dt = 1 ms: <= 2 us (aim 1 us)", "-", None))
@@ -37,7 +45,8 @@ def judge(results):
     if api10:
         t = api10[0]
         verdicts.append(Verdict("whole Table 1 through fmpy at 10 ms communication steps: < 2 s wall",
-                                f"{t.wall_s.median:.2f} s wall, {t.cpu_s.median:.2f} s CPU (serial, one process)",
+                                f"{t.wall_s.median:.2f} s wall, {t.cpu_s.median:.2f} s CPU (serial, one process)"
+                                f"{_straddle(t.wall_s, 2.0)}",
                                 t.wall_s.median < 2.0, t.cpu_s.median < 2.0))
     else:
         verdicts.append(Verdict("whole Table 1 through fmpy at 10 ms communication steps: < 2 s wall", "-", None))
@@ -45,7 +54,8 @@ def judge(results):
     c12 = steps.get(12)
     if c12 is not None:
         verdicts.append(Verdict("initialization at n_modes = 12: < 50 ms",
-                                f"{c12.init_ms.median:.1f} ms wall, {c12.init_ms_cpu.median:.1f} ms CPU",
+                                f"{c12.init_ms.median:.1f} ms wall, {c12.init_ms_cpu.median:.1f} ms CPU"
+                                f"{_straddle(c12.init_ms, 50.0)}",
                                 c12.init_ms.median < 50.0, c12.init_ms_cpu.median < 50.0))
     else:
         verdicts.append(Verdict("initialization at n_modes = 12: < 50 ms", "-", None))
