@@ -1,7 +1,8 @@
 """`python -m bench`: build the native parts, run every benchmark of issue 5
 on one core and write results/bench.md (atomically).
 
-    python -m bench [--fmu build/TelescopicBeam.fmu] [--out results/bench.md] [--skip-sweep]
+    python -m bench [--fmu build/TelescopicBeam.fmu] [--out results/bench.md]
+                    [--history results/bench_history.csv] [--skip-sweep]
 
 A benchmark that fails is reported in bench.md and on stderr, the others
 still run, and the exit status is 1.
@@ -18,30 +19,19 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-from bench import fmpy_rtf, machine, native, reference_ratio, step_cost, sweep_scaling, table_time  # noqa: E402
+from bench import fmpy_rtf, history, machine, native, reference_ratio, step_cost, sweep_scaling, table_time  # noqa: E402
+from bench.atomic import write_text  # noqa: E402
 from bench.fmu_snapshot import Snapshot  # noqa: E402
 from bench.native import BenchError  # noqa: E402
 from bench.report import render  # noqa: E402
-
-
-def _write_atomic(path, text):
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".bench.", suffix=".md.tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m bench", description="Benchmarks of issue 5.")
     parser.add_argument("--fmu", default=os.path.join(ROOT, "build", "TelescopicBeam.fmu"))
     parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench.md"))
+    parser.add_argument("--history", default=os.path.join(ROOT, "results", "bench_history.csv"),
+                        help="one line per run is appended here")
     parser.add_argument("--skip-sweep", action="store_true", help="leave out the sweep scaling (needs 2 cores)")
     a = parser.parse_args(argv)
 
@@ -83,8 +73,10 @@ def main(argv=None):
         if not a.skip_sweep:
             section("sweep scaling", "sweep", lambda: sweep_scaling.measure(ROOT, snapshot.fmu))
 
-        text = render(info, results, failures, started, time.perf_counter() - began, load_start,
-                      machine.load_average())
-    _write_atomic(a.out, text)
+        load_end = machine.load_average()
+        past = history.append(a.history, history.row_of(info, results, started, load_end[0]))
+        text = render(info, results, failures, started, time.perf_counter() - began, load_start, load_end)
+        text += "\n" + "\n".join(history.table_lines(past))
+    write_text(a.out, text)
     print(a.out)
     return 1 if failures else 0
