@@ -138,6 +138,13 @@ def _sweep_section(sweep):
 def render(info, results, failures, started, elapsed, load_start, load_end):
     lines = _header(info, started, elapsed, load_start, load_end)
     lines += ["## Targets of issue 5", ""] + table_lines(judge(results)) + [""]
+    costs = results.get("step_costs") or []
+    if costs:
+        ratio = max(c.ns_per_step.median / c.ns_per_step_cpu.median for c in costs)
+        lines += [f"Wall / CPU time of the step-cost runs: up to {ratio:.2f}. Near 1 the core was the "
+                  "benchmark's alone and both verdicts agree; near 2 another process shared it half the time, "
+                  "and the CPU-time column is the better measure of the model (rerun `make bench` on a quiet "
+                  "machine for the wall verdict).", ""]
     if results.get("step_costs"):
         lines += _step_section(results["step_costs"], results.get("direct"))
     if results.get("fmpy"):
