@@ -127,12 +127,9 @@ def _sweep_section(sweep):
     lines = ["## 5. Sweep scaling (bench/bench_sweep.py)", ""]
     if not sweep.available:
         return lines + [sweep.note + ".", ""]
-    lines += [f"{sweep.note}; MOTB-PBM geometry as bench_sweep.py sets it.", "",
-              "| execution | runs simulated | wall time [s] | runs/s |", "| --- | ---: | ---: | ---: |"]
-    lines += ["| " + " | ".join(row) + " |" for row in sweep.rows]
-    lines += ["", f"Scaling efficiency on 2 workers (rate(2) / (2 rate(serial))): {sweep.efficiency} "
-                  "(the cluster's start-up and the FMU shipping are inside the two-worker time).", ""]
-    return lines
+    lines += [f"{sweep.note}; bench_sweep.py's report follows as it wrote it.", ""]
+    lines += [line for line in sweep.lines]
+    return lines + [""]
 
 
 def render(info, results, failures, started, elapsed, load_start, load_end):

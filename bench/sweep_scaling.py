@@ -20,7 +20,7 @@ TIMEOUT = 240      # s
 class SweepResult:
     available: bool
     note: str
-    rows: list         # (execution, runs simulated, wall s, runs/s) as printed
+    lines: list        # bench_sweep.py's report without its title
     efficiency: str    # as printed, e.g. "45 %"
 
 
@@ -42,12 +42,11 @@ def measure(root, fmu):
             return SweepResult(False, f"bench/bench_sweep.py failed ({last}): skipped", [], "")
         with open(out, encoding="utf-8") as f:
             text = f.read()
-    rows = []
-    for line in text.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) == 4 and cells[0] and not cells[0].startswith("---") and cells[0] != "execution":
-            rows.append(tuple(cells))
+    # bench_sweep.py's own report, under this file's heading: its layout is its owner's to change
+    body = [line for line in text.splitlines() if not line.startswith("# ")]
+    while body and not body[0].strip():
+        body.pop(0)
     m = re.search(r"efficiency on 2 workers:\s*([0-9.]+\s*%)", text)
-    if not rows or m is None:
+    if not any(line.startswith("|") for line in body) or m is None:
         return SweepResult(False, "bench/bench_sweep.py wrote a report this runner cannot read: skipped", [], "")
-    return SweepResult(True, f"{GRID} x {GRID} runs each way, one run each (not a median)", rows, m.group(1))
+    return SweepResult(True, f"{GRID} x {GRID} runs each way, one run each (not a median)", body, m.group(1))
