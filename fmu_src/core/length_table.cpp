@@ -134,15 +134,14 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
     }
     // The grid: halve the spacing until every cell midpoint agrees with the
     // panels; when that would not fit the memory cap, steps use the panels.
+    // Cubic Hermite converges like h^4 (measured: 16x per halving), which
+    // tells early when the finest affordable spacing cannot reach the tolerance.
     const double range = L2e_max - L2e_min;
+    const double row_bytes = 2.0 * width_ * sizeof(double);
+    const double h_finest = range / std::floor(kMaxGridBytes / row_bytes - 1.0);
     for (double h = range / std::ceil(range / 0.05);; h *= 0.5) {
-        const std::size_t bytes = 2 * (static_cast<std::size_t>(std::lround(range / h)) + 1) * width_ * sizeof(double);
-        if (bytes > kMaxGridBytes) {
-            grid_.clear();
-            grid_.shrink_to_fit();
-            cells_ = 0;
-            h_ = 0.0;
-            grid_error_ = 0.0;
+        if (h < h_finest) {
+            drop_grid();
             break;
         }
         build_grid(h);
@@ -156,7 +155,20 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
             grid_error_ = std::max(grid_error_, length_data_deviation(b_, b0, t0, b1, t1));
         }
         if (grid_error_ < kGridTolerance) break;
+        const double best_reachable = grid_error_ * std::pow(h_finest / h_, 4);
+        if (best_reachable > 0.5 * kGridTolerance) {
+            drop_grid();
+            break;
+        }
     }
+}
+
+void LengthTable::drop_grid() {
+    grid_.clear();
+    grid_.shrink_to_fit();
+    cells_ = 0;
+    h_ = 0.0;
+    grid_error_ = 0.0;
 }
 
 void LengthTable::build_grid(double h) {

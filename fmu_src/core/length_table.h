@@ -64,6 +64,7 @@ private:
     void interpolate_panel(const double* rows, double lo, double hi, double L2e, double* out) const;
     std::size_t panel_of(double L2e) const;
     void build_grid(double h);
+    void drop_grid();
     double deviation(const std::vector<double>& samples, double lo, double hi, double L2e) const;
 
     BeamSegments b_;

@@ -6,8 +6,9 @@ namespace tb {
 
 int quadrature_panels(double beta_max, double length) {
     // 12-point Gauss per panel; a product of two modes oscillates at up to
-    // 2 beta_max, keep its phase advance per panel below ~3 rad.
-    const int p = static_cast<int>(std::ceil(2.0 * beta_max * length / 3.0));
+    // 2 beta_max. The rule is exact to degree 23, so a phase advance of 6 rad
+    // per panel leaves ~(3^24 / 24!) ~ 1e-12 of the integral.
+    const int p = static_cast<int>(std::ceil(2.0 * beta_max * length / 6.0));
     return p < 1 ? 1 : p;
 }
 

@@ -35,7 +35,8 @@ void shape_derivatives(const BeamSegments& b, const S& omega, const std::array<S
                        bool telescopic, int orders, S* out) {
     using std::exp;
     using std::sqrt;
-    const double kappa = telescopic ? std::pow(b.rhoA2 / b.EI2, 0.25) : std::pow(b.rhoA1 / b.EI1, 0.25);
+    // beta = (omega^2 rhoA / EI)^(1/4); two square roots instead of pow (hot path).
+    const double kappa = telescopic ? std::sqrt(std::sqrt(b.rhoA2 / b.EI2)) : std::sqrt(std::sqrt(b.rhoA1 / b.EI1));
     const S beta = kappa * sqrt(omega);
     const S xi = telescopic ? x - S(b.L1) : x;
     const S len = telescopic ? l2 : S(b.L1);

@@ -185,9 +185,18 @@ std::vector<Mode> stepped_modes(const BeamSegments& b, double L2e, int n) {
     for (int i = 0; i < n; ++i) {
         Mode& md = modes[i];
         md.omega = omegas[i];
+        // The mode is the null vector of the boundary system at its root; a
+        // rank-revealing LU finds it at a tenth of the cost of an SVD.
         const Mat8 A = boundary_system(b, L2e, md.omega);
-        Eigen::JacobiSVD<Mat8> svd(A, Eigen::ComputeFullV);
-        const Eigen::Matrix<double, 8, 1> c = svd.matrixV().col(7);
+        Eigen::FullPivLU<Mat8> lu(A);
+        lu.setThreshold(1e-10);
+        Eigen::Matrix<double, 8, 1> c;
+        if (lu.dimensionOfKernel() == 1) {
+            c = lu.kernel().col(0);
+        } else {
+            Eigen::JacobiSVD<Mat8> svd(A, Eigen::ComputeFullV);
+            c = svd.matrixV().col(7);
+        }
         for (int k = 0; k < 8; ++k) md.coef[k] = c[k];
         // Unit modal mass of the beam alone, then U''(0) > 0.
         const double mass = modal_mass_of_shape(b, L2e, md);
