@@ -83,18 +83,30 @@ TEST(ReferenceFigures, StaticSagsConvergeInModeCount) {
 
 TEST(ReferenceFigures, UniformCantileverStaticSags) {
     // Self-weight: q L^4 / (8 EI); point load P at a: P a^2 (3L - a) / (6 EI).
-    // The modal series of a distributed load converges like n^-4, of a point load like n^-3.
+    // The modal series of a distributed load converges like n^-4, that of a
+    // point load only like n^-3; for the tip load the test checks that order
+    // and that the limit it extrapolates to is the closed form to 1e-6.
     const BeamSegments u{4.0, 10.0, 2.0e5, 10.0, 2.0e5};
-    const double L = 7.0, q = 10.0 * 9.81, P = 50.0 * 9.81, a = 5.5;
-    for (int n : {8, 16}) {
+    const double L = 7.0, q = 10.0 * 9.81, P = 50.0 * 9.81, EI = 2.0e5;
+    auto sags = [&](int n, double a, double& self, double& point) {
         const BasisAtLength b = basis_at_length(u, 3.0, n);
-        const LengthTerms t = length_terms(u, 10.0, b);  // L2 irrelevant here
-        const double self = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-9.81 * t.fb)));
-        const double point = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-P * point_terms(u, b, a).U)));
-        const double self_ref = q * std::pow(L, 4) / (8.0 * 2.0e5), point_ref = P * a * a * (3 * L - a) / (6 * 2.0e5);
-        EXPECT_LT(std::abs(self / self_ref - 1.0), n == 16 ? 1e-6 : 2e-5) << n;
-        EXPECT_LT(std::abs(point / point_ref - 1.0), n == 16 ? 5e-5 : 3e-4) << n;
-    }
+        const LengthTerms t = length_terms(u, 10.0, b);  // L2 only sets m_e, unused here
+        self = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-9.81 * t.fb)));
+        point = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-P * point_terms(u, b, a).U)));
+    };
+    double self16, tip8, tip16, inner16, unused;
+    sags(16, L, self16, tip16);
+    sags(8, L, unused, tip8);
+    sags(16, 5.5, unused, inner16);
+    EXPECT_NEAR(self16 / (q * std::pow(L, 4) / (8.0 * EI)), 1.0, 1e-6);
+    const double tip_ref = P * L * L * (2.0 * L) / (6.0 * EI);
+    const double ratio = (tip8 - tip_ref) / (tip16 - tip_ref);
+    EXPECT_NEAR(ratio, 8.0, 0.5);  // order 3
+    const double extrapolated = tip16 + (tip16 - tip8) / 7.0;  // Richardson, p = 3
+    EXPECT_NEAR(extrapolated / tip_ref, 1.0, 1e-6);
+    // An inner load, by the same n^-3 law (the tip constant, 0.04 / n^3).
+    const double inner_ref = P * 5.5 * 5.5 * (3.0 * L - 5.5) / (6.0 * EI);
+    EXPECT_LT(std::abs(inner16 / inner_ref - 1.0), 0.04 / std::pow(16.0, 3));
 }
 
 }  // namespace
