@@ -50,10 +50,11 @@ def _grid(rows, key, factor):
     return vP, vB, grid
 
 
-def draw_map(rows, names, key, label, unit, factor, front, path):
+def draw_map(rows, names, key, label, unit, factor, front, vibration_key, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    labels = {k: text for k, text, _, _ in METRICS}
     rows, note = _slice(rows, names)
     vP, vB, grid = _grid(rows, key, factor)
     fig, ax = plt.subplots(figsize=(6.4, 4.8), constrained_layout=True)
@@ -77,13 +78,14 @@ def draw_map(rows, names, key, label, unit, factor, front, path):
     in_slice = {(r["v_P"], r["v_B"]) for r in rows}
     marked = [r for r in front if (r["v_P"], r["v_B"]) in in_slice and r in rows]
     if marked:
-        ax.scatter([r["v_P"] for r in marked], [r["v_B"] for r in marked], marker="o", s=90,
-                   facecolors="none", edgecolors="red", linewidths=1.5, label="Pareto front")
+        ax.scatter([r["v_P"] for r in marked], [r["v_B"] for r in marked], marker="o", s=260,
+                   facecolors="none", edgecolors="red", linewidths=1.2,
+                   label=f"Pareto front, time against {labels[vibration_key]}")
     ax.set_xlabel("v_P [m/s] (mass on its beam)")
     ax.set_ylabel("v_B [m/s] (extension)")
     ax.set_title(f"{label}{note}", fontsize=10)
     if marked or any(r["status"] != "ok" for r in rows):
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, fontsize=8, frameon=False)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, fontsize=8, frameon=False)
     _save(fig, path)
     return path
 
@@ -126,7 +128,7 @@ def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destina
     if not rows:
         return paths
     for key, label, unit, factor in METRICS:
-        paths.append(draw_map(rows, names, key, label, unit, factor, front,
+        paths.append(draw_map(rows, names, key, label, unit, factor, front, vibration_key,
                               os.path.join(out, f"sweep_map_{key}.png")))
     paths.append(draw_front(rows, front, time_key, vibration_key, os.path.join(out, "sweep_pareto.png")))
     return paths
