@@ -64,20 +64,12 @@ function(tb_strict target)
     VISIBILITY_INLINES_HIDDEN ON)
 endfunction()
 
-set(TB_SANITIZER_FLAGS "")
 if(TB_SANITIZE)
-  list(APPEND TB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-       -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
-if(TB_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TB_FUZZ needs clang (CXX=clang++); this is ${CMAKE_CXX_COMPILER_ID}")
-  endif()
-  list(APPEND TB_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
-endif()
-if(TB_SANITIZER_FLAGS)
-  add_compile_options(${TB_SANITIZER_FLAGS})
-  add_link_options(${TB_SANITIZER_FLAGS})
+if(TB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TB_FUZZ needs clang (CXX=clang++); this is ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
 # ---------------------------------------------------------------- physics core
@@ -111,6 +103,12 @@ target_include_directories(tb_fmi PUBLIC
 target_include_directories(tb_fmi SYSTEM PUBLIC "${FMI2_INCLUDE_DIR}")
 target_link_libraries(tb_fmi PUBLIC tb_core)
 tb_strict(tb_fmi)
+if(TB_FUZZ)
+  # Coverage feedback for libFuzzer from the wrapper, whose branches the
+  # fuzzers are after; the core's numerics stay uninstrumented (comparison
+  # tracing in its inner loops would cost most of the executions).
+  target_compile_options(tb_fmi PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # ---------------------------------------------------------------- the shared library
 add_library(TelescopicBeam MODULE $<TARGET_OBJECTS:tb_fmi>)

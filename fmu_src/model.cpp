@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "beam_model.h"
@@ -25,6 +26,18 @@ struct Snapshot {
     double start_time = 0.0;
     tb::IntegratorState integrator;  // only when stepping
 };
+
+// The Real outputs that are not finite ("" when all are): the FMU never hands
+// out a NaN, whatever parameters the core admitted.
+std::string non_finite_outputs(const tb::Outputs& o) {
+    std::string names;
+    const std::pair<const char*, double> all[] = {
+        {"u_tip", o.u_tip}, {"v_tip", o.v_tip}, {"a_tip", o.a_tip}, {"u_static", o.u_static}, {"u_dyn", o.u_dyn},
+        {"u_P", o.u_P},     {"x_P", o.x_P},     {"L2e", o.L2e},     {"L_tip", o.L_tip},       {"f1", o.f1}};
+    for (const auto& [name, value] : all)
+        if (!std::isfinite(value)) names += (names.empty() ? "" : ", ") + std::string(name);
+    return names;
+}
 
 bool same_parameters(const tb::Parameters& a, const tb::Parameters& b) {
     return a.L1 == b.L1 && a.L2 == b.L2 && a.rhoA1 == b.rhoA1 && a.rhoA2 == b.rhoA2 && a.EI1 == b.EI1 &&
@@ -261,14 +274,20 @@ public:
         if (stepping_ || (beam_ && !dirty_ && start_time == start_time_)) return {};
         std::vector<std::string> errors = tb::parameter_errors(params_);
         if (!errors.empty()) return errors;
+        beam_.reset();
+        std::unique_ptr<tb::BeamModel> built;
         try {
             // The inputs set so far are the drive speeds at start_time (MODEL.md
             // section 7: drives already at speed, no ramp from zero).
-            beam_ = std::make_unique<tb::BeamModel>(params_, inputs_, start_time);
+            built = std::make_unique<tb::BeamModel>(params_, inputs_, start_time);
         } catch (const std::exception& e) {
-            beam_.reset();
             return {std::string("the model could not be built: ") + e.what()};
         }
+        const std::string bad = non_finite_outputs(built->outputs());
+        if (!bad.empty())
+            return {"the initial state has non-finite outputs (" + bad +
+                    "): the parameters are outside what the model can compute"};
+        beam_ = std::move(built);
         start_time_ = start_time;
         dirty_ = false;
         return {};
@@ -282,8 +301,17 @@ public:
         StepResult result;
         const bool was_on_telescopic = beam_->outputs().on_telescopic;
         const bool was_at_stop = beam_->outputs().at_end_stop;
+        // Plain data, no allocation: what the getters show if this step fails.
+        const tb::Outputs before = beam_->outputs();
         tb::StepReport report = beam_->advance(h, inputs_);
+        if (report.ok && !non_finite_outputs(beam_->outputs()).empty()) {
+            report.ok = false;
+            report.message = "the outputs became non-finite (" + non_finite_outputs(beam_->outputs()) +
+                             "); they keep their last finite values";
+        }
         if (!report.ok) {
+            frozen_outputs_ = before;
+            frozen_ = true;
             result.status = StepStatus::error;
             result.message = std::move(report.message);
             return result;
@@ -327,12 +355,17 @@ public:
         inputs_ = s.inputs;
         stepping_ = s.stepping;
         start_time_ = s.start_time;
+        frozen_ = false;
         return "";
     }
 
 private:
     // Before the model is built the outputs read as zeros, never garbage.
-    const tb::Outputs& outputs() const { return beam_ ? beam_->outputs() : no_outputs_; }
+    // After a failed step: the last finite outputs, whatever the core holds.
+    const tb::Outputs& outputs() const {
+        if (frozen_) return frozen_outputs_;
+        return beam_ ? beam_->outputs() : no_outputs_;
+    }
 
     template <class T>
     void set_parameter(T& field, T value) {
@@ -349,7 +382,13 @@ private:
     // otherwise builds one for the state's parameters (a fresh instance).
     // Leaves beam_ untouched on failure.
     std::string restore_integrator(const Snapshot& s) {
-        if (beam_ && same_parameters(beam_->parameters(), s.params)) return beam_->restore(s.integrator);
+        if (beam_ && same_parameters(beam_->parameters(), s.params)) {
+            const tb::IntegratorState previous = beam_->state();
+            std::string error = beam_->restore(s.integrator);
+            if (error.empty()) error = finite_outputs_problem(*beam_);
+            if (!error.empty()) beam_->restore(previous);  // it was a valid state of this model
+            return error;
+        }
         std::unique_ptr<tb::BeamModel> fresh;
         try {
             fresh = std::make_unique<tb::BeamModel>(s.params, s.integrator.last_inputs, s.start_time);
@@ -357,9 +396,15 @@ private:
             return std::string("the state's model could not be built: ") + e.what();
         }
         std::string error = fresh->restore(s.integrator);
+        if (error.empty()) error = finite_outputs_problem(*fresh);
         if (!error.empty()) return error;
         beam_ = std::move(fresh);
         return "";
+    }
+
+    static std::string finite_outputs_problem(const tb::BeamModel& beam) {
+        const std::string bad = non_finite_outputs(beam.outputs());
+        return bad.empty() ? "" : "the state gives non-finite outputs (" + bad + ")";
     }
 
     void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop) const {
@@ -380,6 +425,8 @@ private:
     bool stepping_ = false;
     double start_time_ = 0.0;
     const tb::Outputs no_outputs_{};
+    tb::Outputs frozen_outputs_{};
+    bool frozen_ = false;  // a step failed: the getters show frozen_outputs_
 };
 
 }  // namespace

@@ -161,3 +161,60 @@ def test_rejected_set_changes_nothing(new_slave):
         s.fmu.setReal([s.vr["m_P"], s.vr["g"]], [300.0, math.nan])
     # The getters still work in the error state.
     assert s.real("m_P", "g") == [400.0, 9.81]
+
+
+def test_parameters_the_model_cannot_compute_give_an_error_not_nan(new_slave):
+    # Densities and stiffnesses near the bottom of the double range: the core
+    # admits them (positive, finite), its outputs would be NaN; the adapter
+    # refuses the initialization instead of handing NaN to the master.
+    s = new_slave()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(rhoA1=2.8e-302, rhoA2=2e-314, EI1=6e-308, tabulate=False)
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    assert "non-finite outputs" in s.text() or "could not be built" in s.text()
+    assert all(math.isfinite(x) for x in s.real("u_tip", "v_tip", "f1"))
+
+
+HANG_PROBE = r"""
+import sys
+sys.path.insert(0, sys.argv[1])
+from conftest import Slave
+from fmpy import read_model_description
+s = Slave(sys.argv[3], read_model_description(sys.argv[2]))
+s.fmu.setupExperiment(startTime=0.0)
+s.fmu.enterInitializationMode()
+s.set(EI2=float(sys.argv[4]), tabulate=False)
+try:
+    s.fmu.exitInitializationMode()
+    print("accepted")
+except Exception:
+    print("refused")
+"""
+
+
+@pytest.mark.xfail(strict=True, reason="KNOWN CORE ISSUE (reported): tb::parameter_errors admits segment "
+                   "wavenumbers ~1e8 apart and the root search then hangs; remove this marker and "
+                   "tests/fuzz/known_core_limits.h once it refuses them")
+def test_extreme_stiffness_ratio_is_refused_promptly(fmu_path, fmu_dir):
+    import subprocess
+    import sys
+    from pathlib import Path
+    try:
+        done = subprocess.run([sys.executable, "-c", HANG_PROBE, str(Path(__file__).parent), fmu_path, fmu_dir,
+                               "1e-30"], capture_output=True, text=True, timeout=20)
+    except subprocess.TimeoutExpired:
+        pytest.fail("fmi2ExitInitializationMode with EI2 = 1e-30 did not return within 20 s")
+    assert done.stdout.strip() == "refused"
+
+
+@pytest.mark.xfail(strict=True, reason="KNOWN CORE ISSUE (reported): tb::parameter_errors admits rhoA2 = 2e-314 "
+                   "(a subnormal density) and the boom then sags upward")
+def test_subnormal_density_is_refused(new_slave):
+    s = new_slave()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(rhoA2=2e-314)
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()

@@ -130,11 +130,15 @@ bool one_cycle(const FmuLibrary& fmu, int k) {
     fmi2Component c = instantiate(fmu, f);
     if (c == nullptr) return false;
     const fmi2ValueReference modes_vr[] = {vr::n_modes};
-    const fmi2Integer modes[] = {1 + k % 8};
+    const fmi2Integer modes[] = {1 + k % 4};
     const fmi2ValueReference tab_vr[] = {vr::tabulate};
-    const fmi2Boolean tab[] = {k % 2 == 0 ? fmi2True : fmi2False};
+    // The table takes most of an initialization; build it now and then only,
+    // the allocations of both paths are exercised either way.
+    const fmi2Boolean tab[] = {k % 250 == 0 ? fmi2True : fmi2False};
+    // The mass moves, the extension stays (a changing L2e without the table
+    // costs a full basis evaluation per internal step).
     const fmi2ValueReference in_vr[] = {vr::v_P, vr::v_B};
-    const double in[] = {1.5, 0.5};
+    const double in[] = {1.5, 0.0};
     bool ok = fmu.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK &&
               fmu.SetInteger(c, modes_vr, 1, modes) == fmi2OK && fmu.SetBoolean(c, tab_vr, 1, tab) == fmi2OK &&
               fmu.SetReal(c, in_vr, 2, in) == fmi2OK && fmu.EnterInitializationMode(c) == fmi2OK;

@@ -1,0 +1,92 @@
+// libFuzzer target over fmi2DeSerializeFMUstate (and fmi2SetFMUstate of what
+// it accepts). Input: one mode byte, then the bytes.
+//   even mode: the bytes as they come (truncated, padded, random, ...);
+//   odd mode:  magic, version, length and checksum rewritten to match, so
+//              the fuzzer reaches the checks of the state itself (GUID,
+//              machine state, parameters, modal coordinates).
+// Oracles: a refusal is fmi2Error with a logged message and leaves the
+// instance able to take a good state again; an accepted state steps to
+// finite outputs; no sanitizer report.
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "byte_stream.h"
+#include "fmu_state.h"
+#include "fuzz_master.h"
+#include "known_core_limits.h"
+
+namespace {
+
+std::vector<std::uint8_t> with_consistent_header(const std::uint8_t* data, std::size_t size) {
+    std::vector<std::uint8_t> bytes(data, data + size);
+    if (bytes.size() < 20) bytes.resize(20, 0);
+    const std::uint32_t magic = tb_fmi::kStateMagic, version = tb_fmi::kStateFormatVersion;
+    const std::uint64_t length = bytes.size();
+    std::memcpy(&bytes[0], &magic, 4);
+    std::memcpy(&bytes[4], &version, 4);
+    std::memcpy(&bytes[8], &length, 8);
+    const std::uint32_t crc = tb_fmi::crc32(bytes.data(), bytes.size() - 4);
+    std::memcpy(&bytes[bytes.size() - 4], &crc, 4);
+    return bytes;
+}
+
+// The four material parameters of a state with the wrapper's 38-character
+// GUID (layout: fmu_src/fmi/fmu_state.h, then tb::Parameters in order).
+bool materials_within_known_core_limits(const std::vector<std::uint8_t>& bytes) {
+    const std::size_t parameters = 16 + 4 + 38 + 4 + 8 + 1 + 8;
+    if (bytes.size() < parameters + 6 * 8) return true;
+    double p[6];
+    std::memcpy(p, &bytes[parameters], sizeof p);  // L1, L2, rhoA1, rhoA2, EI1, EI2
+    return fuzz::within_known_core_limits(p[2], p[4], p[3], p[5]);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size < 1) return 0;
+    const bool fix_header = (data[0] & 1u) != 0;
+    std::vector<std::uint8_t> bytes =
+        fix_header ? with_consistent_header(data + 1, size - 1) : std::vector<std::uint8_t>(data + 1, data + size);
+    if (!materials_within_known_core_limits(bytes)) return -1;  // see known_core_limits.h
+
+    fuzz::LogCount log;
+    const fmi2CallbackFunctions f = fuzz::callbacks(&log);
+    fmi2Component c = fuzz::instantiate(f);
+    if (c == nullptr) fuzz::finding("instantiate failed");
+    const fmi2ValueReference tabulate[] = {tb_fmi::vr::tabulate};
+    const fmi2Boolean off[] = {fmi2False};
+    fmi2SetBoolean(c, tabulate, 1, off);  // a good state that builds fast
+    fmi2FMUstate good = nullptr;
+    if (fmi2GetFMUstate(c, &good) != fmi2OK) fuzz::finding("fmi2GetFMUstate of a fresh instance failed");
+
+    fmi2FMUstate state = nullptr;
+    const int errors_before = log.errors;
+    const fmi2Status s = fmi2DeSerializeFMUstate(c, reinterpret_cast<const fmi2Byte*>(bytes.data()), bytes.size(),
+                                                 &state);
+    fuzz::expect_status(s);
+    if (s == fmi2Error) {
+        if (log.errors == errors_before) fuzz::finding("fmi2DeSerializeFMUstate failed without a message");
+        if (state != nullptr) fuzz::finding("a refused state was handed out");
+    } else if (s == fmi2OK) {
+        const fmi2Status set = fmi2SetFMUstate(c, state);
+        fuzz::expect_status(set);
+        fuzz::expect_finite_outputs(c);
+        fmi2Real t = 0.0;
+        if (set == fmi2OK && fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &t) == fmi2OK) {
+            // Two short steps from the restored time (errors are allowed,
+            // non-finite outputs are not).
+            for (int k = 0; k < 2; ++k) {
+                fuzz::expect_status(fmi2DoStep(c, t, 0.002, fmi2False));
+                t += 0.002;
+                fuzz::expect_finite_outputs(c);
+            }
+        }
+        fmi2FreeFMUstate(c, &state);
+    }
+    // Whatever happened, the instance takes the good state again.
+    if (fmi2SetFMUstate(c, good) != fmi2OK) fuzz::finding("the instance no longer takes a good state");
+    fmi2FreeFMUstate(c, &good);
+    fmi2FreeInstance(c);
+    return 0;
+}

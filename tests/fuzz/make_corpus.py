@@ -1,0 +1,82 @@
+"""Writes the seed corpora of the fuzz targets (committed under corpus/):
+real serialized states from the built FMU for fuzz_deserialize, and a few
+call programs for fuzz_call_sequence. Run after changing the state format:
+
+    .venv/bin/python tests/fuzz/make_corpus.py build/TelescopicBeam.fmu
+"""
+
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+from conftest import Slave  # noqa: E402
+
+
+def states(fmu_path):
+    from fmpy import extract, read_model_description
+    md = read_model_description(fmu_path)
+    unzip = extract(fmu_path)
+    out = {}
+
+    def take(name, s):
+        out[name] = s.fmu.serializeFMUstate(s.fmu.getFMUstate())
+
+    s = Slave(unzip, md)
+    s.set(tabulate=False, n_modes=3)
+    take("instantiated", s)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(v_P=1.5, v_B=0.5)
+    take("initialization", s)
+    s.fmu.exitInitializationMode()
+    for k in range(5):
+        s.fmu.doStep(k * 0.01, 0.01)
+    take("stepping", s)
+    s.fmu.setRealInputDerivatives([s.vr["v_B"]], [1], [0.5])
+    s.fmu.doStep(0.05, 0.01)
+    take("derivatives", s)
+    s.fmu.terminate()
+    take("terminated", s)
+    s.free()
+    return out
+
+
+# Byte programs (see Program in fuzz_call_sequence.cpp): op byte, then its arguments.
+SETUP = [0, 0, 0, 0, 0, 0]          # setupExperiment(start 0, no stop, no tolerance)
+ENTER, EXIT = [1], [2]
+SET_VP = [4, 0, 5]                  # v_P = 1.5
+SET_VB = [4, 1, 3]                  # v_B = 0.5
+STEP = [3, 0, 1, 0]                 # doStep(now, 0.01)
+GET_OUTPUTS = [7]
+PROGRAMS = {
+    "normal_run": SETUP + ENTER + SET_VP + SET_VB + EXIT + STEP * 5 + GET_OUTPUTS,
+    "rollback": SETUP + ENTER + SET_VP + EXIT + STEP * 2 + [8, 0] + STEP * 3 + [9, 0] + STEP + GET_OUTPUTS,
+    "serialize": SETUP + ENTER + EXIT + STEP + [8, 0] + [11, 0, 0, 1] + [9, 1] + STEP + GET_OUTPUTS,
+    "reset_again": SETUP + ENTER + EXIT + STEP + [12] + SETUP + ENTER + EXIT + STEP + [13] + GET_OUTPUTS,
+    "bad_values": SETUP + ENTER + [4, 3, 22] + EXIT + [5, 0, 9] + STEP,
+    "derivatives": SETUP + ENTER + EXIT + [15, 0, 1, 4] + STEP * 3 + GET_OUTPUTS,
+    "logging": [14, 3, 2, 1, 1] + SETUP + ENTER + EXIT + STEP,
+}
+
+
+def main(argv):
+    if len(argv) != 2:
+        print("usage: make_corpus.py build/TelescopicBeam.fmu", file=sys.stderr)
+        return 2
+    target = HERE / "corpus" / "fuzz_deserialize"
+    target.mkdir(parents=True, exist_ok=True)
+    for name, data in states(argv[1]).items():
+        (target / f"raw_{name}").write_bytes(b"\x00" + data)
+        (target / f"fixed_{name}").write_bytes(b"\x01" + data)
+    (target / "raw_truncated").write_bytes(b"\x00" + data[: len(data) // 2])
+    programs = HERE / "corpus" / "fuzz_call_sequence"
+    programs.mkdir(parents=True, exist_ok=True)
+    for name, program in PROGRAMS.items():
+        (programs / name).write_bytes(bytes(program))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
