@@ -160,6 +160,10 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
             drop_grid();
             break;
         }
+        // Jump to the spacing the h^4 law predicts, rounded
+        // to a power-of-two fraction of this one; the next pass verifies it.
+        const double predicted = h_ * std::pow(kGridTolerance / grid_error_, 0.25);
+        while (h * 0.5 > predicted && h * 0.5 >= h_finest) h *= 0.5;
     }
 }
 
