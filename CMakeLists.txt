@@ -43,7 +43,7 @@ if(NOT FMI2_INCLUDE_DIR)
   if(NOT _fmpy_found EQUAL 0 OR NOT EXISTS "${_fmpy_c_code}/fmi2Functions.h")
     message(FATAL_ERROR
       "The FMI 2.0 headers come from fmpy, which the Python found here "
-      "(${Python3_EXECUTABLE}) does not have. Run 'make .venv' (or: python3 -m venv .venv && "
+      "(${Python3_EXECUTABLE}) does not have. Run 'make venv' (or: python3 -m venv .venv && "
       ".venv/bin/pip install -r requirements.txt), or pass -DPython3_EXECUTABLE=<python with fmpy>, "
       "or -DFMI2_INCLUDE_DIR=<folder with fmi2Functions.h>.")
   endif()

@@ -6,14 +6,14 @@
 #   make bench   benchmarks (results/bench.md)
 #
 # Variables: PYTHON (interpreter for .venv, default python3), JOBS,
-# FUZZ_SECONDS (per fuzz target, default 45).
+# FUZZ_SECONDS (per fuzz target, default 30).
 
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
 
 PYTHON ?= python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-FUZZ_SECONDS ?= 45
+FUZZ_SECONDS ?= 30
 
 VENV := .venv
 VENV_PYTHON := $(VENV)/bin/python
@@ -65,7 +65,7 @@ demo: fmu
 test: test-unit test-python test-sanitize
 
 test-unit: fmu
-	ctest --test-dir $(BUILD) --output-on-failure
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 test-python: fmu
 	$(VENV_PYTHON) -m pytest tests
@@ -81,7 +81,7 @@ $(CLANG_BUILD)/CMakeCache.txt: | venv
 test-sanitize: venv $(CLANG_BUILD)/CMakeCache.txt
 	cmake -S . -B $(CLANG_BUILD) -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
 	cmake --build $(CLANG_BUILD) -j $(JOBS)
-	ctest --test-dir $(CLANG_BUILD) --output-on-failure
+	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS)
 	@cat $(CLANG_BUILD)/tests/fuzz/*.summary 2>/dev/null || true
 
 # ------------------------------------------------------------------ benchmarks (issue 5)

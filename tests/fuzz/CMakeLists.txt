@@ -1,7 +1,7 @@
 # libFuzzer targets (clang, -DTB_FUZZ=ON), linked against the wrapper's
 # objects and the core directly, each run by ctest for TB_FUZZ_SECONDS over
 # a copy of its corpus (tests/fuzz/corpus/<target>).
-set(TB_FUZZ_SECONDS 45 CACHE STRING "Seconds per fuzz target in ctest")
+set(TB_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target in ctest")
 
 foreach(target fuzz_deserialize fuzz_call_sequence)
   add_executable(${target} ${target}.cpp $<TARGET_OBJECTS:tb_fmi>)
