@@ -18,7 +18,7 @@ FUZZ_SECONDS ?= 30
 VENV := .venv
 VENV_PYTHON := $(VENV)/bin/python
 BUILD := build
-CLANG_BUILD := build-clang
+CLANG_BUILD := $(BUILD)/clang
 FMU := $(BUILD)/TelescopicBeam.fmu
 
 # What the build and the tests need from Debian (clang and its runtime for the
@@ -57,9 +57,11 @@ fmu: venv $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
+# The sweep runs before validate so that report.md includes its map (issue 6).
 demo: fmu
 	$(VENV_PYTHON) -m harness table
 	$(VENV_PYTHON) -m harness figures
+	$(VENV_PYTHON) -m harness sweep --start 18.5 --dest 15.5 --tip0 18.5 --vP=-2:0:9 --vB=-0.5:0.5:9 --out results/sweep
 	$(VENV_PYTHON) -m harness validate
 
 test: test-unit test-python test-sanitize
@@ -71,8 +73,8 @@ test-python: fmu
 	$(VENV_PYTHON) -m pytest tests
 
 # The core and the wrapper under AddressSanitizer + UndefinedBehaviorSanitizer
-# (clang): the core's unit tests, the driver's 1000 instance lives under
-# LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS.
+# (clang, in build/clang): the core's unit tests, the driver's 1000 instance
+# lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS.
 $(CLANG_BUILD)/CMakeCache.txt: | venv
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) \
@@ -93,4 +95,4 @@ bench: fmu
 	fi
 
 clean:
-	rm -rf $(BUILD) $(CLANG_BUILD)
+	rm -rf $(BUILD)

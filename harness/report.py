@@ -4,6 +4,7 @@ import os
 
 from harness.cases import CASES, JOINT_OFFSET
 from harness.figures import FIGURES, U_DYN_FIGURE, figure_filename
+from harness.sweep_report import sweep_section
 from harness.io import write_text
 from harness.metrics import METRICS
 from harness.simulate import COMMUNICATION_STEP
@@ -261,6 +262,7 @@ def render_report(validation, out):
               "Peak-to-peak u_dyn during the motion in each variant of the claims table, and for "
               "comparison in the settle window after the stop (formulation 1):", "",
               _formulation_table(validation), ""]
+    lines += sweep_section(out)
     lines += _validation_section(validation)
     return "\n".join(lines) + "\n"
 

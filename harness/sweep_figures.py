@@ -103,9 +103,26 @@ def draw_front(rows, front, time_key, vibration_key, path):
                s=12, color="0.6", label="runs")
     ax.plot([r[time_key] * t_factor for r in front], [r[vibration_key] * v_factor for r in front],
             "o-", color="red", label="Pareto front")
+    # Vibrations span decades: a log axis keeps the front readable. Labels only
+    # where they do not run into the previous one (axes-fraction distance).
+    values = [r[vibration_key] * v_factor for r in ok if r[vibration_key] > 0]
+    if values and max(values) > 20 * min(values):
+        ax.set_yscale("log")
+    times = [r[time_key] * t_factor for r in ok] or [0.0, 1.0]
+    t_span = (max(times) - min(times)) or 1.0
+    logy = ax.get_yscale() == "log"
+    ys = [math.log10(v) if logy else v for v in values] or [0.0, 1.0]
+    y_span = (max(ys) - min(ys)) or 1.0
+    last = None
     for r in front:
-        ax.annotate(f"({r['v_P']:g}, {r['v_B']:g})", (r[time_key] * t_factor, r[vibration_key] * v_factor),
-                    textcoords="offset points", xytext=(4, 4), fontsize=7)
+        x, y = r[time_key] * t_factor, r[vibration_key] * v_factor
+        if logy and y <= 0:
+            continue
+        here = ((x - min(times)) / t_span, ((math.log10(y) if logy else y) - min(ys)) / y_span)
+        if last is not None and math.hypot(here[0] - last[0], here[1] - last[1]) < 0.08:
+            continue
+        ax.annotate(f"({r['v_P']:g}, {r['v_B']:g})", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        last = here
     ax.set_xlabel(f"{t_label} [{t_unit}]")
     ax.set_ylabel(f"{v_label} [{v_unit}]")
     ax.set_title("time against vibration; labels (v_P, v_B) in m/s", fontsize=10)
