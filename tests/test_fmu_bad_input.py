@@ -164,16 +164,16 @@ def test_rejected_set_changes_nothing(new_slave):
 
 
 def test_parameters_the_model_cannot_compute_give_an_error_not_nan(new_slave):
-    # Densities and stiffnesses near the bottom of the double range: the core
-    # admits them (positive, finite), its outputs would be NaN; the adapter
-    # refuses the initialization instead of handing NaN to the master.
+    # Densities and stiffnesses near the bottom of the double range (found by
+    # fuzzing: they once gave NaN outputs): refused by name, with the range,
+    # before anything is computed, and no NaN reaches the master.
     s = new_slave()
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.set(rhoA1=2.8e-302, rhoA2=2e-314, EI1=6e-308, tabulate=False)
     with pytest.raises(FMICallException):
         s.fmu.exitInitializationMode()
-    assert "non-finite outputs" in s.text() or "could not be built" in s.text()
+    assert "rhoA1 = 2.8e-302 is out of range" in s.text() and "EI1 = " in s.text()
     assert all(math.isfinite(x) for x in s.real("u_tip", "v_tip", "f1"))
 
 
@@ -194,9 +194,6 @@ except Exception:
 """
 
 
-@pytest.mark.xfail(strict=True, reason="KNOWN CORE ISSUE (reported): tb::parameter_errors admits segment "
-                   "wavenumbers ~1e8 apart and the root search then hangs; remove this marker and "
-                   "tests/fuzz/known_core_limits.h once it refuses them")
 def test_extreme_stiffness_ratio_is_refused_promptly(fmu_path, fmu_dir):
     import subprocess
     import sys
@@ -209,8 +206,6 @@ def test_extreme_stiffness_ratio_is_refused_promptly(fmu_path, fmu_dir):
     assert done.stdout.strip() == "refused"
 
 
-@pytest.mark.xfail(strict=True, reason="KNOWN CORE ISSUE (reported): tb::parameter_errors admits rhoA2 = 2e-314 "
-                   "(a subnormal density) and the boom then sags upward")
 def test_subnormal_density_is_refused(new_slave):
     s = new_slave()
     s.fmu.setupExperiment(startTime=0.0)

@@ -17,11 +17,6 @@ std::string fmt(double x) {
     return s.str();
 }
 
-void require_positive(std::vector<std::string>& out, const char* name, double x) {
-    if (!(std::isfinite(x) && x > 0.0))
-        out.push_back(std::string(name) + " = " + fmt(x) + " is out of range: must be finite and > 0");
-}
-
 void require_in(std::vector<std::string>& out, const char* name, double x, double lo, double hi,
                 const std::string& why = "") {
     if (!(std::isfinite(x) && x >= lo && x <= hi))
@@ -33,12 +28,14 @@ void require_in(std::vector<std::string>& out, const char* name, double x, doubl
 
 std::vector<std::string> parameter_errors(const Parameters& p) {
     std::vector<std::string> e;
-    require_positive(e, "L1", p.L1);
-    require_positive(e, "L2", p.L2);
-    require_positive(e, "rhoA1", p.rhoA1);
-    require_positive(e, "rhoA2", p.rhoA2);
-    require_positive(e, "EI1", p.EI1);
-    require_positive(e, "EI2", p.EI2);
+    // Physical ranges wide enough for any boom, narrow enough that the
+    // eigenproblem stays computable (subnormal or astronomic values are refused).
+    require_in(e, "L1", p.L1, 1e-3, 1e3, "length, m");
+    require_in(e, "L2", p.L2, 1e-3, 1e3, "length, m");
+    require_in(e, "rhoA1", p.rhoA1, 1e-3, 1e6, "mass per length, kg/m");
+    require_in(e, "rhoA2", p.rhoA2, 1e-3, 1e6, "mass per length, kg/m");
+    require_in(e, "EI1", p.EI1, 1e-3, 1e13, "bending stiffness, N m2");
+    require_in(e, "EI2", p.EI2, 1e-3, 1e13, "bending stiffness, N m2");
     require_in(e, "m_P", p.m_P, 0.0, 1e7, "a mass, kg");
     require_in(e, "g", p.g, 0.0, 100.0, "gravity, m/s2");
     require_in(e, "dt", p.dt, 1e-7, 0.1, "internal step, s");
@@ -53,7 +50,16 @@ std::vector<std::string> parameter_errors(const Parameters& p) {
     if (s != 1 && s != 2)
         e.push_back("initial_state = " + std::to_string(s) +
                     " is out of range {1 (static equilibrium), 2 (undeformed at rest)}");
-    if (!e.empty()) return e;  // the geometry checks below need sane lengths
+    if (!e.empty()) return e;  // the checks below need sane values
+
+    // The segments' wavenumbers (rhoA/EI)^(1/4) at one frequency: a contrast
+    // beyond 100 (1e8 in rhoA/EI) is no telescopic boom, and the boundary
+    // system's scales would then span more than double precision resolves.
+    const double contrast = std::pow((p.rhoA2 * p.EI1) / (p.rhoA1 * p.EI2), 0.25);
+    if (!(contrast >= 1e-2 && contrast <= 1e2))
+        e.push_back("rhoA2/EI2 against rhoA1/EI1: the wavenumber ratio ((rhoA2 EI1)/(rhoA1 EI2))^(1/4) = " +
+                    fmt(contrast) + " is out of range [0.01, 100]");
+    if (!e.empty()) return e;
 
     if (!(std::isfinite(p.L_max) && p.L_max > p.L1))
         e.push_back("L_max = " + fmt(p.L_max) + " is out of range: must exceed L1 = " + fmt(p.L1));

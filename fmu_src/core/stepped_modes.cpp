@@ -60,12 +60,15 @@ Mat8 boundary_system(const BeamSegments& b, double L2e, double omega) {
 // Clamped-clamped natural frequencies of a uniform member below lambda = b l:
 // roots of cos(lambda) cosh(lambda) = 1, counted in closed form.
 int clamped_clamped_below(double lambda) {
-    const int j = static_cast<int>(std::floor(lambda / kPi));
+    // Counted in double: lambda / pi may exceed an int for extreme trial frequencies.
+    const double j = std::floor(lambda / kPi);
+    if (!(j < 1e9)) throw std::runtime_error("eigen_roots: trial frequency beyond any resolvable mode");
     // sign(1 - cosh cos), written as sign(1/cosh - cos) to avoid overflow.
     const double f = 1.0 / std::cosh(std::min(lambda, 700.0)) - std::cos(lambda);
     const int s = f > 0 ? 1 : (f < 0 ? -1 : 0);
-    const int pm = (j % 2 == 0) ? 1 : -1;
-    return j - (1 - pm * s) / 2;
+    const int jj = static_cast<int>(j);
+    const int pm = (jj % 2 == 0) ? 1 : -1;
+    return jj - (1 - pm * s) / 2;
 }
 
 // Dynamic stiffness of a uniform member, end DOFs (w0, w0', wl, wl'): the
@@ -163,7 +166,10 @@ std::vector<double> eigen_roots(const BeamSegments& b, double L2e, int n) {
     struct Bracket { double lo, hi; int clo, chi; };
     std::vector<Bracket> todo{{0.0, hi, 0, chi}};
     std::vector<double> roots(n, 0.0);
-    while (!todo.empty()) {
+    // Each root needs ~60 bisections at most (ratio 1.05 from a factor 2^40);
+    // a count that never isolates the roots is a fault, not a reason to spin.
+    for (long guard = 0; !todo.empty(); ++guard) {
+        if (guard > 4000L * (n + 1)) throw std::runtime_error("eigen_roots: the roots could not be isolated");
         Bracket br = todo.back();
         todo.pop_back();
         if (br.clo >= n || br.chi == br.clo) continue;

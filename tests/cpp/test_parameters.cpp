@@ -35,6 +35,10 @@ TEST(Parameters, EachBadValueIsNamed) {
         {[](Parameters& p) { p.xP0 = -0.1; }, "xP0 = -0.1"},
         {[](Parameters& p) { p.L2 = 12.0; }, "L2e_min = 0.5"},  // a = L1 - L2 + L2e < 0 at L2e_min
         {[](Parameters& p) { p.formulation = static_cast<Formulation>(3); }, "formulation = 3"},
+        {[](Parameters& p) { p.rhoA2 = 2e-314; }, "rhoA2 = "},  // subnormal: found by fuzzing
+        {[](Parameters& p) { p.EI1 = 1e20; }, "EI1 = 1e+20"},
+        // Wavenumbers 1e8 apart made the root search hang (found by fuzzing).
+        {[](Parameters& p) { p.EI2 = 1e-2; }, "wavenumber ratio"},
     };
     for (const Case& c : cases) {
         Parameters p;
