@@ -63,18 +63,6 @@ fmi2ValueReference pick_vr(Program& p, VarType type) {
     return 0;
 }
 
-// KNOWN CORE ISSUE (known_core_limits.h): a positive finite density or stiffness stays within a
-// factor 10 of the paper's, which keeps the wavenumber ratio within [1e-2, 1e2];
-// zero, negative and non-finite values still reach the FMU.
-void keep_materials_within_known_core_limits(fmi2ValueReference vr, double& x) {
-    double nominal = 0.0;
-    if (vr == vr::rhoA1) nominal = 85.0;
-    if (vr == vr::rhoA2) nominal = 46.0;
-    if (vr == vr::EI1 || vr == vr::EI2) nominal = 3.5e7;
-    if (nominal == 0.0 || !(std::isfinite(x) && x > 0.0)) return;
-    x = std::fmin(std::fmax(x, 0.1 * nominal), 10.0 * nominal);
-}
-
 struct Session {
     fuzz::LogCount log;
     fmi2CallbackFunctions f = fuzz::callbacks(&log);
@@ -129,8 +117,7 @@ void run_op(Session& s, Program& p) {
         }
         case 4: {
             const fmi2ValueReference vr[] = {pick_vr(p, VarType::real)};
-            double value[] = {p.real()};
-            keep_materials_within_known_core_limits(vr[0], value[0]);
+            const double value[] = {p.real()};
             status = fmi2SetReal(c, vr, 1, value);
             break;
         }

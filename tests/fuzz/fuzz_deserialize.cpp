@@ -14,7 +14,6 @@
 #include "byte_stream.h"
 #include "fmu_state.h"
 #include "fuzz_master.h"
-#include "known_core_limits.h"
 
 namespace {
 
@@ -31,16 +30,6 @@ std::vector<std::uint8_t> with_consistent_header(const std::uint8_t* data, std::
     return bytes;
 }
 
-// The four material parameters of a state with the wrapper's 38-character
-// GUID (layout: fmu_src/fmi/fmu_state.h, then tb::Parameters in order).
-bool materials_within_known_core_limits(const std::vector<std::uint8_t>& bytes) {
-    const std::size_t parameters = 16 + 4 + 38 + 4 + 8 + 1 + 8;
-    if (bytes.size() < parameters + 6 * 8) return true;
-    double p[6];
-    std::memcpy(p, &bytes[parameters], sizeof p);  // L1, L2, rhoA1, rhoA2, EI1, EI2
-    return fuzz::within_known_core_limits(p[2], p[4], p[3], p[5]);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -48,7 +37,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool fix_header = (data[0] & 1u) != 0;
     std::vector<std::uint8_t> bytes =
         fix_header ? with_consistent_header(data + 1, size - 1) : std::vector<std::uint8_t>(data + 1, data + size);
-    if (!materials_within_known_core_limits(bytes)) return -1;  // see known_core_limits.h
 
     fuzz::LogCount log;
     const fmi2CallbackFunctions f = fuzz::callbacks(&log);
