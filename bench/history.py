@@ -6,7 +6,7 @@ import csv
 import io
 import os
 
-from bench.atomic import write_text
+from harness.io import write_text
 
 COLUMNS = ("utc", "commit", "fmu_sha256", "load_1min", "ns_step_n4", "ns_step_n6", "ns_step_n8", "ns_step_n12",
            "init_ms_n6", "init_ms_n12", "table_10ms_s", "reference_speedup")

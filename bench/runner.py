@@ -20,7 +20,7 @@ if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
 from bench import fmpy_rtf, history, machine, native, reference_ratio, step_cost, sweep_scaling, table_time  # noqa: E402
-from bench.atomic import write_text  # noqa: E402
+from harness.io import write_text  # noqa: E402
 from bench.fmu_snapshot import Snapshot  # noqa: E402
 from bench.native import BenchError  # noqa: E402
 from bench.report import render  # noqa: E402
