@@ -17,7 +17,6 @@ public:
     // Basis and L2e-only terms at L2e; valid until the next call with another L2e.
     const BasisAtLength& basis(double L2e);
     const LengthTerms& terms(double L2e);
-    const BeamSegments& segments() const { return b_; }
 
 private:
     void update(double L2e);

@@ -100,7 +100,7 @@ struct BeamModel::Impl {
                std::isfinite(drive.x_P);
     }
 
-    // After assemble_at at the current drive state (point is at x_P).
+    // After assemble_at at the current drive state (point and sys belong to it).
     void update_outputs() {
         const LengthTerms& lt = source.terms(drive.L2e);
         const PointTerms& pt = point;
@@ -110,16 +110,14 @@ struct BeamModel::Impl {
         // Total time derivatives at the material tip point, which moves with v_B (MODEL.md section 6).
         o.v_tip = lt.Ut.dot(nm.qd) + vB * lt.Ut_L.dot(nm.q);
         o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
-        const Vec F = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
-        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(F));
+        // sys holds M and F of this state (assemble_at ran last); neither depends on the accelerations.
+        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(sys.F));
         o.u_dyn = o.u_tip - o.u_static;
         o.u_P = pt.U.dot(nm.q);
         o.x_P = drive.x_P;
         o.L2e = drive.L2e;
         o.L_tip = p.L1 + drive.L2e;
-        Mat M = lt.Mb;
-        M.noalias() += lt.m_e * lt.UJ * lt.UJ.transpose() + p.m_P * pt.U * pt.U.transpose();
-        o.f1 = std::sqrt(std::max(0.0, lowest_eigenvalue(lt.Kb, M))) / (2.0 * std::acos(-1.0));
+        o.f1 = std::sqrt(std::max(0.0, lowest_eigenvalue(lt.Kb, sys.M))) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
         out = o;
@@ -158,7 +156,7 @@ struct BeamModel::Impl {
                 drive = drive0;
                 nm = nm0;
                 a_B = aB0;
-                point = point_terms(seg, source.basis(drive.L2e), drive.x_P);
+                assemble_at(drive, a_B, 0.0);  // point terms, M and F of the kept state
                 rep.ok = false;
                 rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
                               " s; outputs keep their last finite values";
@@ -249,7 +247,7 @@ std::string BeamModel::restore(const IntegratorState& s) {
     m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
     m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
     m.last_inputs = s.last_inputs;
-    m.point = point_terms(m.seg, m.source.basis(m.drive.L2e), m.drive.x_P);
+    m.assemble_at(m.drive, m.a_B, 0.0);  // M, F and the point terms of the restored state
     m.update_outputs();
     return "";
 }

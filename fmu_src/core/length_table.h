@@ -44,7 +44,6 @@ public:
     int panels() const { return static_cast<int>(lo_.size()); }
     double grid_spacing() const { return h_; }  // 0: no grid, steps use the panels
     double grid_error() const { return grid_error_; }
-    std::size_t memory_bytes() const { return sizeof(double) * (samples_.size() + derivatives_.size() + grid_.size()); }
     // Largest deviation from direct evaluation seen at the final panels' midpoints.
     double midpoint_error() const { return midpoint_error_; }
 
