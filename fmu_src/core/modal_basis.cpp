@@ -32,8 +32,28 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
     const int m = panel.points;
     // Raw values: one row per node, 9 columns per mode (omega, 8 coefficients).
     Eigen::MatrixXd R(m, 9 * n);
+    // The roots move smoothly along the panel: each node starts from the
+    // previous nodes' roots, extrapolated linearly, inside brackets sized by
+    // how far the last extrapolation missed (tight brackets: few refinements).
+    std::vector<double> prev, prev2, guess;
+    double missed = 1e-6;  // relative
     for (int j = 0; j < m; ++j) {
-        const std::vector<Mode> modes = stepped_modes(b, L[j], n);
+        std::vector<double> roots;
+        if (j == 0) {
+            roots = eigen_roots(b, L[j], n);
+        } else {
+            const double width = std::max(4.0 * missed, 1e-12);
+            guess = prev;
+            if (j >= 2)
+                for (int i = 0; i < n; ++i) guess[i] += (prev[i] - prev2[i]) * (L[j] - L[j - 1]) / (L[j - 1] - L[j - 2]);
+            roots = eigen_roots_near(b, L[j], guess, width);
+            missed = 0.0;
+            for (int i = 0; i < n; ++i) missed = std::max(missed, std::abs(roots[i] - guess[i]) / roots[i]);
+            if (j == 1) missed *= 0.25;  // the next guess is extrapolated, not held
+        }
+        prev2 = prev;
+        prev = roots;
+        const std::vector<Mode> modes = modes_at_roots(b, L[j], roots);
         for (int i = 0; i < n; ++i) {
             R(j, 9 * i) = modes[i].omega;
             for (int k = 0; k < 8; ++k) R(j, 9 * i + 1 + k) = modes[i].coef[k];

@@ -13,17 +13,26 @@ namespace {
 
 const double kPi = std::acos(-1.0);
 
-// Scaled derivative of order m of the four basis functions at xi, divided by b^m:
-// cos(b xi + m pi/2), sin(b xi + m pi/2), (-1)^m exp(-b xi), exp(-b (l - xi)).
-std::array<double, 4> scaled_basis(double b, double xi, double l, int m) {
-    const double th = b * xi;
-    const double c = std::cos(th), s = std::sin(th);
+// Scaled derivatives of order m = 0..3 of the four basis functions, divided
+// by b^m, at both ends of a member of length l:
+//   cos(b xi + m pi/2), sin(b xi + m pi/2), (-1)^m exp(-b xi), exp(-b (l - xi)).
+// One cos/sin and one exp serve all 32 values (the root search evaluates
+// them thousands of times).
+struct MemberEnds {
+    std::array<std::array<double, 4>, 4> start, end;  // [m][function] at xi = 0 and xi = l
+};
+
+MemberEnds member_ends(double b, double l) {
+    const double th = b * l;
+    const double c = std::cos(th), s = std::sin(th), e = std::exp(-th);
     static constexpr double cs[4][2] = {{1, 0}, {0, -1}, {-1, 0}, {0, 1}};  // cos(th + m pi/2) = a cos + b sin
-    const double cosm = cs[m][0] * c + cs[m][1] * s;
-    const double sinm = -cs[m][1] * c + cs[m][0] * s;  // sin(th + m pi/2)
-    const double e3 = std::exp(-th) * ((m % 2) ? -1.0 : 1.0);
-    const double e4 = std::exp(-b * (l - xi));
-    return {cosm, sinm, e3, e4};
+    MemberEnds r;
+    for (int m = 0; m < 4; ++m) {
+        const double sign = (m % 2) ? -1.0 : 1.0;
+        r.start[m] = {cs[m][0], -cs[m][1], sign, e};
+        r.end[m] = {cs[m][0] * c + cs[m][1] * s, -cs[m][1] * c + cs[m][0] * s, sign * e, 1.0};
+    }
+    return r;
 }
 
 using Mat8 = Eigen::Matrix<double, 8, 8>;
@@ -34,26 +43,21 @@ using Mat8 = Eigen::Matrix<double, 8, 8>;
 Mat8 boundary_system(const BeamSegments& b, double L2e, double omega) {
     const double b1 = std::pow(omega * omega * b.rhoA1 / b.EI1, 0.25);
     const double b2 = std::pow(omega * omega * b.rhoA2 / b.EI2, 0.25);
+    const MemberEnds e1 = member_ends(b1, b.L1), e2 = member_ends(b2, L2e);
     Mat8 A = Mat8::Zero();
-    for (int m = 0; m < 2; ++m) {
-        const auto r = scaled_basis(b1, 0.0, b.L1, m);
-        for (int k = 0; k < 4; ++k) A(m, k) = r[k];
-    }
+    for (int m = 0; m < 2; ++m)
+        for (int k = 0; k < 4; ++k) A(m, k) = e1.start[m][k];
     for (int m = 0; m < 4; ++m) {
         const double s1 = std::pow(b1, m) * (m >= 2 ? b.EI1 : 1.0);
         const double s2 = std::pow(b2, m) * (m >= 2 ? b.EI2 : 1.0);
         const double scale = std::max(s1, s2);
-        const auto r1 = scaled_basis(b1, b.L1, b.L1, m);
-        const auto r2 = scaled_basis(b2, 0.0, L2e, m);
         for (int k = 0; k < 4; ++k) {
-            A(2 + m, k) = r1[k] * s1 / scale;
-            A(2 + m, 4 + k) = -r2[k] * s2 / scale;
+            A(2 + m, k) = e1.end[m][k] * s1 / scale;
+            A(2 + m, 4 + k) = -e2.start[m][k] * s2 / scale;
         }
     }
-    for (int m = 2; m < 4; ++m) {
-        const auto r = scaled_basis(b2, L2e, L2e, m);
-        for (int k = 0; k < 4; ++k) A(4 + m, 4 + k) = r[k];
-    }
+    for (int m = 2; m < 4; ++m)
+        for (int k = 0; k < 4; ++k) A(4 + m, 4 + k) = e2.end[m][k];
     return A;
 }
 
@@ -76,29 +80,26 @@ int clamped_clamped_below(double lambda) {
 // the exact harmonic solution with those end values.
 Eigen::Matrix4d member_dynamic_stiffness(double EI, double rhoA, double l, double omega) {
     const double b = std::pow(omega * omega * rhoA / EI, 0.25);
+    const MemberEnds e = member_ends(b, l);
     Eigen::Matrix4d D, B;
     for (int k = 0; k < 4; ++k) {
-        const auto v0 = scaled_basis(b, 0.0, l, 0), d0 = scaled_basis(b, 0.0, l, 1);
-        const auto vl = scaled_basis(b, l, l, 0), dl = scaled_basis(b, l, l, 1);
-        const auto s0 = scaled_basis(b, 0.0, l, 2), t0 = scaled_basis(b, 0.0, l, 3);
-        const auto sl = scaled_basis(b, l, l, 2), tl = scaled_basis(b, l, l, 3);
-        D(0, k) = v0[k];
-        D(1, k) = b * d0[k];
-        D(2, k) = vl[k];
-        D(3, k) = b * dl[k];
-        B(0, k) = EI * b * b * b * t0[k];
-        B(1, k) = -EI * b * b * s0[k];
-        B(2, k) = -EI * b * b * b * tl[k];
-        B(3, k) = EI * b * b * sl[k];
+        D(0, k) = e.start[0][k];
+        D(1, k) = b * e.start[1][k];
+        D(2, k) = e.end[0][k];
+        D(3, k) = b * e.end[1][k];
+        B(0, k) = EI * b * b * b * e.start[3][k];
+        B(1, k) = -EI * b * b * e.start[2][k];
+        B(2, k) = -EI * b * b * b * e.end[3][k];
+        B(3, k) = EI * b * b * e.end[2][k];
     }
     Eigen::Matrix4d K = B * D.inverse();
     return 0.5 * (K + K.transpose());
 }
 
 // Refines a root bracketed by [lo, hi] (one natural frequency inside) on the
-// continuous determinant; falls back to bisection on the exact count.
-double refine_root(const BeamSegments& b, double L2e, double lo, double hi, int index) {
-    double flo = frequency_determinant(b, L2e, lo), fhi = frequency_determinant(b, L2e, hi);
+// continuous determinant, whose values at the ends are flo and fhi; falls back
+// to bisection on the exact count when they have the same sign.
+double refine_root(const BeamSegments& b, double L2e, double lo, double hi, double flo, double fhi, int index) {
     if (flo == 0.0) return lo;
     if (fhi == 0.0) return hi;
     if ((flo > 0) == (fhi > 0)) {
@@ -129,6 +130,27 @@ double refine_root(const BeamSegments& b, double L2e, double lo, double hi, int 
         if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) break;
     }
     return std::abs(flo) < std::abs(fhi) ? lo : hi;
+}
+
+double refine_root(const BeamSegments& b, double L2e, double lo, double hi, int index) {
+    return refine_root(b, L2e, lo, hi, frequency_determinant(b, L2e, lo), frequency_determinant(b, L2e, hi), index);
+}
+
+// A sign change of the determinant around the guess g, the bracket growing
+// from g (1 -+ width) by 4x up to 16 times and kept inside (floor, ceiling).
+// Returns false when none is found.
+bool bracket_near(const BeamSegments& b, double L2e, double g, double width, double floor, double ceiling,
+                  double& lo, double& hi, double& flo, double& fhi) {
+    double w = width;
+    for (int k = 0; k < 16; ++k, w *= 4.0) {
+        lo = std::max(g * (1.0 - w), floor);
+        hi = std::min(g * (1.0 + w), ceiling);
+        if (!(lo < hi)) return false;
+        flo = frequency_determinant(b, L2e, lo);
+        fhi = frequency_determinant(b, L2e, hi);
+        if ((flo > 0) != (fhi > 0) || flo == 0.0 || fhi == 0.0) return true;
+    }
+    return false;
 }
 
 }  // namespace
@@ -185,8 +207,34 @@ std::vector<double> eigen_roots(const BeamSegments& b, double L2e, int n) {
     return roots;
 }
 
-std::vector<Mode> stepped_modes(const BeamSegments& b, double L2e, int n) {
-    const std::vector<double> omegas = eigen_roots(b, L2e, n);
+std::vector<double> eigen_roots_near(const BeamSegments& b, double L2e, const std::vector<double>& guess,
+                                     double width) {
+    const int n = static_cast<int>(guess.size());
+    std::vector<double> roots(n);
+    double floor = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double ceiling = i + 1 < n ? 0.5 * (guess[i] + guess[i + 1]) : 2.0 * guess[i];
+        double lo, hi, flo, fhi;
+        if (!(guess[i] > floor) || !bracket_near(b, L2e, guess[i], width, floor, ceiling, lo, hi, flo, fhi))
+            return eigen_roots(b, L2e, n);
+        roots[i] = refine_root(b, L2e, lo, hi, flo, fhi, i + 1);
+        floor = roots[i];
+    }
+    // Each root is a zero of the determinant, whose zeros are exactly the
+    // natural frequencies; counts between them prove that they are the first
+    // n, each once. The last separator sits just above the n-th root.
+    int expected = 0;
+    if (modes_below(b, L2e, 0.5 * roots[0]) != 0) return eigen_roots(b, L2e, n);
+    for (int i = 0; i < n; ++i) {
+        ++expected;
+        const double separator = i + 1 < n ? std::sqrt(roots[i] * roots[i + 1]) : roots[i] * (1.0 + 1e-7);
+        if (!(separator > roots[i]) || modes_below(b, L2e, separator) != expected) return eigen_roots(b, L2e, n);
+    }
+    return roots;
+}
+
+std::vector<Mode> modes_at_roots(const BeamSegments& b, double L2e, const std::vector<double>& omegas) {
+    const int n = static_cast<int>(omegas.size());
     std::vector<Mode> modes(n);
     for (int i = 0; i < n; ++i) {
         Mode& md = modes[i];
@@ -211,6 +259,10 @@ std::vector<Mode> stepped_modes(const BeamSegments& b, double L2e, int n) {
         for (double& ck : md.coef) ck *= scale;
     }
     return modes;
+}
+
+std::vector<Mode> stepped_modes(const BeamSegments& b, double L2e, int n) {
+    return modes_at_roots(b, L2e, eigen_roots(b, L2e, n));
 }
 
 }  // namespace tb

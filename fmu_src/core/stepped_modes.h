@@ -37,8 +37,17 @@ int modes_below(const BeamSegments& b, double L2e, double omega);
 // The first n natural frequencies [rad/s], ascending.
 std::vector<double> eigen_roots(const BeamSegments& b, double L2e, int n);
 
+// The same roots from guesses close to them (the roots at a neighbouring
+// L2e), each refined inside a bracket around its guess growing from a relative
+// half-width `width`, then all proven by n+1 counts between them; any doubt
+// falls back to eigen_roots. A quarter of the counts of a search from scratch.
+std::vector<double> eigen_roots_near(const BeamSegments& b, double L2e, const std::vector<double>& guess,
+                                     double width);
+
 // The first n modes, normalised and signed as described above.
 std::vector<Mode> stepped_modes(const BeamSegments& b, double L2e, int n);
+// The modes at known natural frequencies.
+std::vector<Mode> modes_at_roots(const BeamSegments& b, double L2e, const std::vector<double>& omegas);
 
 // Determinant of the scaled 8x8 boundary and interface system (zero exactly at
 // the natural frequencies; continuous in omega).

@@ -29,6 +29,27 @@ TEST(SteppedModes, UniformCantileverLimit) {
     for (const Mode& m : modes) EXPECT_NEAR(std::abs(mode_value(uniform, L2e, m, L, 0)), 2.0 / std::sqrt(70.0), 1e-12);
 }
 
+TEST(SteppedModes, WarmStartedRootsEqualTheSearchFromScratch) {
+    // eigen_roots_near serves the table's panels: from the roots at a
+    // neighbouring length it must return exactly the first n roots, and from a
+    // misleading guess (every mode shifted by one, a guess far off) still the
+    // same roots, through its count check and fallback.
+    const int n = 12;
+    for (double L : {0.5, 1.3, 4.0, 7.7, 9.3}) {
+        const std::vector<double> exact = eigen_roots(kPaper, L, n);
+        const std::vector<double> near = eigen_roots(kPaper, L - 0.01, n);
+        std::vector<double> shifted(exact.begin() + 1, exact.end());
+        shifted.push_back(1.3 * exact.back());
+        std::vector<double> far = exact;
+        for (double& w : far) w *= 1.5;
+        for (const std::vector<double>* guess : std::initializer_list<const std::vector<double>*>{&near, &shifted, &far}) {
+            const std::vector<double> r = eigen_roots_near(kPaper, L, *guess, 1e-6);
+            ASSERT_EQ(r.size(), exact.size());
+            for (int i = 0; i < n; ++i) EXPECT_NEAR(r[i] / exact[i], 1.0, 1e-14) << "L2e " << L << " mode " << i;
+        }
+    }
+}
+
 TEST(SteppedModes, CountMatchesRootsAndNoRootMissedOverTheRange) {
     // Scan L2e over [0.5, 9.3] with 16 modes: every root is bracketed by the
     // exact count, the roots move continuously (a missed root would make mode i
