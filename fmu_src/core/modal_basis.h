@@ -34,11 +34,13 @@ struct ChebyshevPanel {
 // The modes with their jets at each node of the panel.
 std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n);
 
-// Width and points of the centred panel used for one L2e on its own.
-// Measured: with 12 modes at L2e = 0.5 m a 0.4 m panel of 11 points leaves
-// 1e-7 in the moving-domain identity S1 + S1^T + rhoA2 U_tip U_tip^T = 0;
-// 0.2 m with 15 points leaves 1e-13 over the whole range.
-constexpr double kDirectPanelWidth = 0.2;  // [m]
+// Width and points of the centred panel used for one L2e on its own (the
+// direct path and the tests' reference). Measured: 0.2 m with 15 points left
+// 1e-13 over the paper's range but 5e-5 at L2e = 0.3 m on a shorter, stiffer
+// constant beam with 12 modes, whose modes veer within centimetres there;
+// 0.05 m agrees with 0.025 m to 1.4e-11 on three booms with 8 and 16 modes
+// over 0.3-7 m (the round-off of the second L2e-derivative stays below that).
+constexpr double kDirectPanelWidth = 0.05;  // [m]
 constexpr int kDirectPanelPoints = 15;     // odd: L2e itself is the middle node
 
 // The basis at one L2e, its derivatives from a centred panel.
