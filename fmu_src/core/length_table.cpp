@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -84,44 +83,30 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
     : b_(b), L2_(L2), n_(n_modes) {
-    struct Candidate {
-        double lo, hi;
-        std::vector<double> samples;
-        double error;
-    };
-    auto make = [this](double lo, double hi) {
-        Candidate c{lo, hi, sample_panel(lo, hi), 0.0};
-        c.error = deviation(c.samples, lo, hi, 0.5 * (lo + hi));
-        return c;
-    };
-    // Start from panels about 2.5 m wide; halve a panel while its midpoint
-    // misses the tolerance and halving still pays.
-    const int start = std::max(1, static_cast<int>(std::ceil((L2e_max - L2e_min) / 2.5)));
-    std::vector<Candidate> todo;
-    for (int p = start - 1; p >= 0; --p) {
-        const double w = (L2e_max - L2e_min) / start;
-        todo.push_back(make(L2e_min + p * w, L2e_min + (p + 1) * w));
-    }
-    std::vector<Candidate> done;
-    while (!todo.empty()) {
-        Candidate c = std::move(todo.back());
-        todo.pop_back();
-        if (c.error > kTolerance && c.hi - c.lo > 2.0 * kMinWidth) {
-            const double mid = 0.5 * (c.lo + c.hi);
-            Candidate left = make(c.lo, mid), right = make(mid, c.hi);
-            if (std::max(left.error, right.error) < 0.5 * c.error) {
-                todo.push_back(std::move(right));
-                todo.push_back(std::move(left));
-                continue;
-            }
+    // March the panels up the range. Each panel is judged by the estimate of
+    // its interpolation error (estimate_error: no extra mode solves) and the
+    // next width is predicted from it: measured, the error of a 16-node panel
+    // falls like width^10 or faster, so a width scaled by (tol / error)^(1/10)
+    // lands near the tolerance and few panels are sampled in vain.
+    const double range = L2e_max - L2e_min;
+    double lo = L2e_min, width = std::min(range, kStartWidth);
+    while (lo < L2e_max) {
+        double hi = std::min(lo + width, L2e_max);
+        if (L2e_max - hi < 0.25 * width) hi = L2e_max;  // no sliver at the top
+        std::vector<double> samples = sample_panel(lo, hi);
+        const double error = estimate_error(samples, lo, hi);
+        const double factor = 0.9 * std::pow(kTolerance / std::max(error, 1e-300), 0.1);
+        if (error <= kTolerance || hi - lo <= kMinWidth) {
+            lo_.push_back(lo);
+            hi_.push_back(hi);
+            samples_.insert(samples_.end(), samples.begin(), samples.end());
+            estimated_error_ = std::max(estimated_error_, error);
+            width = std::max(kMinWidth, (hi - lo) * std::min(2.0, factor));
+            lo = hi;
+        } else {
+            ++rejected_;
+            width = std::max(kMinWidth, (hi - lo) * std::min(0.7, factor));
         }
-        done.push_back(std::move(c));
-    }
-    for (Candidate& c : done) {
-        lo_.push_back(c.lo);
-        hi_.push_back(c.hi);
-        samples_.insert(samples_.end(), c.samples.begin(), c.samples.end());
-        midpoint_error_ = std::max(midpoint_error_, c.error);
     }
     // Node derivatives of each panel polynomial (its Chebyshev differentiation).
     derivatives_.assign(samples_.size(), 0.0);
@@ -132,39 +117,85 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         Eigen::Map<Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
         dF = F * D1.transpose();
     }
-    // The grid: halve the spacing until every cell midpoint agrees with the
-    // panels; when that would not fit the memory cap, steps use the panels.
-    // Cubic Hermite converges like h^4 (measured: 16x per halving), which
-    // tells early when the finest affordable spacing cannot reach the tolerance.
-    const double range = L2e_max - L2e_min;
+    // The grid. Cubic Hermite converges like h^4 (measured: 16x per halving),
+    // so one coarse grid measured at every cell midpoint against the panels
+    // predicts the spacing; the grid at that spacing is checked at a sample of
+    // its cell midpoints and halved in the rare case it misses. When the
+    // spacing would not fit the memory cap, steps use the panels.
     const double row_bytes = 2.0 * width_ * sizeof(double);
     const double h_finest = range / std::floor(kMaxGridBytes / row_bytes - 1.0);
-    for (double h = range / std::ceil(range / 0.05);; h *= 0.5) {
+    build_grid(range / std::ceil(range / kCoarseSpacing));
+    const double coarse_error = grid_deviation(1);
+    double h = h_ * std::min(1.0, 0.8 * std::pow(kGridTolerance / std::max(coarse_error, 1e-300), 0.25));
+    for (;;) {
         if (h < h_finest) {
             drop_grid();
             break;
         }
         build_grid(h);
-        grid_error_ = 0.0;
-        for (std::size_t k = 0; k < cells_; ++k) {
-            const double L = grid_lo_ + (k + 0.5) * h_;
-            BasisAtLength b0, b1;
-            LengthTerms t0, t1;
-            evaluate_panels(L, b0, t0);
-            evaluate(L, b1, t1);
-            grid_error_ = std::max(grid_error_, length_data_deviation(b_, b0, t0, b1, t1));
-        }
+        grid_error_ = grid_deviation(std::max<std::size_t>(1, cells_ / kGridChecks));
         if (grid_error_ < kGridTolerance) break;
-        const double best_reachable = grid_error_ * std::pow(h_finest / h_, 4);
-        if (best_reachable > 0.5 * kGridTolerance) {
-            drop_grid();
-            break;
-        }
-        // Jump to the spacing the h^4 law predicts, rounded
-        // to a power-of-two fraction of this one; the next pass verifies it.
-        const double predicted = h_ * std::pow(kGridTolerance / grid_error_, 0.25);
-        while (h * 0.5 > predicted && h * 0.5 >= h_finest) h *= 0.5;
+        h *= 0.5;
     }
+}
+
+double LengthTable::grid_deviation(std::size_t stride) const {
+    double err = 0.0;
+    for (std::size_t k = stride / 2; k < cells_; k += stride) {
+        const double L = grid_lo_ + (k + 0.5) * h_;
+        BasisAtLength b0, b1;
+        LengthTerms t0, t1;
+        evaluate_panels(L, b0, t0);
+        evaluate(L, b1, t1);
+        err = std::max(err, length_data_deviation(b_, b0, t0, b1, t1));
+    }
+    return err;
+}
+
+double LengthTable::estimate_error(const std::vector<double>& samples, double lo, double hi) const {
+    // The interpolation error of a smooth function on Chebyshev points is of
+    // the size of its last Chebyshev coefficients: the tail
+    // R = a_14 T_14 + a_15 T_15 of every value column. The L2e-derivatives of
+    // the mode jets are derivatives of the panel polynomial, so their error is
+    // R', R''. The estimate is the deviation of the assembled systems when the
+    // interpolant is perturbed by that tail, at points across the panel
+    // (measured: 1.3 to 10 times the true error where truncation dominates).
+    const int N = kNodes - 1;
+    Eigen::MatrixXd T(kNodes, 2);  // T_14, T_15 at the nodes x_j = -cos(pi j / N)
+    for (int j = 0; j < kNodes; ++j)
+        for (int c = 0; c < 2; ++c) T(j, c) = std::cos((N - 1 + c) * kPi * (N - j) / N);
+    Eigen::VectorXd halve = Eigen::VectorXd::Ones(kNodes);
+    halve[0] = halve[N] = 0.5;
+    const Eigen::Map<const Eigen::MatrixXd> F(samples.data(), width_, kNodes);
+    Eigen::MatrixXd a = (2.0 / N) * F * halve.asDiagonal() * T;  // width x 2
+    a.col(1) *= 0.5;                                             // the last coefficient of a Lobatto series
+    std::vector<double> tail(samples.size());
+    Eigen::Map<Eigen::MatrixXd> R(tail.data(), width_, kNodes);
+    R = a * T.transpose();
+    Eigen::MatrixXd D1, D2;
+    ChebyshevPanel{lo, hi, kNodes}.differentiation(D1, D2);
+    for (int i = 0; i < n_; ++i)
+        for (int q = 0; q < 9; ++q) {  // omega and 8 coefficients, each (value, d, dd)
+            const Eigen::Index c = 27 * i + 3 * q;
+            const Eigen::RowVectorXd v = R.row(c);
+            R.row(c + 1) = v * D1.transpose();
+            R.row(c + 2) = v * D2.transpose();
+        }
+    double err = 0.0;
+    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
+    for (double s : {-0.97, -0.8, -0.5, -0.2, 0.1, 0.4, 0.7, 0.9}) {
+        const double L = 0.5 * (lo + hi) + 0.5 * (hi - lo) * s;
+        double f[kMaxWidth], g[kMaxWidth];
+        interpolate_panel(samples.data(), lo, hi, L, f);
+        interpolate_panel(tail.data(), lo, hi, L, g);
+        for (std::size_t k = 0; k < width_; ++k) g[k] += f[k];
+        BasisAtLength b0, b1;
+        LengthTerms t0, t1;
+        unpack_length_data(f, n_, L, b0, t0);
+        unpack_length_data(g, n_, L, b1, t1);
+        err = std::max(err, length_data_deviation(b_, b0, t0, b1, t1));
+    }
+    return err;
 }
 
 void LengthTable::drop_grid() {
@@ -177,16 +208,45 @@ void LengthTable::drop_grid() {
 
 void LengthTable::build_grid(double h) {
     grid_lo_ = lo_.front();
-    cells_ = static_cast<std::size_t>(std::lround((hi_.back() - grid_lo_) / h));
+    cells_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi_.back() - grid_lo_) / h - 1e-9)));
     h_ = (hi_.back() - grid_lo_) / cells_;
-    grid_.assign((cells_ + 1) * 2 * width_, 0.0);
-    for (std::size_t k = 0; k <= cells_; ++k) {
-        const double L = std::min(grid_lo_ + k * h_, hi_.back());
-        const std::size_t p = panel_of(L);
-        double* row = grid_.data() + k * 2 * width_;
-        interpolate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, row);
-        interpolate_panel(derivatives_.data() + p * kNodes * width_, lo_[p], hi_[p], L, row + width_);
+    grid_.resize((cells_ + 1) * 2 * width_);
+    // Column k of the grid holds (values, L2e-derivatives) at L_k. The points
+    // of one panel are its polynomial at those points: one matrix product of
+    // the panel's node rows with the barycentric weights of the points.
+    Eigen::Map<Eigen::MatrixXd> G(grid_.data(), 2 * width_, cells_ + 1);
+    std::size_t k = 0;
+    while (k <= cells_) {
+        const std::size_t p = panel_of(std::min(grid_lo_ + k * h_, hi_.back()));
+        std::size_t end = k;
+        while (end <= cells_ && panel_of(std::min(grid_lo_ + end * h_, hi_.back())) == p) ++end;
+        Eigen::MatrixXd W(kNodes, end - k);
+        for (std::size_t c = k; c < end; ++c) {
+            const double L = std::min(grid_lo_ + c * h_, hi_.back());
+            barycentric_weights(lo_[p], hi_[p], L, W.col(c - k).data());
+        }
+        const Eigen::Map<const Eigen::MatrixXd> F(samples_.data() + p * kNodes * width_, width_, kNodes);
+        const Eigen::Map<const Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
+        G.block(0, k, width_, end - k).noalias() = F * W;
+        G.block(width_, k, width_, end - k).noalias() = dF * W;
+        k = end;
     }
+}
+
+void LengthTable::barycentric_weights(double lo, double hi, double L, double* weights) {
+    const double s = 2.0 * (L - lo) / (hi - lo) - 1.0;  // position in the panel, [-1, 1]
+    double denom = 0.0;
+    for (int j = 0; j < kNodes; ++j) {
+        const double dx = s - cheb_node(j, kNodes);
+        if (dx == 0.0) {
+            std::fill(weights, weights + kNodes, 0.0);
+            weights[j] = 1.0;
+            return;
+        }
+        weights[j] = cheb_weight(j, kNodes) / dx;
+        denom += weights[j];
+    }
+    for (int j = 0; j < kNodes; ++j) weights[j] /= denom;
 }
 
 std::size_t LengthTable::panel_of(double L2e) const {
@@ -204,14 +264,6 @@ std::vector<double> LengthTable::sample_panel(double lo, double hi) {
     }
     width_ = out.size() / kNodes;
     return out;
-}
-
-double LengthTable::deviation(const std::vector<double>& samples, double lo, double hi, double L2e) const {
-    const BasisAtLength basis = basis_at_length(b_, L2e, n_);
-    BasisAtLength bi;
-    LengthTerms ti;
-    evaluate_panel(samples.data(), lo, hi, L2e, bi, ti);
-    return length_data_deviation(b_, basis, length_terms(b_, L2_, basis), bi, ti);
 }
 
 void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
@@ -247,21 +299,12 @@ void LengthTable::evaluate_panel(const double* base, double lo, double hi, doubl
 }
 
 void LengthTable::interpolate_panel(const double* base, double lo, double hi, double L, double* flat) const {
-    const double s = 2.0 * (L - lo) / (hi - lo) - 1.0;  // position in the panel, [-1, 1]
-    double coeff[kNodes];
-    double denom = 0.0;
-    for (int j = 0; j < kNodes; ++j) {
-        const double dx = s - cheb_node(j, kNodes);
-        if (dx == 0.0) {
-            std::copy(base + j * width_, base + (j + 1) * width_, flat);
-            return;
-        }
-        coeff[j] = cheb_weight(j, kNodes) / dx;
-        denom += coeff[j];
-    }
+    double weights[kNodes];
+    barycentric_weights(lo, hi, L, weights);
     std::fill(flat, flat + width_, 0.0);
     for (int j = 0; j < kNodes; ++j) {
-        const double c = coeff[j] / denom;
+        const double c = weights[j];
+        if (c == 0.0) continue;
         const double* row = base + j * width_;
         for (std::size_t k = 0; k < width_; ++k) flat[k] += c * row[k];
     }

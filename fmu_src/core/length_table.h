@@ -2,17 +2,16 @@
 // the L2e-only integrals, sampled once per instance on Chebyshev points of
 // panels covering [L2e_min, L2e_max] and interpolated barycentrically. All of
 // it is analytic in L2e (the roots are simple and stay ordered), so the
-// piecewise polynomial converges spectrally. Panels are halved where needed
-// (short extensions vary fastest) until the assembled M, C, K, F at the panel
-// midpoints agree with direct evaluation to 1e-9 relative, or until halving
-// stops paying (the L2e-derivatives come from the panel polynomial, whose
-// round-off grows like 1/width^2).
+// piecewise polynomial converges spectrally. The panels are chosen marching
+// up the range, each judged by an estimate of its interpolation error on the
+// assembled M, C, K, F built from its last Chebyshev coefficients (1e-9
+// relative), which needs no mode solves beyond the panel's own nodes.
 //
 // Evaluating a degree-15 panel polynomial over every entry costs ~16 x width
 // operations per step, so the panels are resampled once, at initialization,
 // onto a uniform grid of values and L2e-derivatives: a step then costs one
-// cubic Hermite (4 x width). The grid spacing is halved until the Hermite
-// interpolant meets the same 1e-9 at every cell midpoint.
+// cubic Hermite (4 x width). The spacing is predicted from a coarse grid by
+// the h^4 law and checked on a sample of cell midpoints.
 #pragma once
 
 #include <vector>
@@ -42,29 +41,44 @@ public:
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
+    int rejected_panels() const { return rejected_; }  // sampled, then found too wide
     double grid_spacing() const { return h_; }  // 0: no grid, steps use the panels
-    double grid_error() const { return grid_error_; }
-    // Largest deviation from direct evaluation seen at the final panels' midpoints.
-    double midpoint_error() const { return midpoint_error_; }
+    double grid_error() const { return grid_error_; }  // on the checked cell midpoints
+    // Largest estimated interpolation error of the kept panels.
+    double estimated_error() const { return estimated_error_; }
+    // The estimate for any panel of this table's data (tests compare it with
+    // direct evaluation): samples at the panel's kNodes Chebyshev points.
+    double estimate_error(const std::vector<double>& samples, double lo, double hi) const;
+    std::vector<double> sample_panel(double lo, double hi);
+    // The polynomial of such samples at L.
+    void evaluate_panel_samples(const std::vector<double>& samples, double lo, double hi, double L,
+                                BasisAtLength& basis, LengthTerms& terms) const {
+        evaluate_panel(samples.data(), lo, hi, L, basis, terms);
+    }
 
     static constexpr double kTolerance = 1e-9;
-    static constexpr double kMinWidth = 0.05;  // [m]
-    static constexpr int kNodes = 16;          // Chebyshev points per panel (degree 15)
+    static constexpr double kMinWidth = 0.05;   // [m]
+    static constexpr double kStartWidth = 1.0;  // [m], the first panel at the short end
+    static constexpr int kNodes = 16;           // Chebyshev points per panel (degree 15)
+    static constexpr double kCoarseSpacing = 0.05;  // [m], the grid that predicts the spacing
+    static constexpr std::size_t kGridChecks = 256; // cell midpoints checked on the final grid
     // The grid is judged on the assembled system like the panels; issue 5 asks
     // for 1e-8 against direct evaluation, the panels hold 1e-9 of that.
     static constexpr double kGridTolerance = 5e-9;
-    static constexpr std::size_t kMaxGridBytes = 64u << 20;
+    static constexpr std::size_t kMaxGridBytes = 16u << 20;
 
 private:
-    std::vector<double> sample_panel(double lo, double hi);  // sets width_
     void evaluate_panel(const double* samples, double lo, double hi, double L2e, BasisAtLength& basis,
                         LengthTerms& terms) const;
+    // Weights of the panel's node values for the value at L (sum to 1).
+    static void barycentric_weights(double lo, double hi, double L, double* weights);
     // Barycentric interpolation of one panel's node rows into out[0..width_).
     void interpolate_panel(const double* rows, double lo, double hi, double L2e, double* out) const;
     std::size_t panel_of(double L2e) const;
     void build_grid(double h);
     void drop_grid();
-    double deviation(const std::vector<double>& samples, double lo, double hi, double L2e) const;
+    // Largest deviation of the grid from the panels at every stride-th cell midpoint.
+    double grid_deviation(std::size_t stride) const;
 
     BeamSegments b_;
     double L2_;
@@ -73,7 +87,8 @@ private:
     std::vector<double> lo_, hi_;  // panels, ascending
     std::vector<double> samples_;      // [panel][node][width_]
     std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
-    double midpoint_error_ = 0.0;
+    double estimated_error_ = 0.0;
+    int rejected_ = 0;
     double grid_lo_ = 0.0, h_ = 0.0;
     std::size_t cells_ = 0;
     std::vector<double> grid_;  // [point][value row, derivative row] each width_

@@ -41,15 +41,16 @@ using Mat8 = Eigen::Matrix<double, 8, 8>;
 // at x = L1; u'' = u''' = 0 at the tip (paper Eq. 8). Each row is divided by
 // its largest physical scale so that all entries are O(1).
 Mat8 boundary_system(const BeamSegments& b, double L2e, double omega) {
-    const double b1 = std::pow(omega * omega * b.rhoA1 / b.EI1, 0.25);
-    const double b2 = std::pow(omega * omega * b.rhoA2 / b.EI2, 0.25);
+    const double b1 = std::sqrt(omega * std::sqrt(b.rhoA1 / b.EI1));
+    const double b2 = std::sqrt(omega * std::sqrt(b.rhoA2 / b.EI2));
     const MemberEnds e1 = member_ends(b1, b.L1), e2 = member_ends(b2, L2e);
     Mat8 A = Mat8::Zero();
     for (int m = 0; m < 2; ++m)
         for (int k = 0; k < 4; ++k) A(m, k) = e1.start[m][k];
-    for (int m = 0; m < 4; ++m) {
-        const double s1 = std::pow(b1, m) * (m >= 2 ? b.EI1 : 1.0);
-        const double s2 = std::pow(b2, m) * (m >= 2 ? b.EI2 : 1.0);
+    double p1 = 1.0, p2 = 1.0;  // b1^m, b2^m
+    for (int m = 0; m < 4; ++m, p1 *= b1, p2 *= b2) {
+        const double s1 = p1 * (m >= 2 ? b.EI1 : 1.0);
+        const double s2 = p2 * (m >= 2 ? b.EI2 : 1.0);
         const double scale = std::max(s1, s2);
         for (int k = 0; k < 4; ++k) {
             A(2 + m, k) = e1.end[m][k] * s1 / scale;

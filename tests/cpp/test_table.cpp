@@ -1,6 +1,7 @@
 // The L2e table (parameter tabulate, issue 5) against direct evaluation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "beam_model.h"
@@ -14,28 +15,78 @@ const BeamSegments kPaper{10.7, 85.0, 3.5e7, 46.0, 3.5e7};
 
 double relative(const Mat& a, const Mat& b) { return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff(); }
 
-TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
-    std::mt19937 rng(20261213);
-    std::uniform_real_distribution<double> length(0.5, 9.3), position(0.0, 1.0);
-    for (int n : {4, 8, 12}) {
-        const LengthTable table(kPaper, 10.7, n, 0.5, 9.3);
-        for (int k = 0; k < 8; ++k) {
-            const double L = length(rng), xP = position(rng) * (10.7 + L);
-            const BasisAtLength direct = basis_at_length(kPaper, L, n);
-            BasisAtLength bt;
-            LengthTerms tt;
-            table.evaluate(L, bt, tt);
-            const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent};
-            const Motion mo{0.5, 0.3, 2.0, -0.4};  // paper speeds, non-zero accelerations
-            ModalSystem sd, st;
-            assemble_system(length_terms(kPaper, 10.7, direct), point_terms(kPaper, direct, xP), mo, lc, sd);
-            assemble_system(tt, point_terms(kPaper, bt, xP), mo, lc, st);
-            EXPECT_LT(relative(st.M, sd.M), 1e-8) << "n " << n << " L2e " << L;
-            EXPECT_LT(relative(st.C, sd.C), 1e-8) << "n " << n << " L2e " << L;
-            EXPECT_LT(relative(st.K, sd.K), 1e-8) << "n " << n << " L2e " << L;
-            EXPECT_LT((st.F - sd.F).cwiseAbs().maxCoeff() / sd.F.cwiseAbs().maxCoeff(), 1e-8);
-        }
+// Worst relative deviation of the systems assembled from the table from those
+// assembled by direct evaluation, over random lengths and mass positions.
+double worst_table_deviation(const BeamSegments& seg, double L2, double lo, double hi, int n, int points,
+                             unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> length(lo, hi), position(0.0, 1.0);
+    const LengthTable table(seg, L2, n, lo, hi);
+    double worst = 0.0;
+    for (int k = 0; k < points; ++k) {
+        const double L = length(rng), xP = position(rng) * (seg.L1 + L);
+        const BasisAtLength direct = basis_at_length(seg, L, n);
+        BasisAtLength bt;
+        LengthTerms tt;
+        table.evaluate(L, bt, tt);
+        const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent};
+        const Motion mo{0.5, 0.3, 2.0, -0.4};  // paper speeds, non-zero accelerations
+        ModalSystem sd, st;
+        assemble_system(length_terms(seg, L2, direct), point_terms(seg, direct, xP), mo, lc, sd);
+        assemble_system(tt, point_terms(seg, bt, xP), mo, lc, st);
+        worst = std::max({worst, relative(st.M, sd.M), relative(st.C, sd.C), relative(st.K, sd.K),
+                          (st.F - sd.F).cwiseAbs().maxCoeff() / sd.F.cwiseAbs().maxCoeff()});
     }
+    return worst;
+}
+
+TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
+    // Issue 5: under 1e-8 relative over the whole range, at random L2e. Every
+    // mode count takes another path: a Hermite grid (<= 8 modes on the paper's
+    // boom) or the panels themselves (more modes: the grid would not fit).
+    for (int n : {4, 6, 8, 12, 16})
+        EXPECT_LT(worst_table_deviation(kPaper, 10.7, 0.5, 9.3, n, 30, 20261213 + n), 1e-8) << "n " << n;
+}
+
+TEST(LengthTable, AnotherBoomMatchesDirectEvaluationToo) {
+    // A shorter, stiffer constant beam with a lighter, softer telescopic one
+    // (wavenumber ratio 1.7): the panel widths and the grid spacing adapt.
+    const BeamSegments other{6.0, 150.0, 9.0e7, 30.0, 1.2e7};
+    for (int n : {3, 8, 12})
+        EXPECT_LT(worst_table_deviation(other, 7.0, 0.3, 7.0, n, 30, 7 + n), 1e-8) << "n " << n;
+}
+
+TEST(LengthTable, ErrorEstimateCoversTheTrueError) {
+    // The panels are chosen by an estimate built from their last Chebyshev
+    // coefficients, never by direct evaluation: on panels of every width it
+    // must not fall below the true deviation (direct evaluation at points
+    // across the panel) wherever truncation, not round-off, dominates.
+    int judged = 0;
+    for (int n : {8, 12}) {
+        LengthTable table(kPaper, 10.7, n, 0.5, 9.3);
+        EXPECT_LE(table.estimated_error(), LengthTable::kTolerance);
+        for (double w : {2.0, 1.0, 0.5})
+            for (double lo = 0.5; lo + w <= 9.3; lo += 1.1 * w) {
+                const double hi = lo + w;
+                const std::vector<double> samples = table.sample_panel(lo, hi);
+                const double estimate = table.estimate_error(samples, lo, hi);
+                double truth = 0.0;
+                for (double s : {-0.9, -0.45, 0.05, 0.55, 0.95}) {
+                    const double L = 0.5 * (lo + hi) + 0.5 * (hi - lo) * s;
+                    const BasisAtLength direct = basis_at_length(kPaper, L, n);
+                    BasisAtLength bp;
+                    LengthTerms tp;
+                    table.evaluate_panel_samples(samples, lo, hi, L, bp, tp);
+                    truth = std::max(truth,
+                                     length_data_deviation(kPaper, direct, length_terms(kPaper, 10.7, direct), bp, tp));
+                }
+                if (truth < 1e-10) continue;  // round-off territory
+                ++judged;
+                EXPECT_GT(estimate, 0.5 * truth) << "n " << n << " panel [" << lo << ", " << hi << "]";
+                EXPECT_LT(estimate, 30.0 * truth) << "n " << n << " panel [" << lo << ", " << hi << "] (too pessimistic)";
+            }
+    }
+    EXPECT_GE(judged, 8);
 }
 
 TEST(LengthTable, SameTipHistoryAsDirectPath) {
