@@ -110,25 +110,32 @@ double refine_root(const BeamSegments& b, double L2e, double lo, double hi, doub
         }
         return 0.5 * (lo + hi);
     }
-    // Illinois false position, safeguarded with bisection.
-    int side = 0;
+    // Secant steps through the two latest points, kept inside the bracket
+    // (bisection when a step leaves it), until a step moves by less than
+    // 4 ulp. Unlike false position, whose far end stays put, the steps
+    // themselves shrink to zero: two or three determinants from a guess
+    // extrapolated along a table panel.
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    double a = lo, fa = flo, c = hi, fc = fhi;  // c: the latest point
     for (int it = 0; it < 200; ++it) {
-        double x = (lo * fhi - hi * flo) / (fhi - flo);
+        double x = fc != fa ? c - fc * (c - a) / (fc - fa) : 0.5 * (lo + hi);
+        // Converged (the step may round to nothing, landing on an end).
+        if (std::abs(x - c) <= 4.0 * eps * std::abs(c)) return c;
         if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
         const double fx = frequency_determinant(b, L2e, x);
         if (fx == 0.0) return x;
-        if ((fx > 0) == (fhi > 0)) {
-            hi = x;
-            fhi = fx;
-            if (side == 1) flo *= 0.5;
-            side = 1;
-        } else {
+        if ((fx > 0) == (flo > 0)) {
             lo = x;
             flo = fx;
-            if (side == -1) fhi *= 0.5;
-            side = -1;
+        } else {
+            hi = x;
+            fhi = fx;
         }
-        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) break;
+        a = c;
+        fa = fc;
+        c = x;
+        fc = fx;
+        if (hi - lo <= 4.0 * eps * hi) break;
     }
     return std::abs(flo) < std::abs(fhi) ? lo : hi;
 }
