@@ -117,37 +117,50 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         Eigen::Map<Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
         dF = F * D1.transpose();
     }
-    // The grid. Cubic Hermite converges like h^4 (measured: 16x per halving),
-    // so one coarse grid measured at every cell midpoint against the panels
-    // predicts the spacing; the grid at that spacing is checked at a sample of
-    // its cell midpoints and halved in the rare case it misses. When the
-    // spacing would not fit the memory cap, steps use the panels.
-    const double row_bytes = 2.0 * width_ * sizeof(double);
-    const double h_finest = range / std::floor(kMaxGridBytes / row_bytes - 1.0);
-    build_grid(range / std::ceil(range / kCoarseSpacing));
-    const double coarse_error = grid_deviation(1);
-    double h = h_ * std::min(1.0, 0.8 * std::pow(kGridTolerance / std::max(coarse_error, 1e-300), 0.25));
-    for (;;) {
-        if (h < h_finest) {
-            drop_grid();
-            break;
-        }
+    // The grids, one per panel: the shortest extensions need the finest
+    // spacing (measured: 4x finer at 0.5 m than at 9 m with 8 modes), so a
+    // spacing per panel halves the rows of one uniform grid. Cubic Hermite
+    // converges like h^4 (measured: 16x per halving), so a coarse grid
+    // measured at every cell midpoint against the panel predicts the spacing;
+    // the grid at that spacing is checked at a sample of its cell midpoints
+    // and refined in the rare case it misses. When the rows would not fit the
+    // memory cap, steps use the panels.
+    std::vector<double> h(lo_.size());
+    for (std::size_t p = 0; p < lo_.size(); ++p) h[p] = (hi_[p] - lo_[p]) / std::ceil((hi_[p] - lo_[p]) / kCoarseSpacing);
+    build_grid(h);
+    std::vector<double> error = grid_deviation(0);
+    for (std::size_t p = 0; p < h.size(); ++p)
+        h[p] *= std::min(1.0, 0.8 * std::pow(kGridTolerance / std::max(error[p], 1e-300), 0.25));
+    const std::size_t max_rows = kMaxGridBytes / (2 * width_ * sizeof(double));
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        std::size_t rows = 0;
+        for (std::size_t p = 0; p < h.size(); ++p) rows += static_cast<std::size_t>(std::ceil((hi_[p] - lo_[p]) / h[p])) + 1;
+        if (rows > max_rows) break;
         build_grid(h);
-        grid_error_ = grid_deviation(std::max<std::size_t>(1, cells_ / kGridChecks));
-        if (grid_error_ < kGridTolerance) break;
-        h *= 0.5;
+        error = grid_deviation(kGridChecks);
+        grid_error_ = *std::max_element(error.begin(), error.end());
+        if (grid_error_ < kGridTolerance) return;
+        for (std::size_t p = 0; p < h.size(); ++p)
+            if (error[p] >= kGridTolerance) h[p] *= 0.5;
     }
+    drop_grid();
 }
 
-double LengthTable::grid_deviation(std::size_t stride) const {
-    double err = 0.0;
-    for (std::size_t k = stride / 2; k < cells_; k += stride) {
-        const double L = grid_lo_ + (k + 0.5) * h_;
-        BasisAtLength b0, b1;
-        LengthTerms t0, t1;
-        evaluate_panels(L, b0, t0);
-        evaluate(L, b1, t1);
-        err = std::max(err, length_data_deviation(b_, b0, t0, b1, t1));
+std::vector<double> LengthTable::grid_deviation(std::size_t checks) const {
+    std::vector<double> err(grid_panels_.size(), 0.0);
+    std::size_t total = 0;
+    for (const GridPanel& g : grid_panels_) total += g.cells;
+    const std::size_t stride = checks == 0 ? 1 : std::max<std::size_t>(1, total / checks);
+    for (std::size_t p = 0; p < grid_panels_.size(); ++p) {
+        const GridPanel& g = grid_panels_[p];
+        for (std::size_t k = std::min(stride / 2, g.cells - 1); k < g.cells; k += stride) {
+            const double L = g.lo + (k + 0.5) * g.h;
+            BasisAtLength b0, b1;
+            LengthTerms t0, t1;
+            evaluate_panels(L, b0, t0);
+            evaluate(L, b1, t1);
+            err[p] = std::max(err[p], length_data_deviation(b_, b0, t0, b1, t1));
+        }
     }
     return err;
 }
@@ -201,35 +214,48 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
 void LengthTable::drop_grid() {
     grid_.clear();
     grid_.shrink_to_fit();
-    cells_ = 0;
-    h_ = 0.0;
+    grid_panels_.clear();
     grid_error_ = 0.0;
 }
 
-void LengthTable::build_grid(double h) {
-    grid_lo_ = lo_.front();
-    cells_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi_.back() - grid_lo_) / h - 1e-9)));
-    h_ = (hi_.back() - grid_lo_) / cells_;
-    grid_.resize((cells_ + 1) * 2 * width_);
-    // Column k of the grid holds (values, L2e-derivatives) at L_k. The points
-    // of one panel are its polynomial at those points: one matrix product of
-    // the panel's node rows with the barycentric weights of the points.
-    Eigen::Map<Eigen::MatrixXd> G(grid_.data(), 2 * width_, cells_ + 1);
-    std::size_t k = 0;
-    while (k <= cells_) {
-        const std::size_t p = panel_of(std::min(grid_lo_ + k * h_, hi_.back()));
-        std::size_t end = k;
-        while (end <= cells_ && panel_of(std::min(grid_lo_ + end * h_, hi_.back())) == p) ++end;
-        Eigen::MatrixXd W(kNodes, end - k);
-        for (std::size_t c = k; c < end; ++c) {
-            const double L = std::min(grid_lo_ + c * h_, hi_.back());
-            barycentric_weights(lo_[p], hi_[p], L, W.col(c - k).data());
-        }
+double LengthTable::finest_spacing() const {
+    double h = 0.0;
+    for (const GridPanel& g : grid_panels_) h = h == 0.0 ? g.h : std::min(h, g.h);
+    return h;
+}
+
+double LengthTable::coarsest_spacing() const {
+    double h = 0.0;
+    for (const GridPanel& g : grid_panels_) h = std::max(h, g.h);
+    return h;
+}
+
+void LengthTable::build_grid(const std::vector<double>& h) {
+    grid_panels_.clear();
+    std::size_t offset = 0;
+    for (std::size_t p = 0; p < lo_.size(); ++p) {
+        GridPanel g;
+        g.lo = lo_[p];
+        g.cells = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi_[p] - lo_[p]) / h[p] - 1e-9)));
+        g.h = (hi_[p] - lo_[p]) / g.cells;
+        g.offset = offset;
+        offset += (g.cells + 1) * 2 * width_;
+        grid_panels_.push_back(g);
+    }
+    grid_.resize(offset);
+    // Column k of a panel's grid holds (values, L2e-derivatives) at its k-th
+    // point: the panel polynomial there, one matrix product of the panel's
+    // node rows with the barycentric weights of the points.
+    for (std::size_t p = 0; p < lo_.size(); ++p) {
+        const GridPanel& g = grid_panels_[p];
+        Eigen::MatrixXd W(kNodes, g.cells + 1);
+        for (std::size_t c = 0; c <= g.cells; ++c)
+            barycentric_weights(lo_[p], hi_[p], std::min(g.lo + c * g.h, hi_[p]), W.col(c).data());
         const Eigen::Map<const Eigen::MatrixXd> F(samples_.data() + p * kNodes * width_, width_, kNodes);
         const Eigen::Map<const Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
-        G.block(0, k, width_, end - k).noalias() = F * W;
-        G.block(width_, k, width_, end - k).noalias() = dF * W;
-        k = end;
+        Eigen::Map<Eigen::MatrixXd> G(grid_.data() + g.offset, 2 * width_, g.cells + 1);
+        G.topRows(width_).noalias() = F * W;
+        G.bottomRows(width_).noalias() = dF * W;
     }
 }
 
@@ -267,15 +293,16 @@ std::vector<double> LengthTable::sample_panel(double lo, double hi) {
 }
 
 void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
-    if (cells_ == 0) return evaluate_panels(L2e, basis, terms);
-    const double L = std::min(std::max(L2e, grid_lo_), grid_lo_ + cells_ * h_);
-    const double u = (L - grid_lo_) / h_;
-    const std::size_t k = std::min(cells_ - 1, static_cast<std::size_t>(u));
+    if (grid_panels_.empty()) return evaluate_panels(L2e, basis, terms);
+    const GridPanel& g = grid_panels_[panel_of(L2e)];
+    const double L = std::min(std::max(L2e, g.lo), g.lo + g.cells * g.h);
+    const double u = (L - g.lo) / g.h;
+    const std::size_t k = std::min(g.cells - 1, static_cast<std::size_t>(u));
     const double t = u - k, t2 = t * t, t3 = t2 * t;
     // Cubic Hermite basis on the cell [L_k, L_k+1] (derivatives scaled by h).
-    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h_, h01 = -2 * t3 + 3 * t2,
-                 h11 = (t3 - t2) * h_;
-    const double* a = grid_.data() + k * 2 * width_;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * g.h, h01 = -2 * t3 + 3 * t2,
+                 h11 = (t3 - t2) * g.h;
+    const double* a = grid_.data() + g.offset + k * 2 * width_;
     const double* b = a + 2 * width_;
     constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
     double flat[kMaxWidth];

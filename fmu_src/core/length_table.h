@@ -9,9 +9,9 @@
 //
 // Evaluating a degree-15 panel polynomial over every entry costs ~16 x width
 // operations per step, so the panels are resampled once, at initialization,
-// onto a uniform grid of values and L2e-derivatives: a step then costs one
-// cubic Hermite (4 x width). The spacing is predicted from a coarse grid by
-// the h^4 law and checked on a sample of cell midpoints.
+// onto uniform grids (one spacing per panel) of values and L2e-derivatives:
+// a step then costs one cubic Hermite (4 x width). The spacings are predicted
+// from coarse grids by the h^4 law and checked on a sample of cell midpoints.
 #pragma once
 
 #include <vector>
@@ -34,15 +34,19 @@ class LengthTable {
 public:
     LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max);
 
-    // The fast path of every step: cubic Hermite on the uniform grid (the
-    // panels when the grid would exceed kMaxGridBytes).
+    // The fast path of every step: cubic Hermite on the panel's grid (the
+    // panels themselves when the grids would exceed kMaxGridBytes).
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
     int rejected_panels() const { return rejected_; }  // sampled, then found too wide
-    double grid_spacing() const { return h_; }  // 0: no grid, steps use the panels
+    bool has_grid() const { return !grid_panels_.empty(); }  // false: steps use the panels
+    // Finest and coarsest grid spacing over the panels (0 without a grid).
+    double finest_spacing() const;
+    double coarsest_spacing() const;
+    std::size_t grid_bytes() const { return grid_.size() * sizeof(double); }
     double grid_error() const { return grid_error_; }  // on the checked cell midpoints
     // Largest estimated interpolation error of the kept panels.
     double estimated_error() const { return estimated_error_; }
@@ -75,10 +79,11 @@ private:
     // Barycentric interpolation of one panel's node rows into out[0..width_).
     void interpolate_panel(const double* rows, double lo, double hi, double L2e, double* out) const;
     std::size_t panel_of(double L2e) const;
-    void build_grid(double h);
+    void build_grid(const std::vector<double>& spacing);  // one spacing per panel
     void drop_grid();
-    // Largest deviation of the grid from the panels at every stride-th cell midpoint.
-    double grid_deviation(std::size_t stride) const;
+    // Largest deviation of each panel's grid from the panel at about `checks`
+    // cell midpoints spread over all panels (0: every cell midpoint).
+    std::vector<double> grid_deviation(std::size_t checks) const;
 
     BeamSegments b_;
     double L2_;
@@ -89,9 +94,13 @@ private:
     std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
     double estimated_error_ = 0.0;
     int rejected_ = 0;
-    double grid_lo_ = 0.0, h_ = 0.0;
-    std::size_t cells_ = 0;
-    std::vector<double> grid_;  // [point][value row, derivative row] each width_
+    struct GridPanel {
+        double lo = 0.0, h = 0.0;  // first point and spacing
+        std::size_t cells = 0;
+        std::size_t offset = 0;    // into grid_
+    };
+    std::vector<GridPanel> grid_panels_;  // parallel to lo_, hi_
+    std::vector<double> grid_;  // per panel: [point][value row, derivative row] each width_
     double grid_error_ = 0.0;
 };
 

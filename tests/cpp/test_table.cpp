@@ -48,6 +48,20 @@ TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
         EXPECT_LT(worst_table_deviation(kPaper, 10.7, 0.5, 9.3, n, 30, 20261213 + n), 1e-8) << "n " << n;
 }
 
+TEST(LengthTable, UpToEightModesStepOnGridsWithinTheMemoryCap) {
+    // So that the test above covers both paths, and the step target of issue 5
+    // (8 modes) is met on the Hermite grids, not the slower panels.
+    for (int n : {4, 6, 8}) {
+        const LengthTable table(kPaper, 10.7, n, 0.5, 9.3);
+        EXPECT_TRUE(table.has_grid()) << "n " << n;
+        EXPECT_LE(table.grid_bytes(), LengthTable::kMaxGridBytes) << "n " << n;
+        EXPECT_LT(table.grid_error(), LengthTable::kGridTolerance) << "n " << n;
+        // Finer where the modes change fastest, at short extension.
+        EXPECT_LT(table.finest_spacing(), 0.5 * table.coarsest_spacing()) << "n " << n;
+    }
+    EXPECT_FALSE(LengthTable(kPaper, 10.7, 16, 0.5, 9.3).has_grid());
+}
+
 TEST(LengthTable, AnotherBoomMatchesDirectEvaluationToo) {
     // A shorter, stiffer constant beam with a lighter, softer telescopic one
     // (wavenumber ratio 1.7): the panel widths and the grid spacing adapt.
