@@ -19,15 +19,6 @@ double cheb_weight(int j, int m) { return ((j % 2) ? -1.0 : 1.0) * ((j == 0 || j
 void add_matrix(std::vector<double>& f, const Mat& m) { f.insert(f.end(), m.data(), m.data() + m.size()); }
 void add_vector(std::vector<double>& f, const Vec& v) { f.insert(f.end(), v.data(), v.data() + v.size()); }
 
-const double* read_matrix(const double* p, int n, Mat& m) {
-    m = Eigen::Map<const Eigen::MatrixXd>(p, n, n);
-    return p + n * n;
-}
-const double* read_vector(const double* p, int n, Vec& v) {
-    v = Eigen::Map<const Eigen::VectorXd>(p, n);
-    return p + n;
-}
-
 }  // namespace
 
 double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, const LengthTerms& t0,
@@ -62,7 +53,31 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
     return f;
 }
 
-void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis, LengthTerms& t) {
+namespace {
+
+// The flat layout after the mode jets (27 n values) and m_e: where each
+// matrix and vector of LengthTerms lies, sized for n modes, so that values
+// are written straight into them (no second copy on the step's path).
+struct Span {
+    double* dst;
+    std::size_t size;
+};
+constexpr int kTermSpans = 13;
+
+void term_spans(int n, LengthTerms& t, Span (&spans)[kTermSpans]) {
+    int k = 0;
+    for (Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) {
+        m->resize(n, n);
+        spans[k++] = {m->data(), static_cast<std::size_t>(n) * n};
+    }
+    for (Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) {
+        v->resize(n);
+        spans[k++] = {v->data(), static_cast<std::size_t>(n)};
+    }
+}
+
+// Mode jets from their 27 n flat values; the parts of LengthTerms not stored.
+void set_modes(const double* p, int n, double L2e, BasisAtLength& basis) {
     basis.L2e = L2e;
     basis.modes.resize(n);
     for (ModeJet& md : basis.modes) {
@@ -73,12 +88,27 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
             p += 3;
         }
     }
+}
+
+void finish_terms(int n, double L2e, LengthTerms& t) {
     t.L2e = L2e;
-    t.m_e = *p++;
-    for (Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) p = read_matrix(p, n, *m);
-    for (Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) p = read_vector(p, n, *v);
     t.Mb.setIdentity(n, n);
     t.Kb = t.omega.array().square().matrix().asDiagonal();
+}
+
+}  // namespace
+
+void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis, LengthTerms& t) {
+    set_modes(p, n, L2e, basis);
+    p += 27 * n;
+    t.m_e = *p++;
+    Span spans[kTermSpans];
+    term_spans(n, t, spans);
+    for (const Span& sp : spans) {
+        std::copy(p, p + sp.size, sp.dst);
+        p += sp.size;
+    }
+    finish_terms(n, L2e, t);
 }
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
@@ -304,11 +334,23 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
                  h11 = (t3 - t2) * g.h;
     const double* a = grid_.data() + g.offset + k * 2 * width_;
     const double* b = a + 2 * width_;
-    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
-    double flat[kMaxWidth];
-    for (std::size_t j = 0; j < width_; ++j)
-        flat[j] = h00 * a[j] + h10 * a[width_ + j] + h01 * b[j] + h11 * b[width_ + j];
-    unpack_length_data(flat, n_, L2e, basis, terms);
+    const std::size_t w = width_;
+    auto hermite = [&](std::size_t from, std::size_t size, double* dst) {
+        for (std::size_t j = from; j < from + size; ++j) *dst++ = h00 * a[j] + h10 * a[w + j] + h01 * b[j] + h11 * b[w + j];
+    };
+    const std::size_t jets = 27 * static_cast<std::size_t>(n_);
+    double modes[27 * kMaxModes];
+    hermite(0, jets, modes);
+    set_modes(modes, n_, L2e, basis);
+    hermite(jets, 1, &terms.m_e);
+    Span spans[kTermSpans];
+    term_spans(n_, terms, spans);
+    std::size_t at = jets + 1;
+    for (const Span& sp : spans) {
+        hermite(at, sp.size, sp.dst);
+        at += sp.size;
+    }
+    finish_terms(n_, L2e, terms);
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
