@@ -5,6 +5,7 @@ before and after each change). The file is rewritten whole, atomically."""
 import csv
 import io
 import os
+import subprocess
 
 from harness.io import write_text
 
@@ -53,11 +54,27 @@ def append(path, row):
     return rows
 
 
-def table_lines(rows, last=8):
+def commit_subject(root, commit, width=72):
+    """The first line of the commit's message, so that the table says what
+    each measured change was (empty when git or the commit is not at hand)."""
+    try:
+        subject = subprocess.run(["git", "-C", root, "log", "-1", "--format=%s", commit.split()[0]],
+                                 capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError, IndexError):
+        return ""
+    subject = subject.replace("|", "/")
+    return subject if len(subject) <= width else subject[:width - 3].rstrip() + "..."
+
+
+def table_lines(rows, root=None, last=12):
     lines = ["## All runs so far, this one last (results/bench_history.csv, wall medians)", "",
-             "| UTC | commit | FMU | load | ns/step n=4 | n=6 | n=8 | n=12 | init ms n=6 | n=12 | "
+             "Each row measures the FMU built from the commit named; the change is that commit's subject "
+             "(`git show <commit>` for the why and the numbers it quoted).", "",
+             "| UTC | commit | change | FMU | load | ns/step n=4 | n=6 | n=8 | n=12 | init ms n=6 | n=12 | "
              "Table 1 at 10 ms [s] | speed-up vs reference |",
-             "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+             "| --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows[-last:]:
-        lines.append("| " + " | ".join(r.get(c, "") for c in COLUMNS) + " |")
+        cells = [r.get(c, "") for c in COLUMNS]
+        cells.insert(2, commit_subject(root, r.get("commit", "")) if root else "")
+        lines.append("| " + " | ".join(cells) + " |")
     return lines + [""]

@@ -120,6 +120,18 @@ def _reference_section(acc):
                   "window's last 0.5 s; the step cost does not depend on the input values); steps alone = the "
                   "same without the initialization. Reference = one simulate_reference call on the same "
                   "communication grid (its own set-up included). The target is judged on the model alone.", ""]
+    if acc.matches:
+        # What bounds the ratio: a longer run only amortises the initialization,
+        # so the cost per step of each solver sets the ceiling.
+        m = acc.matches[0]
+        steps = round(acc.t_end / r.STEP)
+        ref_us = m.reference_s.median / steps * 1e6
+        fmu_us = m.fmu_steps_s.median / steps * 1e6
+        lines += [f"What bounds the ratio: over the {steps} steps of the window the reference costs "
+                  f"{ref_us:.0f} us per step (its set-up included) and the FMU's steps {fmu_us:.2f} us (n_modes {m.n_modes}). A longer run "
+                  f"only amortises the FMU's initialization, so the ratio cannot exceed the steps-alone "
+                  f"{ref_us / fmu_us:.0f} x; 1000 x would need {ref_us / 1000:.2f} us per FMU step at this "
+                  "accuracy, or a reference run at more elements than the accuracy needs.", ""]
     return lines
 
 

@@ -76,7 +76,7 @@ def main(argv=None):
         load_end = machine.load_average()
         past = history.append(a.history, history.row_of(info, results, started, load_end[0]))
         text = render(info, results, failures, started, time.perf_counter() - began, load_start, load_end)
-        text += "\n" + "\n".join(history.table_lines(past))
+        text += "\n" + "\n".join(history.table_lines(past, root=ROOT))
     write_text(a.out, text)
     print(a.out)
     return 1 if failures else 0
