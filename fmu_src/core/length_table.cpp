@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace tb {
 namespace {
@@ -125,8 +126,13 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         if (L2e_max - hi < 0.25 * width) hi = L2e_max;  // no sliver at the top
         std::vector<double> samples = sample_panel(lo, hi);
         const double error = estimate_error(samples, lo, hi);
+        if (!std::isfinite(error))
+            throw std::runtime_error("L2e table: the modes are not finite between L2e = " + std::to_string(lo) +
+                                     " and " + std::to_string(hi) + " m");
         const double factor = 0.9 * std::pow(kTolerance / std::max(error, 1e-300), 0.1);
-        if (error <= kTolerance || hi - lo <= kMinWidth) {
+        // At the narrowest width the panel is kept whatever its estimate
+        // (round-off, not truncation, limits it there).
+        if (error <= kTolerance || width <= kMinWidth || hi - lo <= kMinWidth) {
             lo_.push_back(lo);
             hi_.push_back(hi);
             samples_.insert(samples_.end(), samples.begin(), samples.end());
