@@ -65,6 +65,10 @@ Mat8 boundary_system(const BeamSegments& b, double L2e, double omega) {
 // Clamped-clamped natural frequencies of a uniform member below lambda = b l:
 // roots of cos(lambda) cosh(lambda) = 1, counted in closed form.
 int clamped_clamped_below(double lambda) {
+    // The first root is lambda = 4.7300. Below it 1/cosh - cos ~ lambda^4 / 6
+    // is positive but drowns in round-off for lambda < 1e-4, where the sign
+    // test below would count -1 (the fuzzer found a negative total count).
+    if (lambda < 4.0) return 0;
     // Counted in double: lambda / pi may exceed an int for extreme trial frequencies.
     const double j = std::floor(lambda / kPi);
     if (!(j < 1e9)) throw std::runtime_error("eigen_roots: trial frequency beyond any resolvable mode");
@@ -76,11 +80,55 @@ int clamped_clamped_below(double lambda) {
     return jj - (1 - pm * s) / 2;
 }
 
+// The same matrix for a member short against its wavelength (b l < 1), from
+// the Krylov functions S, T, U, V of z = b xi (the solutions with unit value
+// of one of w, w', w'', w''' at xi = 0), summed as power series. The
+// exponential basis loses ~(b l)^-3 of its digits there (measured: 1e-3
+// relative at b l = 1e-3, garbage at 1e-4: spurious negative eigenvalues,
+// spurious modes counted); these series have no cancellation.
+Eigen::Matrix4d member_dynamic_stiffness_short(double EI, double b, double l) {
+    // S = sum z^4k/(4k)!, T = sum z^(4k+1)/(4k+1)!, U: z^(4k+2), V: z^(4k+3),
+    // divided by powers of b to stay finite as b -> 0: Tb = T/b, Ub = U/b^2, Vb = V/b^3.
+    const double b4 = b * b * b * b, l4 = l * l * l * l;
+    double S = 0.0, Tb = 0.0, Ub = 0.0, Vb = 0.0;
+    double term = 1.0;  // (b l)^(4k) / (4k)!
+    for (int k = 0; k < 8; ++k) {
+        const double n = 4.0 * k;
+        S += term;
+        Tb += term * l / (n + 1);
+        Ub += term * l * l / ((n + 1) * (n + 2));
+        Vb += term * l * l * l / ((n + 1) * (n + 2) * (n + 3));
+        term *= b4 * l4 / ((n + 1) * (n + 2) * (n + 3) * (n + 4));
+    }
+    // y(l) = transfer * y(0) for y = (w, w', w'', w'''), since S' = b V,
+    // T' = b S, U' = b T, V' = b U.
+    const double bV = b4 * Vb, b2U = b4 * Ub, b3T = b4 * Tb;
+    Eigen::Matrix4d transfer;
+    transfer << S, Tb, Ub, Vb,  //
+        bV, S, Tb, Ub,          //
+        b2U, bV, S, Tb,         //
+        b3T, b2U, bV, S;
+    // End displacements d = (w(0), w'(0), w(l), w'(l)) = P y(0), end forces
+    // (EI w'''(0), -EI w''(0), -EI w'''(l), EI w''(l)) = Q y(0), as in B below.
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero(), Q = Eigen::Matrix4d::Zero();
+    P(0, 0) = 1.0;
+    P(1, 1) = 1.0;
+    P.row(2) = transfer.row(0);
+    P.row(3) = transfer.row(1);
+    Q(0, 3) = EI;
+    Q(1, 2) = -EI;
+    Q.row(2) = -EI * transfer.row(3);
+    Q.row(3) = EI * transfer.row(2);
+    const Eigen::Matrix4d K = Q * P.inverse();
+    return 0.5 * (K + K.transpose());
+}
+
 // Dynamic stiffness of a uniform member, end DOFs (w0, w0', wl, wl'): the
 // matrix whose quadratic form is int (EI w''^2 - omega^2 rhoA w^2) dx over
 // the exact harmonic solution with those end values.
 Eigen::Matrix4d member_dynamic_stiffness(double EI, double rhoA, double l, double omega) {
     const double b = std::pow(omega * omega * rhoA / EI, 0.25);
+    if (b * l < 1.0) return member_dynamic_stiffness_short(EI, b, l);
     const MemberEnds e = member_ends(b, l);
     Eigen::Matrix4d D, B;
     for (int k = 0; k < 4; ++k) {

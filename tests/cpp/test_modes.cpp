@@ -29,6 +29,14 @@ TEST(SteppedModes, UniformCantileverLimit) {
     for (const Mode& m : modes) EXPECT_NEAR(std::abs(mode_value(uniform, L2e, m, L, 0)), 2.0 / std::sqrt(70.0), 1e-12);
 }
 
+TEST(SteppedModes, NoFrequencyBelowTheFirstAtTinyTrialFrequencies) {
+    // The count must be 0 far below the first natural frequency. At trial
+    // frequencies so low that lambda = beta l < 1e-4, 1/cosh - cos ~ lambda^4/6
+    // is round-off, and its sign once counted -1 clamped-clamped modes (the
+    // fuzzer's crash: a negative count indexed the root vector).
+    for (double w = 1e-14; w < 1.0; w *= 3.7) EXPECT_EQ(modes_below(kPaper, 4.0, w), 0) << "omega " << w;
+}
+
 TEST(SteppedModes, WarmStartedRootsEqualTheSearchFromScratch) {
     // eigen_roots_near serves the table's panels: from the roots at a
     // neighbouring length it must return exactly the first n roots, and from a
