@@ -36,11 +36,13 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
 
 // Width and points of the centred panel used for one L2e on its own (the
 // direct path and the tests' reference). Measured: 0.2 m with 15 points left
-// 1e-13 over the paper's range but 5e-5 at L2e = 0.3 m on a shorter, stiffer
-// constant beam with 12 modes, whose modes veer within centimetres there;
-// 0.05 m agrees with 0.025 m to 1.4e-11 on three booms with 8 and 16 modes
-// over 0.3-7 m (the round-off of the second L2e-derivative stays below that).
-constexpr double kDirectPanelWidth = 0.05;  // [m]
+// 1e-13 over the paper's range, but on stiffer constant beams the modes veer
+// within millimetres at short extension: 0.2 m was off by 5e-5 (L2e = 0.3 m,
+// 12 modes, a 6 m constant beam of 9e7 N m^2), 0.05 m by 3e-3 (16 modes, a
+// 5.2 m one of 7e8 N m^2). 0.01 m agrees with 0.005 m to 1.1e-10 on both and
+// on the paper's boom (8 and 16 modes, 0.3-7 m); narrower, the round-off of
+// the second L2e-derivative grows like 1/width^2.
+constexpr double kDirectPanelWidth = 0.01;  // [m]
 constexpr int kDirectPanelPoints = 15;     // odd: L2e itself is the middle node
 
 // The basis at one L2e, its derivatives from a centred panel.

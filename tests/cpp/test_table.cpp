@@ -68,6 +68,11 @@ TEST(LengthTable, AnotherBoomMatchesDirectEvaluationToo) {
     const BeamSegments other{6.0, 150.0, 9.0e7, 30.0, 1.2e7};
     for (int n : {3, 8, 12})
         EXPECT_LT(worst_table_deviation(other, 7.0, 0.3, 7.0, n, 30, 7 + n), 1e-8) << "n " << n;
+    // Stiffer still (wavenumber ratio 3.2): with 12 modes the modes veer
+    // within millimetres at short extension and the table needs 2 cm panels
+    // there (it was off by 9e-6 with a 5 cm floor on the panel width).
+    const BeamSegments stiff{5.2, 171.0, 7.0e8, 37.0, 1.5e6};
+    EXPECT_LT(worst_table_deviation(stiff, 4.85, 0.3, 4.85, 12, 30, 1), 1e-8);
 }
 
 TEST(LengthTable, ErrorEstimateCoversTheTrueError) {
@@ -94,7 +99,9 @@ TEST(LengthTable, ErrorEstimateCoversTheTrueError) {
                     truth = std::max(truth,
                                      length_data_deviation(kPaper, direct, length_terms(kPaper, 10.7, direct), bp, tp));
                 }
-                if (truth < 1e-10) continue;  // round-off territory
+                // Where the reference itself is uncertain (its 1 cm derivative
+                // panel agrees with a 5 mm one to 1.1e-10), nothing is judged.
+                if (truth < 5e-10) continue;
                 ++judged;
                 EXPECT_GT(estimate, 0.5 * truth) << "n " << n << " panel [" << lo << ", " << hi << "]";
                 EXPECT_LT(estimate, 30.0 * truth) << "n " << n << " panel [" << lo << ", " << hi << "] (too pessimistic)";
