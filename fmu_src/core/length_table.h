@@ -62,10 +62,11 @@ public:
 
     static constexpr double kTolerance = 1e-9;
     // Narrowest panel: modes can veer within millimetres at short extension
-    // on stiff constant beams (a 5.2 m one of 7e8 N m^2 under a soft
-    // telescopic beam needs 2 cm panels there with 12 modes); at 1 cm the
-    // round-off of the L2e-derivatives is still ~2e-9.
-    static constexpr double kMinWidth = 0.01;   // [m]
+    // on stiff constant beams (with 12 modes a 5.2 m one of 7e8 N m^2 needs
+    // 2 cm panels there; a wavenumber ratio of 16.5 needs 5 mm, where a 1 cm
+    // floor left 1.7e-8). At 1 cm the round-off of the L2e-derivatives is
+    // still ~2e-9; the estimate does not see round-off.
+    static constexpr double kMinWidth = 0.005;  // [m]
     static constexpr double kStartWidth = 1.0;  // [m], the first panel at the short end
     static constexpr int kNodes = 16;           // Chebyshev points per panel (degree 15)
     static constexpr double kCoarseSpacing = 0.05;  // [m], the grid that predicts the spacing

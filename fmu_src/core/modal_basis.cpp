@@ -2,6 +2,9 @@
 
 #include "quadrature.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tb {
 
 std::vector<double> ChebyshevPanel::nodes() const {
@@ -76,11 +79,45 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
     return out;
 }
 
-BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
-    // Keep the panel inside L2e > 0 for very short extensions.
-    const double w = std::min(kDirectPanelWidth, L2e);
-    const ChebyshevPanel panel{L2e - 0.5 * w, L2e + 0.5 * w, kDirectPanelPoints};
+namespace {
+
+BasisAtLength centred_basis(const BeamSegments& b, double L2e, int n, double width) {
+    const ChebyshevPanel panel{L2e - 0.5 * width, L2e + 0.5 * width, kDirectPanelPoints};
     return basis_on_panel(b, panel, n)[kDirectPanelPoints / 2];
+}
+
+// Largest difference of the L2e-derivatives of two bases at the same L2e:
+// omega's relative to omega, the coefficients' relative to the mode's largest
+// coefficient (per metre and per square metre).
+double derivative_difference(const BasisAtLength& x, const BasisAtLength& y) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < x.modes.size(); ++i) {
+        const ModeJet &p = x.modes[i], &q = y.modes[i];
+        d = std::max({d, std::abs(p.omega.d - q.omega.d) / p.omega.v, std::abs(p.omega.dd - q.omega.dd) / p.omega.v});
+        double scale = 0.0;
+        for (const Jet& c : p.coef) scale = std::max(scale, std::abs(c.v));
+        for (int k = 0; k < 8; ++k)
+            d = std::max({d, std::abs(p.coef[k].d - q.coef[k].d) / scale, std::abs(p.coef[k].dd - q.coef[k].dd) / scale});
+    }
+    return d;
+}
+
+}  // namespace
+
+BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
+    // Keep the panel inside L2e > 0 for very short extensions. Where the
+    // modes veer faster than the panel resolves (stiff constant beams, short
+    // extension), the derivatives change when the panel is halved: halve
+    // until they agree (down to 1/8 of the width; narrower, round-off rules).
+    double w = std::min(kDirectPanelWidth, L2e);
+    BasisAtLength wide = centred_basis(b, L2e, n, w);
+    for (int k = 0; k < 3; ++k) {
+        BasisAtLength narrow = centred_basis(b, L2e, n, 0.5 * w);
+        if (derivative_difference(wide, narrow) < kDirectAgreement) return wide;
+        wide = std::move(narrow);
+        w *= 0.5;
+    }
+    return wide;
 }
 
 double overlap_mass(double L1, double L2, double rhoA2, double L2e) {

@@ -39,11 +39,16 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
 // 1e-13 over the paper's range, but on stiffer constant beams the modes veer
 // within millimetres at short extension: 0.2 m was off by 5e-5 (L2e = 0.3 m,
 // 12 modes, a 6 m constant beam of 9e7 N m^2), 0.05 m by 3e-3 (16 modes, a
-// 5.2 m one of 7e8 N m^2). 0.01 m agrees with 0.005 m to 1.1e-10 on both and
-// on the paper's boom (8 and 16 modes, 0.3-7 m); narrower, the round-off of
-// the second L2e-derivative grows like 1/width^2.
+// 5.2 m one of 7e8 N m^2), 1 cm by 1.5e-7 (12 modes, wavenumber ratio 16.5).
+// So the panel starts at 1 cm (which agrees with 5 mm to 1.1e-10 in the
+// assembled systems on the paper's boom) and is halved while halving changes
+// the jets' derivatives by more than kDirectAgreement. Their round-off
+// between 1 cm and 5 mm panels is 5e-8 to 1.5e-7 (relative to the mode's
+// largest coefficient, per metre and per square metre, four booms, 8-16
+// modes); where the modes veer too fast it is 2e-6 to 2e-2.
 constexpr double kDirectPanelWidth = 0.01;  // [m]
 constexpr int kDirectPanelPoints = 15;     // odd: L2e itself is the middle node
+constexpr double kDirectAgreement = 1e-6;
 
 // The basis at one L2e, its derivatives from a centred panel.
 BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n);

@@ -5,12 +5,35 @@
 
 #include <cmath>
 
+#include "length_table.h"
 #include "modal_basis.h"
 
 namespace tb {
 namespace {
 
 const BeamSegments kPaper{10.7, 85.0, 3.5e7, 46.0, 3.5e7};
+
+TEST(BasisDerivatives, DirectPanelNarrowsWhereTheModesVeer) {
+    // A stiff constant beam under a very soft telescopic one (wavenumber
+    // ratio 16.5): with 12 modes they veer within millimetres at L2e = 0.32 m,
+    // where a fixed 1 cm derivative panel was off by 1.5e-7. The direct basis
+    // must agree with an explicit 2.5 mm panel there, in the assembled
+    // systems, and stay on its 1 cm panel on the paper's boom.
+    const BeamSegments soft{7.6, 155.0, 5.3e7, 94.0, 4.4e2};
+    auto explicit_panel = [](const BeamSegments& b, double L, int n, double w) {
+        return basis_on_panel(b, ChebyshevPanel{L - 0.5 * w, L + 0.5 * w, kDirectPanelPoints}, n)[kDirectPanelPoints / 2];
+    };
+    auto deviation = [](const BeamSegments& b, const BasisAtLength& ref, const BasisAtLength& x) {
+        return length_data_deviation(b, ref, length_terms(b, 4.5, ref), x, length_terms(b, 4.5, x));
+    };
+    const double L = 0.321;
+    const BasisAtLength fine = explicit_panel(soft, L, 12, 0.0025);
+    EXPECT_GT(deviation(soft, fine, explicit_panel(soft, L, 12, kDirectPanelWidth)), 1e-8);  // the case is real
+    EXPECT_LT(deviation(soft, fine, basis_at_length(soft, L, 12)), 1e-9);
+    const BasisAtLength paper = basis_at_length(kPaper, 2.0, 12);
+    const BasisAtLength wide = explicit_panel(kPaper, 2.0, 12, kDirectPanelWidth);
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(paper.modes[i].omega.dd, wide.modes[i].omega.dd) << "mode " << i;
+}
 
 TEST(BasisDerivatives, MatchCentralDifferences) {
     const int n = 8;

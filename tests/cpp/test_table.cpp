@@ -75,6 +75,26 @@ TEST(LengthTable, AnotherBoomMatchesDirectEvaluationToo) {
     EXPECT_LT(worst_table_deviation(stiff, 4.85, 0.3, 4.85, 12, 30, 1), 1e-8);
 }
 
+TEST(LengthTable, VeeringWithinMillimetresIsResolved) {
+    // Wavenumber ratio 16.5 (a very soft telescopic beam): with 12 modes the
+    // modes veer within millimetres near L2e = 0.32 m and the table needs
+    // 5 mm panels there (a 1 cm floor left 1.7e-8). Scanned every 3.7 mm
+    // over the short end, against the direct basis, whose own panel narrows
+    // there (BasisDerivatives.DirectPanelNarrowsWhereTheModesVeer).
+    const BeamSegments soft{7.6, 155.0, 5.3e7, 94.0, 4.4e2};
+    const LengthTable table(soft, 4.5, 12, 0.3, 4.5);
+    EXPECT_LE(table.estimated_error(), LengthTable::kTolerance);
+    double worst = 0.0;
+    for (double L = 0.3; L < 0.6; L += 0.0037) {
+        BasisAtLength bt;
+        LengthTerms tt;
+        table.evaluate(L, bt, tt);
+        const BasisAtLength direct = basis_at_length(soft, L, 12);
+        worst = std::max(worst, length_data_deviation(soft, direct, length_terms(soft, 4.5, direct), bt, tt));
+    }
+    EXPECT_LT(worst, 1e-8);
+}
+
 TEST(LengthTable, ErrorEstimateCoversTheTrueError) {
     // The panels are chosen by an estimate built from their last Chebyshev
     // coefficients, never by direct evaluation: on panels of every width it
