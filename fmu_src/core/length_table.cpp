@@ -113,7 +113,7 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
 }
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
-    : b_(b), L2_(L2), n_(n_modes) {
+    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)) {
     // March the panels up the range. Each panel is judged by the estimate of
     // its interpolation error (estimate_error: no extra mode solves) and the
     // next width is predicted from it: measured, the error of a 16-node panel
@@ -231,7 +231,6 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
             R.row(c + 2) = v * D2.transpose();
         }
     double err = 0.0;
-    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
     for (double s : {-0.97, -0.8, -0.5, -0.2, 0.1, 0.4, 0.7, 0.9}) {
         const double L = 0.5 * (lo + hi) + 0.5 * (hi - lo) * s;
         double f[kMaxWidth], g[kMaxWidth];
@@ -316,7 +315,7 @@ std::size_t LengthTable::panel_of(double L2e) const {
     return it == lo_.begin() ? 0 : static_cast<std::size_t>(it - lo_.begin()) - 1;
 }
 
-std::vector<double> LengthTable::sample_panel(double lo, double hi) {
+std::vector<double> LengthTable::sample_panel(double lo, double hi) const {
     // The panel's own nodes give the derivatives too (ChebyshevPanel), so
     // each node costs one mode solve and one set of integrals.
     std::vector<double> out;
@@ -324,7 +323,7 @@ std::vector<double> LengthTable::sample_panel(double lo, double hi) {
         const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis));
         out.insert(out.end(), f.begin(), f.end());
     }
-    width_ = out.size() / kNodes;
+    if (out.size() != kNodes * width_) throw std::logic_error("L2e table: packed layout and packed_width disagree");
     return out;
 }
 
@@ -367,7 +366,6 @@ void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms&
 
 void LengthTable::evaluate_panel(const double* base, double lo, double hi, double L, BasisAtLength& basis,
                                  LengthTerms& terms) const {
-    constexpr std::size_t kMaxWidth = kMaxModes * 27 + 1 + 5 * kMaxModes * kMaxModes + 8 * kMaxModes;
     double flat[kMaxWidth];
     interpolate_panel(base, lo, hi, L, flat);
     unpack_length_data(flat, n_, L, basis, terms);

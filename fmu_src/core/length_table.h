@@ -20,7 +20,13 @@
 
 namespace tb {
 
-// Flat layout of (BasisAtLength, LengthTerms) so one interpolation serves all.
+// Flat layout of (BasisAtLength, LengthTerms) so one interpolation serves all:
+// the mode jets (27 per mode), m_e, S1, S2, G1, G2, G3, then omega, fb, UJ,
+// UJ_L, UJ_LL, Ut, Ut_L, Ut_LL.
+constexpr std::size_t packed_width(int n) {
+    return static_cast<std::size_t>(27 * n + 1 + 5 * n * n + 8 * n);
+}
+constexpr std::size_t kMaxWidth = packed_width(kMaxModes);
 std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTerms& terms);
 void unpack_length_data(const double* flat, int n, double L2e, BasisAtLength& basis, LengthTerms& terms);
 
@@ -53,7 +59,7 @@ public:
     // The estimate for any panel of this table's data (tests compare it with
     // direct evaluation): samples at the panel's kNodes Chebyshev points.
     double estimate_error(const std::vector<double>& samples, double lo, double hi) const;
-    std::vector<double> sample_panel(double lo, double hi);
+    std::vector<double> sample_panel(double lo, double hi) const;
     // The polynomial of such samples at L.
     void evaluate_panel_samples(const std::vector<double>& samples, double lo, double hi, double L,
                                 BasisAtLength& basis, LengthTerms& terms) const {
@@ -93,7 +99,7 @@ private:
     BeamSegments b_;
     double L2_;
     int n_;
-    std::size_t width_ = 0;        // doubles per sample
+    std::size_t width_;            // doubles per sample, packed_width(n_)
     std::vector<double> lo_, hi_;  // panels, ascending
     std::vector<double> samples_;      // [panel][node][width_]
     std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
