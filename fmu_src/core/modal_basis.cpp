@@ -81,9 +81,38 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
 
 namespace {
 
-BasisAtLength centred_basis(const BeamSegments& b, double L2e, int n, double width) {
-    const ChebyshevPanel panel{L2e - 0.5 * width, L2e + 0.5 * width, kDirectPanelPoints};
-    return basis_on_panel(b, panel, n)[kDirectPanelPoints / 2];
+std::vector<BasisAtLength> centred_panel(const BeamSegments& b, double L2e, int n, double width) {
+    return basis_on_panel(b, ChebyshevPanel{L2e - 0.5 * width, L2e + 0.5 * width, kDirectPanelPoints}, n);
+}
+
+// The last two Chebyshev coefficients of each mode's omega and coefficients
+// over the panel's nodes, relative to the mode's largest such value: the
+// size of what the panel polynomial leaves out.
+double chebyshev_tail(const std::vector<BasisAtLength>& panel) {
+    const int m = static_cast<int>(panel.size()), N = m - 1;
+    const double pi = std::acos(-1.0);
+    double tail = 0.0;
+    for (std::size_t i = 0; i < panel[0].modes.size(); ++i) {
+        double omega_scale = 0.0, coef_scale = 0.0;
+        for (const BasisAtLength& node : panel) {
+            omega_scale = std::max(omega_scale, std::abs(node.modes[i].omega.v));
+            for (const Jet& c : node.modes[i].coef) coef_scale = std::max(coef_scale, std::abs(c.v));
+        }
+        for (int q = 0; q < 9; ++q) {  // omega, then the 8 coefficients
+            double t = 0.0;
+            for (int k = N - 1; k <= N; ++k) {
+                double a = 0.0;
+                for (int j = 0; j < m; ++j) {  // nodes x_j = -cos(pi j / N)
+                    const ModeJet& md = panel[j].modes[i];
+                    const double v = q == 0 ? md.omega.v : md.coef[q - 1].v;
+                    a += ((j == 0 || j == N) ? 0.5 : 1.0) * std::cos(k * pi * (N - j) / N) * v;
+                }
+                t += std::abs((k == N ? 0.5 : 1.0) * (2.0 / N) * a);
+            }
+            tail = std::max(tail, t / (q == 0 ? omega_scale : coef_scale));
+        }
+    }
+    return tail;
 }
 
 // Largest difference of the L2e-derivatives of two bases at the same L2e:
@@ -107,12 +136,15 @@ double derivative_difference(const BasisAtLength& x, const BasisAtLength& y) {
 BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
     // Keep the panel inside L2e > 0 for very short extensions. Where the
     // modes veer faster than the panel resolves (stiff constant beams, short
-    // extension), the derivatives change when the panel is halved: halve
-    // until they agree (down to 1/8 of the width; narrower, round-off rules).
+    // extension), the panel's Chebyshev tail stands out of round-off; there
+    // the panel is halved until the derivatives stop changing (down to 1/8
+    // of the width; narrower, round-off rules).
     double w = std::min(kDirectPanelWidth, L2e);
-    BasisAtLength wide = centred_basis(b, L2e, n, w);
+    std::vector<BasisAtLength> panel = centred_panel(b, L2e, n, w);
+    BasisAtLength wide = panel[kDirectPanelPoints / 2];
+    if (chebyshev_tail(panel) < kDirectTail) return wide;
     for (int k = 0; k < 3; ++k) {
-        BasisAtLength narrow = centred_basis(b, L2e, n, 0.5 * w);
+        BasisAtLength narrow = centred_panel(b, L2e, n, 0.5 * w)[kDirectPanelPoints / 2];
         if (derivative_difference(wide, narrow) < kDirectAgreement) return wide;
         wide = std::move(narrow);
         w *= 0.5;

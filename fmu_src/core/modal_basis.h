@@ -49,6 +49,11 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
 constexpr double kDirectPanelWidth = 0.01;  // [m]
 constexpr int kDirectPanelPoints = 15;     // odd: L2e itself is the middle node
 constexpr double kDirectAgreement = 1e-6;
+// Halving is tried only when the 1 cm panel's last Chebyshev coefficients
+// stand out of round-off. Measured, relative to each mode's largest value:
+// 1e-15 to 5e-14 on three booms at 12 modes, 1e-10 to 2e-8 where the modes
+// veer (wavenumber ratio 16.5, L2e near 0.32 m).
+constexpr double kDirectTail = 1e-13;
 
 // The basis at one L2e, its derivatives from a centred panel.
 BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n);
