@@ -140,7 +140,6 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
             width = std::max(kMinWidth, (hi - lo) * std::min(2.0, factor));
             lo = hi;
         } else {
-            ++rejected_;
             width = std::max(kMinWidth, (hi - lo) * std::min(0.7, factor));
         }
     }
@@ -209,20 +208,16 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
     // R', R''. The estimate is the deviation of the assembled systems when the
     // interpolant is perturbed by that tail, at points across the panel
     // (measured: 1.3 to 10 times the true error where truncation dominates).
-    const int N = kNodes - 1;
-    Eigen::MatrixXd T(kNodes, 2);  // T_14, T_15 at the nodes x_j = -cos(pi j / N)
-    for (int j = 0; j < kNodes; ++j)
-        for (int c = 0; c < 2; ++c) T(j, c) = std::cos((N - 1 + c) * kPi * (N - j) / N);
-    Eigen::VectorXd halve = Eigen::VectorXd::Ones(kNodes);
-    halve[0] = halve[N] = 0.5;
+    const ChebyshevPanel panel{lo, hi, kNodes};
+    Eigen::MatrixXd T, W;
+    panel.last_polynomials(T, W);
     const Eigen::Map<const Eigen::MatrixXd> F(samples.data(), width_, kNodes);
-    Eigen::MatrixXd a = (2.0 / N) * F * halve.asDiagonal() * T;  // width x 2
-    a.col(1) *= 0.5;                                             // the last coefficient of a Lobatto series
+    const Eigen::MatrixXd a = F * W;  // width x 2: the last two coefficients of every column
     std::vector<double> tail(samples.size());
     Eigen::Map<Eigen::MatrixXd> R(tail.data(), width_, kNodes);
     R = a * T.transpose();
     Eigen::MatrixXd D1, D2;
-    ChebyshevPanel{lo, hi, kNodes}.differentiation(D1, D2);
+    panel.differentiation(D1, D2);
     for (int i = 0; i < n_; ++i)
         for (int q = 0; q < 9; ++q) {  // omega and 8 coefficients, each (value, d, dd)
             const Eigen::Index c = 27 * i + 3 * q;

@@ -47,7 +47,6 @@ public:
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
-    int rejected_panels() const { return rejected_; }  // sampled, then found too wide
     bool has_grid() const { return !grid_panels_.empty(); }  // false: steps use the panels
     // Finest and coarsest grid spacing over the panels (0 without a grid).
     double finest_spacing() const;
@@ -104,7 +103,6 @@ private:
     std::vector<double> samples_;      // [panel][node][width_]
     std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
     double estimated_error_ = 0.0;
-    int rejected_ = 0;
     struct GridPanel {
         double lo = 0.0, h = 0.0;  // first point and spacing
         std::size_t cells = 0;

@@ -30,6 +30,20 @@ void ChebyshevPanel::differentiation(Eigen::MatrixXd& D1, Eigen::MatrixXd& D2) c
     D2 = D1 * D1;
 }
 
+void ChebyshevPanel::last_polynomials(Eigen::MatrixXd& T, Eigen::MatrixXd& W) const {
+    const double pi = std::acos(-1.0);
+    const int N = points - 1;
+    T.resize(points, 2);
+    W.resize(points, 2);
+    for (int j = 0; j < points; ++j)  // nodes at -cos(pi j / N) across the panel
+        for (int c = 0; c < 2; ++c) {
+            T(j, c) = std::cos((N - 1 + c) * pi * (N - j) / N);
+            // Discrete Chebyshev transform on Lobatto points: end nodes and the
+            // last coefficient carry half weight.
+            W(j, c) = (2.0 / N) * ((j == 0 || j == N) ? 0.5 : 1.0) * (c == 1 ? 0.5 : 1.0) * T(j, c);
+        }
+}
+
 std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n) {
     const std::vector<double> L = panel.nodes();
     const int m = panel.points;
@@ -81,16 +95,16 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
 
 namespace {
 
-std::vector<BasisAtLength> centred_panel(const BeamSegments& b, double L2e, int n, double width) {
-    return basis_on_panel(b, ChebyshevPanel{L2e - 0.5 * width, L2e + 0.5 * width, kDirectPanelPoints}, n);
+ChebyshevPanel centred_panel_at(double L2e, double width) {
+    return ChebyshevPanel{L2e - 0.5 * width, L2e + 0.5 * width, kDirectPanelPoints};
 }
 
 // The last two Chebyshev coefficients of each mode's omega and coefficients
 // over the panel's nodes, relative to the mode's largest such value: the
 // size of what the panel polynomial leaves out.
-double chebyshev_tail(const std::vector<BasisAtLength>& panel) {
-    const int m = static_cast<int>(panel.size()), N = m - 1;
-    const double pi = std::acos(-1.0);
+double chebyshev_tail(const ChebyshevPanel& geometry, const std::vector<BasisAtLength>& panel) {
+    Eigen::MatrixXd T, W;
+    geometry.last_polynomials(T, W);
     double tail = 0.0;
     for (std::size_t i = 0; i < panel[0].modes.size(); ++i) {
         double omega_scale = 0.0, coef_scale = 0.0;
@@ -99,17 +113,11 @@ double chebyshev_tail(const std::vector<BasisAtLength>& panel) {
             for (const Jet& c : node.modes[i].coef) coef_scale = std::max(coef_scale, std::abs(c.v));
         }
         for (int q = 0; q < 9; ++q) {  // omega, then the 8 coefficients
-            double t = 0.0;
-            for (int k = N - 1; k <= N; ++k) {
-                double a = 0.0;
-                for (int j = 0; j < m; ++j) {  // nodes x_j = -cos(pi j / N)
-                    const ModeJet& md = panel[j].modes[i];
-                    const double v = q == 0 ? md.omega.v : md.coef[q - 1].v;
-                    a += ((j == 0 || j == N) ? 0.5 : 1.0) * std::cos(k * pi * (N - j) / N) * v;
-                }
-                t += std::abs((k == N ? 0.5 : 1.0) * (2.0 / N) * a);
-            }
-            tail = std::max(tail, t / (q == 0 ? omega_scale : coef_scale));
+            Eigen::VectorXd v(panel.size());
+            for (std::size_t j = 0; j < panel.size(); ++j)
+                v[j] = q == 0 ? panel[j].modes[i].omega.v : panel[j].modes[i].coef[q - 1].v;
+            const Eigen::RowVector2d a = v.transpose() * W;
+            tail = std::max(tail, a.cwiseAbs().sum() / (q == 0 ? omega_scale : coef_scale));
         }
     }
     return tail;
@@ -140,11 +148,12 @@ BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
     // the panel is halved until the derivatives stop changing (down to 1/8
     // of the width; narrower, round-off rules).
     double w = std::min(kDirectPanelWidth, L2e);
-    std::vector<BasisAtLength> panel = centred_panel(b, L2e, n, w);
+    const ChebyshevPanel first = centred_panel_at(L2e, w);
+    const std::vector<BasisAtLength> panel = basis_on_panel(b, first, n);
     BasisAtLength wide = panel[kDirectPanelPoints / 2];
-    if (chebyshev_tail(panel) < kDirectTail) return wide;
+    if (chebyshev_tail(first, panel) < kDirectTail) return wide;
     for (int k = 0; k < 3; ++k) {
-        BasisAtLength narrow = centred_panel(b, L2e, n, 0.5 * w)[kDirectPanelPoints / 2];
+        BasisAtLength narrow = basis_on_panel(b, centred_panel_at(L2e, 0.5 * w), n)[kDirectPanelPoints / 2];
         if (derivative_difference(wide, narrow) < kDirectAgreement) return wide;
         wide = std::move(narrow);
         w *= 0.5;

@@ -29,6 +29,11 @@ struct ChebyshevPanel {
     std::vector<double> nodes() const;
     // Rows: d/dL and d^2/dL^2 at each node of the interpolant through the node values.
     void differentiation(Eigen::MatrixXd& D1, Eigen::MatrixXd& D2) const;
+    // The last two Chebyshev polynomials T_{N-1}, T_N (N = points - 1) at the
+    // nodes (points x 2), and the weights W (points x 2) that give their
+    // coefficients in the interpolant of node values v as v^T W. What the
+    // polynomial leaves out is of the size of these two coefficients.
+    void last_polynomials(Eigen::MatrixXd& T, Eigen::MatrixXd& W) const;
 };
 
 // The modes with their jets at each node of the panel.
