@@ -180,71 +180,46 @@ double beta(const BeamSegments& b, double omega, bool telescopic) {
 }
 
 // The fields of every mode at the nodes of a composite Gauss rule on one
-// segment, one column per node: U, U_L, U_LL and U', U'_L, U''. The nodes sit
-// at a panel centre plus an offset of the base rule, so the angle-addition
-// and exp-product identities give the cos/sin/exp of every node from those of
-// the panel centres and of the base offsets (a tenth of the calls; the
-// factors never exceed exp(1.5), the base half-width being below 1.5 rad).
+// segment, one column per node: U, U_L, U_LL and U', U'_L, U''.
 struct SegmentFields {
     Eigen::MatrixXd U, U_L, U_LL, Ux, Ux_L, Uxx;
     Eigen::VectorXd w;  // quadrature weights
 };
 
 SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, bool tele, int panels) {
-    const QuadratureRule& g = gauss_legendre_12();
-    const int n = static_cast<int>(basis.modes.size()), q = static_cast<int>(g.x.size()), N = panels * q;
+    const int n = static_cast<int>(basis.modes.size()), N = panels * 12;
     const double len = tele ? basis.L2e : b.L1;
     const double len_d = tele ? 1.0 : 0.0;  // d len / d L2e
-    const double h = len / panels;
     const double kappa = tele ? std::sqrt(std::sqrt(b.rhoA2 / b.EI2)) : std::sqrt(std::sqrt(b.rhoA1 / b.EI1));
     const int o = tele ? 4 : 0;
     SegmentFields f;
     for (Eigen::MatrixXd* m : {&f.U, &f.U_L, &f.U_LL, &f.Ux, &f.Ux_L, &f.Uxx}) m->resize(n, N);
     f.w.resize(N);
-    for (int p = 0; p < panels; ++p)
-        for (int k = 0; k < q; ++k) f.w[p * q + k] = 0.5 * h * g.w[k];
-    std::vector<double> ck(q), sk(q), ek(q), ek_inv(q);
     for (int i = 0; i < n; ++i) {
         const ModeJet& md = basis.modes[i];
         const Jet beta = kappa * sqrt(md.omega);
         const double bv = beta.v, bd = beta.d, bdd = beta.dd;
-        for (int k = 0; k < q; ++k) {
-            const double th = bv * 0.5 * h * g.x[k];
-            ck[k] = std::cos(th);
-            sk[k] = std::sin(th);
-            ek[k] = std::exp(-th);
-            ek_inv[k] = std::exp(th);
-        }
         const Jet &c1 = md.coef[o], &c2 = md.coef[o + 1], &c3 = md.coef[o + 2], &c4 = md.coef[o + 3];
-        for (int p = 0; p < panels; ++p) {
-            const double mid = (p + 0.5) * h;
-            const double cp = std::cos(bv * mid), sp = std::sin(bv * mid);
-            const double ep = std::exp(-bv * mid), fp = std::exp(-bv * (len - mid));
-            for (int k = 0; k < q; ++k) {
-                const int col = p * q + k;
-                const double xi = mid + 0.5 * h * g.x[k];
-                const double c = cp * ck[k] - sp * sk[k], s = sp * ck[k] + cp * sk[k];
-                const double e3 = ep * ek[k], e4 = fp * ek_inv[k];
-                // Jets in L2e at fixed x: theta = beta xi moves with beta only,
-                // the far-end exponent with beta and the segment length.
-                const double r1 = bd * xi, r2 = bdd * xi;
-                const Jet C{c, -s * r1, -c * r1 * r1 - s * r2};
-                const Jet S{s, c * r1, -s * r1 * r1 + c * r2};
-                const Jet E3{e3, -e3 * r1, e3 * (r1 * r1 - r2)};
-                const double l = len - xi;
-                const double ad = -(bd * l + bv * len_d), add = -(bdd * l + 2.0 * bd * len_d);
-                const Jet E4{e4, e4 * ad, e4 * (add + ad * ad)};
-                const Jet u = c1 * C + c2 * S + c3 * E3 + c4 * E4;
-                const Jet ux = beta * (c2 * C - c1 * S + c4 * E4 - c3 * E3);
-                const double uxx = bv * bv * (-(c1.v * c) - c2.v * s + c3.v * e3 + c4.v * e4);
-                f.U(i, col) = u.v;
-                f.U_L(i, col) = u.d;
-                f.U_LL(i, col) = u.dd;
-                f.Ux(i, col) = ux.v;
-                f.Ux_L(i, col) = ux.d;
-                f.Uxx(i, col) = uxx;
-            }
-        }
+        for_each_rule_node(bv, len, panels, [&](int col, double xi, double w, double c, double s, double e3, double e4) {
+            f.w[col] = w;
+            // Jets in L2e at fixed x: theta = beta xi moves with beta only,
+            // the far-end exponent with beta and the segment length.
+            const double r1 = bd * xi, r2 = bdd * xi;
+            const Jet C{c, -s * r1, -c * r1 * r1 - s * r2};
+            const Jet S{s, c * r1, -s * r1 * r1 + c * r2};
+            const Jet E3{e3, -e3 * r1, e3 * (r1 * r1 - r2)};
+            const double l = len - xi;
+            const double ad = -(bd * l + bv * len_d), add = -(bdd * l + 2.0 * bd * len_d);
+            const Jet E4{e4, e4 * ad, e4 * (add + ad * ad)};
+            const Jet u = c1 * C + c2 * S + c3 * E3 + c4 * E4;
+            const Jet ux = beta * (c2 * C - c1 * S + c4 * E4 - c3 * E3);
+            f.U(i, col) = u.v;
+            f.U_L(i, col) = u.d;
+            f.U_LL(i, col) = u.dd;
+            f.Ux(i, col) = ux.v;
+            f.Ux_L(i, col) = ux.d;
+            f.Uxx(i, col) = bv * bv * (-(c1.v * c) - c2.v * s + c3.v * e3 + c4.v * e4);
+        });
     }
     return f;
 }

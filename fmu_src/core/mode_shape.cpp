@@ -14,40 +14,20 @@ int quadrature_panels(double beta_max, double length) {
 
 namespace {
 
-// int_segment rhoA U^2 by the composite 12-point rule, the cos/sin/exp at its
-// nodes from those at the panel centres and base offsets (angle addition;
-// factors below exp(1.5)), as in length_terms.
+// int_segment rhoA U^2 by the composite 12-point rule.
 double segment_mass(const BeamSegments& b, const Mode& md, bool tele, double L2e) {
-    const QuadratureRule& g = gauss_legendre_12();
     const double rhoA = tele ? b.rhoA2 : b.rhoA1, EI = tele ? b.EI2 : b.EI1;
     const double len = tele ? L2e : b.L1;
     const double beta = std::sqrt(md.omega * std::sqrt(rhoA / EI));
-    const int panels = quadrature_panels(beta, len), q = static_cast<int>(g.x.size());
-    const double h = len / panels;
     const int o = tele ? 4 : 0;
     const double c1 = md.coef[o], c2 = md.coef[o + 1], c3 = md.coef[o + 2], c4 = md.coef[o + 3];
-    double ck[32], sk[32], ek[32], ek_inv[32];
-    for (int k = 0; k < q; ++k) {
-        const double th = beta * 0.5 * h * g.x[k];
-        ck[k] = std::cos(th);
-        sk[k] = std::sin(th);
-        ek[k] = std::exp(-th);
-        ek_inv[k] = 1.0 / ek[k];
-    }
     double mass = 0.0;
-    for (int p = 0; p < panels; ++p) {
-        const double mid = (p + 0.5) * h;
-        const double cp = std::cos(beta * mid), sp = std::sin(beta * mid);
-        const double ep = std::exp(-beta * mid), fp = std::exp(-beta * (len - mid));
-        double sum = 0.0;
-        for (int k = 0; k < q; ++k) {
-            const double u = c1 * (cp * ck[k] - sp * sk[k]) + c2 * (sp * ck[k] + cp * sk[k]) + c3 * ep * ek[k] +
-                             c4 * fp * ek_inv[k];
-            sum += g.w[k] * u * u;
-        }
-        mass += 0.5 * h * rhoA * sum;
-    }
-    return mass;
+    for_each_rule_node(beta, len, quadrature_panels(beta, len),
+                       [&](int, double, double w, double c, double s, double e3, double e4) {
+                           const double u = c1 * c + c2 * s + c3 * e3 + c4 * e4;
+                           mass += w * u * u;
+                       });
+    return rhoA * mass;
 }
 
 }  // namespace

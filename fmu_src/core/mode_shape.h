@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "jet.h"
+#include "quadrature.h"
 #include "stepped_modes.h"
 
 namespace tb {
@@ -68,6 +69,37 @@ S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, 8>
 
 inline double mode_value(const BeamSegments& b, double L2e, const Mode& md, double x, int m) {
     return shape_derivative<double>(b, md.omega, md.coef, L2e, x, x > b.L1, m);
+}
+
+// Every node of the composite 12-point rule on a segment [0, len] split into
+// `panels` equal panels, with the four basis functions of a mode of
+// wavenumber beta there: f(node, xi, weight, cos(beta xi), sin(beta xi),
+// exp(-beta xi), exp(-beta (len - xi))). The nodes are panel centres plus
+// the base rule's offsets, so angle addition and exp products give the values
+// from those at the centres and the offsets: 12 + panels calls per function
+// instead of 12 panels (the factors stay below exp(1.5): quadrature_panels
+// keeps beta times the panel width under 3).
+template <class F>
+void for_each_rule_node(double beta, double len, int panels, F&& f) {
+    const QuadratureRule& g = gauss_legendre_12();
+    constexpr int q = 12;
+    const double h = len / panels;
+    double ck[q], sk[q], ek[q], ek_inv[q];
+    for (int k = 0; k < q; ++k) {
+        const double th = beta * 0.5 * h * g.x[k];
+        ck[k] = std::cos(th);
+        sk[k] = std::sin(th);
+        ek[k] = std::exp(-th);
+        ek_inv[k] = std::exp(th);
+    }
+    for (int p = 0; p < panels; ++p) {
+        const double mid = (p + 0.5) * h;
+        const double cp = std::cos(beta * mid), sp = std::sin(beta * mid);
+        const double ep = std::exp(-beta * mid), fp = std::exp(-beta * (len - mid));
+        for (int k = 0; k < q; ++k)
+            f(p * q + k, mid + 0.5 * h * g.x[k], 0.5 * h * g.w[k], cp * ck[k] - sp * sk[k], sp * ck[k] + cp * sk[k],
+              ep * ek[k], fp * ek_inv[k]);
+    }
 }
 
 // int rhoA U^2 dx over the boom, by composite Gauss quadrature.
