@@ -18,7 +18,7 @@ if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
 from harness.io import write_text  # noqa: E402
-from harness.sweep import run_sweep  # noqa: E402
+from harness.sweep.driver import run_sweep  # noqa: E402
 
 
 def _cpu_seconds():

@@ -61,17 +61,17 @@ class Accuracy:
 
 
 def _motion(fmu):
-    from harness.cases import case_by_name
-    from harness.simulate import run_parameters
-    from harness.table import plan_case
+    from harness.paper.cases import case_by_name
+    from harness.master.simulate import run_parameters
+    from harness.paper.table import plan_case
     parameters = run_parameters(fmu, {})
     motion = plan_case(case_by_name(CASE_NAME), parameters, RAMP, SETTLE)
     return parameters, motion
 
 
 def _reference(parameters, motion, elements):
-    from harness.inputs import communication_times, drive_table, sample_drives
-    from harness.reference import simulate_reference
+    from harness.motion.profiles import communication_times, drive_table, sample_drives
+    from harness.reference.solver import simulate_reference
     times = communication_times(motion, STEP)
     v_P, v_B = sample_drives(drive_table(motion), times)
     params = {**parameters, **motion.parameters, "dt": STEP}
@@ -80,7 +80,7 @@ def _reference(parameters, motion, elements):
 
 def _fmu(fmu, motion, n_modes):
     import dataclasses
-    from harness.simulate import simulate_motion
+    from harness.master.simulate import simulate_motion
     run = dataclasses.replace(motion, parameters={**motion.parameters, "n_modes": n_modes, "dt": STEP})
     return simulate_motion(fmu, run, step=STEP)
 
@@ -108,7 +108,7 @@ def _cheapest(errors, tolerance):
 
 
 def measure(snapshot, driver):
-    from harness.simulate import load_fmu
+    from harness.master.simulate import load_fmu
     fmu = load_fmu(snapshot.fmu)
     parameters, motion = _motion(fmu)
     converged = _reference(parameters, motion, CONVERGED_ELEMENTS)

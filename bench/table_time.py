@@ -61,8 +61,8 @@ def time_cli(root, fmu, reps=REPS):
 
 
 def time_api(fmu_path, step, reps=REPS):
-    from harness.simulate import load_fmu, simulate_motion
-    from harness.table import plan_table
+    from harness.master.simulate import load_fmu, simulate_motion
+    from harness.paper.table import plan_table
     fmu = load_fmu(fmu_path)
     motions = plan_table(fmu)
     if len(motions) != 14:

@@ -8,7 +8,7 @@ import argparse
 import sys
 
 from harness.errors import HarnessError
-from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE
+from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE
 
 DEFAULT_FMU = "build/TelescopicBeam.fmu"
 DEFAULT_OUT = "results"
@@ -66,7 +66,7 @@ def build_parser():
 
 
 def _sweep_parser(sub):
-    from harness.sweep import DEFAULT_VIBRATION
+    from harness.sweep.driver import DEFAULT_VIBRATION
     p = sub.add_parser("sweep", help="a grid of v_P, v_B and FMU parameters on dask.distributed; "
                                      "sweep.csv, pareto.csv and heat maps")
     _common(p)
@@ -86,14 +86,14 @@ def _sweep_parser(sub):
 
 
 def _table(a):
-    from harness.table import run_table
+    from harness.paper.table import run_table
     run_table(a.fmu, a.out, a.ramp, a.settle, a.startup)
     return 0
 
 
 def _figures(a):
-    from harness.figures import draw_all
-    from harness.table import load_table
+    from harness.paper.figures import draw_all
+    from harness.paper.table import load_table
     motions, series = load_table(a.out)
     for path in draw_all(motions, series, a.out):
         print(path)
@@ -102,7 +102,7 @@ def _figures(a):
 
 def _validate(a):
     from harness.report import write_report
-    from harness.validate import TOLERANCE, run_validation
+    from harness.paper.validate import TOLERANCE, run_validation
     result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
     print(write_report(result, a.out))
     if not result.passed:
@@ -126,7 +126,7 @@ def _run(a):
 
 
 def _sweep(a):
-    from harness.sweep import sweep_command
+    from harness.sweep.driver import sweep_command
     return sweep_command(a)
 
 

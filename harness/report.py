@@ -2,13 +2,14 @@
 
 import os
 
-from harness.cases import CASES, JOINT_OFFSET
-from harness.figures import FIGURES, U_DYN_FIGURE, figure_filename
-from harness.sweep_report import sweep_section
+from harness.motion.geometry import JOINT_OFFSET
+from harness.paper.cases import CASES
+from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
+from harness.sweep.report import sweep_section
 from harness.io import write_text
-from harness.metrics import METRICS
-from harness.simulate import COMMUNICATION_STEP
-from harness.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
+from harness.motion.metrics import METRICS
+from harness.master.simulate import COMMUNICATION_STEP
+from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
                               CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
                               STARTUP_SETTLE, TOLERANCE)
 
@@ -149,7 +150,7 @@ def _validation_section(validation):
              f"runs (Table 1, the extra runs and formulation 2) agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole "
              f"history at the FMU's default n_modes = {validation.n_modes}; the largest difference is "
              f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
-             "The reference (harness/reference.py) solves the same equation of motion with C1 Hermite "
+             "The reference (harness/reference/) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
              "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
              f"at the same communication points ({COMMUNICATION_STEP * 1e3:g} ms) and implement the "

@@ -1,11 +1,11 @@
 """The `run` job: one Table 1 case or one custom motion, printed as figures of merit."""
 
-from harness.cases import case_by_name
-from harness.inputs import plan_motion
+from harness.paper.cases import case_by_name
+from harness.motion.profiles import plan_motion
 from harness.io import write_csv
-from harness.metrics import figures_of_merit, format_metrics
-from harness.simulate import load_fmu, parse_assignments, run_parameters, simulate_motion
-from harness.table import plan_case
+from harness.motion.metrics import figures_of_merit, format_metrics
+from harness.master.simulate import load_fmu, parse_assignments, run_parameters, simulate_motion
+from harness.paper.table import plan_case
 
 
 def run_one(fmu_path, case_name=None, v_P=0.0, v_B=0.0, start=None, dest=None, tip0=None,

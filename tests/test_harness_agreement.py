@@ -11,11 +11,11 @@ import dataclasses
 
 import pytest
 
-from harness.cases import case_by_name
-from harness.inputs import plan_motion
-from harness.simulate import load_fmu, run_parameters, simulate_motion
-from harness.table import plan_case
-from harness.validate import STARTUP, TOLERANCE, compare, reference_run
+from harness.paper.cases import case_by_name
+from harness.motion.profiles import plan_motion
+from harness.master.simulate import load_fmu, run_parameters, simulate_motion
+from harness.paper.table import plan_case
+from harness.paper.validate import STARTUP, TOLERANCE, compare, reference_run
 
 SETTLE = 0.3  # s
 

@@ -3,9 +3,10 @@ independent table), and the ground-speed rule across the joint and the stops."""
 
 import pytest
 
-from harness.cases import CASES, JOINT_OFFSET, case_by_name, motion_duration
+from harness.motion.geometry import JOINT_OFFSET, motion_duration
+from harness.paper.cases import CASES, case_by_name
 from harness.errors import HarnessError
-from harness.inputs import plan_motion
+from harness.motion.profiles import plan_motion
 
 GEOMETRY = dict(L1=10.7, L2=10.7, L_max=20.0, L2e_min=0.5)
 

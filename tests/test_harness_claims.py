@@ -4,7 +4,7 @@ import copy
 
 import pytest
 
-from harness.claims import SAG_CHANGE, VIBRATION, evaluate_claims
+from harness.paper.claims import SAG_CHANGE, VIBRATION, evaluate_claims
 
 MM = 1e-3
 # (vibration p2p, sag change) in mm, chosen so that every claim holds:

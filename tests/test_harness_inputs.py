@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from harness.inputs import Motion, communication_times, drive_table, plan_motion, sample_drives
+from harness.motion.profiles import Motion, communication_times, drive_table, plan_motion, sample_drives
 from harness.errors import HarnessError
 
 GEOMETRY = dict(L1=10.7, L2=10.7, L_max=20.0, L2e_min=0.5)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from harness.inputs import Motion
-from harness.metrics import arrival_time_measured, figures_of_merit, format_metrics
+from harness.motion.profiles import Motion
+from harness.motion.metrics import arrival_time_measured, figures_of_merit, format_metrics
 
 
 def _series():

@@ -2,10 +2,10 @@
 
 
 from harness import cli
-from harness.cases import CASES
-from harness.claims import evaluate_claims
-from harness.metrics import METRICS
-from harness.validate import CLAIM_VARIANTS, TOLERANCE, Comparison, Validation
+from harness.paper.cases import CASES
+from harness.paper.claims import evaluate_claims
+from harness.motion.metrics import METRICS
+from harness.paper.validate import CLAIM_VARIANTS, TOLERANCE, Comparison, Validation
 
 
 def _metrics():
@@ -55,8 +55,8 @@ def test_failing_validation_is_diagnosed(tmp_path):
 
 
 def test_validate_exits_1_on_disagreement_and_writes_the_report(tmp_path, monkeypatch, capsys):
-    import harness.validate
-    monkeypatch.setattr(harness.validate, "run_validation", lambda *a, **k: _validation(1.5e-3))
+    import harness.paper.validate
+    monkeypatch.setattr(harness.paper.validate, "run_validation", lambda *a, **k: _validation(1.5e-3))
     assert cli.main(["validate", "--out", str(tmp_path)]) == 1
     assert (tmp_path / "report.md").read_text().count("**FAIL**") >= 10
     err = capsys.readouterr().err.strip().splitlines()
@@ -64,6 +64,6 @@ def test_validate_exits_1_on_disagreement_and_writes_the_report(tmp_path, monkey
 
 
 def test_validate_exits_0_when_it_passes(tmp_path, monkeypatch):
-    import harness.validate
-    monkeypatch.setattr(harness.validate, "run_validation", lambda *a, **k: _validation(1e-4))
+    import harness.paper.validate
+    monkeypatch.setattr(harness.paper.validate, "run_validation", lambda *a, **k: _validation(1e-4))
     assert cli.main(["validate", "--out", str(tmp_path)]) == 0

@@ -4,8 +4,8 @@ communication-step rules, the initial state and bad input."""
 import numpy as np
 import pytest
 
-from harness import reference as R
-from harness.fe_matrices import static_deflection_rate
+from harness.reference import solver as R
+from harness.reference.matrices import static_deflection_rate
 
 
 def test_outputs_at_t0_are_the_static_equilibrium():

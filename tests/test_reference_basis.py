@@ -5,10 +5,10 @@ differences or a direct quadrature at the actual L2e."""
 import numpy as np
 import pytest
 
-from harness import reference as R
-from harness.fe_hermite import hermite_element, hermite_reference
-from harness.fe_matrices import point_basis, system_matrices
-from harness.fe_mesh import locate, node_positions, uniform_mesh
+from harness.reference import solver as R
+from harness.reference.hermite import hermite_element, hermite_reference
+from harness.reference.matrices import point_basis, system_matrices
+from harness.reference.mesh import locate, node_positions, uniform_mesh
 
 
 def test_hermite_nodal_interpolation_properties():
@@ -103,7 +103,7 @@ def test_matrices_equal_brute_force_assembly(x_P):
             if tele:
                 Cd += 2 * v_B * rhoA * wq * np.outer(U[0], U[1])
                 Kd += rhoA * wq * np.outer(U[0], 2 * v_B * U1_t + v_B ** 2 * U[2] + a_B * U[1])
-    from harness.kinematics import overlap_mass
+    from harness.motion.kinematics import overlap_mass
     m_e = overlap_mass(p, L2e)
     U, U_t, U1_t, U_tt = time_derivatives(p["L1"])
     Md += m_e * np.outer(U[0], U[0])

@@ -10,8 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from harness.kinematics import overlap_mass
-from harness.reference import natural_frequencies, resolve_parameters, static_tip_sag
+from harness.motion.kinematics import overlap_mass
+from harness.reference.solver import natural_frequencies, resolve_parameters, static_tip_sag
 
 RHO_A, EI, L1, L2 = 60.0, 2.0e7, 10.7, 10.7
 UNIFORM = {"rhoA1": RHO_A, "rhoA2": RHO_A, "EI1": EI, "EI2": EI, "L1": L1, "L2": L2,

@@ -3,8 +3,8 @@
 
 import numpy as np
 
-from harness import reference as R
-from harness.fe_mesh import displacement_dof
+from harness.reference import solver as R
+from harness.reference.mesh import displacement_dof
 
 
 def test_energy_of_free_vibration_is_conserved():

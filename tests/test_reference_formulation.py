@@ -12,9 +12,9 @@ int N N'_L dx = 3/(5 L2e), int N N'' dx = -6/(5 L2e), int N''^2 dx = 12/L2e^3.
 import numpy as np
 import pytest
 
-from harness import reference as R
-from harness.fe_matrices import system_matrices
-from harness.fe_mesh import displacement_dof
+from harness.reference import solver as R
+from harness.reference.matrices import system_matrices
+from harness.reference.mesh import displacement_dof
 
 L2E, V_B, A_B, V, A = 5.0, 0.5, 0.8, 1.7, -0.3
 

@@ -2,9 +2,9 @@
 
 import pytest
 
-from harness.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
+from harness.motion.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
                                 overlap_mass, overlap_mass_rate)
-from harness.reference import resolve_parameters
+from harness.reference.solver import resolve_parameters
 
 P = resolve_parameters({})
 L1, H = P["L1"], 1e-3

@@ -17,9 +17,9 @@ import math
 import numpy as np
 import pytest
 
-from harness import reference as R
-from harness.fe_mesh import node_positions
-from harness.kinematics import overlap_mass
+from harness.reference import solver as R
+from harness.reference.mesh import node_positions
+from harness.motion.kinematics import overlap_mass
 
 BASE = dict(L1=10.7, L2=10.7, rhoA1=85.0, rhoA2=46.0, EI1=3.5e7, EI2=3.5e7, m_P=400.0, g=9.81,
             L_max=20.0, L2e_min=0.5, L2e0=6.0)

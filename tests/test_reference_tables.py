@@ -2,8 +2,8 @@
 
 import pytest
 
-from harness.kinematics import overlap_mass
-from harness.reference import DEFAULT_ELEMENTS, natural_frequencies, resolve_parameters, static_tip_sag
+from harness.motion.kinematics import overlap_mass
+from harness.reference.solver import DEFAULT_ELEMENTS, natural_frequencies, resolve_parameters, static_tip_sag
 
 L1 = 10.7
 # tip position: (m_e [kg], f1..f4 [Hz]) -- no m_P

@@ -1,4 +1,4 @@
-"""Grid parsing and the Pareto front of harness.sweep and harness.pareto, on
+"""Grid parsing and the Pareto front of harness.sweep.driver and harness.sweep.pareto, on
 data whose answer is known by construction (no FMU needed)."""
 
 import math
@@ -7,8 +7,8 @@ import random
 import pytest
 
 from harness.errors import HarnessError
-from harness.pareto import front_mask, front_rows
-from harness.sweep import grid_points, parse_axis, read_list
+from harness.sweep.pareto import front_mask, front_rows
+from harness.sweep.driver import grid_points, parse_axis, read_list
 
 
 def test_range_includes_both_ends_and_count():

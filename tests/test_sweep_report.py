@@ -1,7 +1,7 @@
 """The sweep's report paragraph on fixed synthetic rows, built so that the
 paper's conclusion holds, fails, or is spoiled by end stops by design."""
 
-from harness.sweep_report import conclusion_paragraph
+from harness.sweep.report import conclusion_paragraph
 
 
 def row(vP, vB, vib_mm, end_stop=0.0, status="ok"):

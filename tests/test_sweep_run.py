@@ -13,11 +13,11 @@ import cloudpickle
 import pytest
 
 from harness.errors import HarnessError
-from harness.inputs import plan_motion
-from harness.metrics import figures_of_merit
-from harness.simulate import load_fmu, run_parameters, simulate_motion
-from harness.sweep import ERROR, OK, UNREACHABLE, read_rows, run_sweep
-from harness.sweep_dask import fmu_payload, run_batch
+from harness.motion.profiles import plan_motion
+from harness.motion.metrics import figures_of_merit
+from harness.master.simulate import load_fmu, run_parameters, simulate_motion
+from harness.sweep.driver import ERROR, OK, UNREACHABLE, read_rows, run_sweep
+from harness.sweep.cluster import fmu_payload, run_batch
 
 # Workers import this module's batch functions by value, not from a path.
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
@@ -43,7 +43,7 @@ def serial(fmu_path, tmp_path_factory):
 
 
 def test_reused_instance_gives_the_numbers_of_fresh_fmpy_runs(fmu_path):
-    # harness.simulate.simulate_motion instantiates the FMU afresh for each run;
+    # harness.master.simulate.simulate_motion instantiates the FMU afresh for each run;
     # the sweep's worker keeps one instance and resets it between runs.
     fmu = load_fmu(fmu_path)
     motions = []

@@ -3,7 +3,7 @@
 Every Table 1 case and a few extra runs that cross the joint x = L1 and drive
 the telescopic beam onto its end stops are simulated twice, through the FMU
 (fmpy, modal basis of stepped-beam eigenfunctions) and through
-harness.reference.simulate_reference (C1 Hermite finite elements on a
+harness.reference.solver.simulate_reference (C1 Hermite finite elements on a
 stretching mesh), with the same drive values at the same communication points.
 The FMU passes when its u_tip agrees with the reference to TOLERANCE over the
 whole history (motion, ramp and settle) at its default n_modes.
@@ -36,13 +36,13 @@ import os
 
 import numpy as np
 
-from harness.cases import case_by_name
-from harness.claims import evaluate_claims
-from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
-from harness.inputs import plan_motion
-from harness.metrics import figures_of_merit
-from harness.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
-from harness.table import plan_case, plan_table
+from harness.paper.cases import case_by_name
+from harness.paper.claims import evaluate_claims
+from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
+from harness.motion.profiles import plan_motion
+from harness.motion.metrics import figures_of_merit
+from harness.master.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
+from harness.paper.table import plan_case, plan_table
 
 TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
 
@@ -153,7 +153,7 @@ def compare(name, formulation, fmu_series, ref_series, group="table"):
 
 def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
     """The reference solver on the drive values fmpy would set at each communication point."""
-    from harness.reference import simulate_reference
+    from harness.reference.solver import simulate_reference
     times = communication_times(motion, step)
     v_P, v_B = sample_drives(drive_table(motion), times)
     params = dict(parameters)

@@ -1,6 +1,6 @@
 """The `sweep` job: a grid (or a list) of drive speeds and FMU parameters for one
 start, destination and initial tip, each run reduced to the figures of merit
-of harness.metrics, written to DIR/sweep.csv, its Pareto front of time against
+of harness.motion.metrics, written to DIR/sweep.csv, its Pareto front of time against
 vibration to DIR/pareto.csv, and heat maps beside them.
 
 Axes: `--vP`, `--vB` and every `--set NAME=...` take a value, a list a,b,c or
@@ -25,12 +25,12 @@ import math
 import os
 import sys
 
-from harness.cases import check_geometry, motion_duration
+from harness.motion.geometry import check_geometry, motion_duration
 from harness.errors import HarnessError
-from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, plan_motion
+from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, plan_motion
 from harness.io import write_text
-from harness.metrics import METRICS
-from harness.simulate import load_fmu, parse_assignments, run_parameters
+from harness.motion.metrics import METRICS
+from harness.master.simulate import load_fmu, parse_assignments, run_parameters
 
 SWEEP_CSV = "sweep.csv"
 PARETO_CSV = "pareto.csv"
@@ -251,7 +251,7 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
               batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True):
     """Run (or finish) one sweep and write its files. Returns a summary dict
     with the rows, the Pareto rows and the paths written."""
-    from harness import pareto, sweep_dask
+    from harness.sweep import cluster, pareto
     if dest is None:
         raise HarnessError("give the destination of the mass with --dest")
     if vibration not in METRIC_KEYS or vibration in (TIME_KEY, "end_stop"):
@@ -267,7 +267,7 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
 
     fmu = load_fmu(fmu_path)
     plans = plan_points(fmu, names, points, start, dest, tip0, ramp, settle)
-    payload = sweep_dask.fmu_payload(fmu_path)
+    payload = cluster.fmu_payload(fmu_path)
     settings = _settings(payload[0], names, start, dest, tip0, ramp, settle)
     keys = [tuple(repr(float(v)) for v in values) for values in points]
     if len(set(keys)) != len(keys):
@@ -301,19 +301,19 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
 
     from tqdm import tqdm
     if pending:
-        client_context = (sweep_dask.dask_client(scheduler, workers) if (scheduler or workers != 0)
+        client_context = (cluster.dask_client(scheduler, workers) if (scheduler or workers != 0)
                           else _no_client())
         with client_context as client:  # connecting fails before any run
             write_text(os.path.join(out, SETTINGS_JSON), json.dumps(settings, indent=2) + "\n")
             write_sweep()
-            n_workers = sweep_dask.worker_count(client) if client is not None else 1
-            size = batch or sweep_dask.default_batch_size(len(pending), n_workers)
-            batches = sweep_dask.batches_of(pending, size)
+            n_workers = cluster.worker_count(client) if client is not None else 1
+            size = batch or cluster.default_batch_size(len(pending), n_workers)
+            batches = cluster.batches_of(pending, size)
             with tqdm(total=len(pending), desc="sweep", unit="run", disable=not progress) as bar:
                 if client is None:
-                    sweep_dask.run_serial(payload, batches, on_batch, batch_function)
+                    cluster.run_serial(payload, batches, on_batch, batch_function)
                 else:
-                    sweep_dask.run_dask(client, payload, batches, on_batch, batch_function)
+                    cluster.run_dask(client, payload, batches, on_batch, batch_function)
     else:
         write_text(os.path.join(out, SETTINGS_JSON), json.dumps(settings, indent=2) + "\n")
         write_sweep()
@@ -323,7 +323,7 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
     write_text(pareto_path, format_rows(header, front))
     drawn = []
     if figures:
-        from harness.sweep_figures import draw_sweep
+        from harness.sweep.maps import draw_sweep
         drawn = draw_sweep(rows, names, front, vibration, out)
     return {"rows": rows, "front": front, "names": names, "paths": [csv_path, pareto_path] + drawn,
             "executed": len(pending)}

@@ -26,9 +26,9 @@ import numpy as np
 import scipy.linalg
 import scipy.linalg.lapack
 
-from harness.fe_hermite import LENGTH_POWER, hermite_element, hermite_reference
-from harness.fe_mesh import displacement_dof, locate, node_positions
-from harness.kinematics import overlap_mass, overlap_mass_rate
+from harness.reference.hermite import LENGTH_POWER, hermite_element, hermite_reference
+from harness.reference.mesh import displacement_dof, locate, node_positions
+from harness.motion.kinematics import overlap_mass, overlap_mass_rate
 
 # 4 Gauss points integrate degree 7 exactly: every product of the basis and
 # its stretch derivatives here is at most degree 6.

@@ -1,14 +1,10 @@
-"""The paper's Table 1 as data, and the ground-speed rule that gives each motion's duration.
+"""Where a motion may start and end, and how long it lasts: the ground-speed rule.
 
-MODEL.md section 7 reads the column printed "L2e" as the tip position L1 + L2e,
-z_P0 and z_a as ground positions, and the motion as lasting until the mass
-reaches z_a. The mass's ground speed is v_P on the constant beam (x_P <= L1)
-and v_P + v_B on the telescopic beam (MODEL.md section 2), so the duration is
+The mass's ground speed is v_P on the constant beam (x_P <= L1) and v_P + v_B
+on the telescopic beam (MODEL.md section 2), so the duration is
 |z_a - z_P0| / |v| when the mass stays on one beam; `motion_duration` also
 handles a crossing of x = L1 and the end stops, for custom motions.
 """
-
-from dataclasses import dataclass
 
 from harness.errors import HarnessError
 
@@ -22,59 +18,6 @@ JOINT_OFFSET = 1e-6  # m
 
 # Floating-point slack for positions compared with the geometry (m).
 POSITION_SLACK = 1e-9
-
-
-@dataclass(frozen=True)
-class Case:
-    """One row of Table 1 (MODEL.md section 7)."""
-    name: str
-    figure: int
-    v_P: float    # mass velocity relative to its beam [m/s]
-    v_B: float    # extension velocity [m/s]
-    z_a: float    # destination, ground position [m]
-    z_P0: float   # start, ground position [m]
-    tip0: float   # initial tip position L1 + L2e [m]
-
-    @property
-    def legend(self):
-        return f"v_P = {self.v_P:g} m/s, v_B = {self.v_B:g} m/s"
-
-
-CASES = (
-    Case("MOCB-PFM-1", 3, 1.5, 0.0, 5.0, 2.0, 19.0),
-    Case("MOCB-PFM-2", 3, 1.5, 0.5, 5.0, 2.0, 19.0),
-    Case("MOCB-PFM-3", 3, 1.5, -0.5, 5.0, 2.0, 19.0),
-    Case("MOCB-PBM-1", 4, -1.5, 0.0, 5.0, 8.0, 19.0),
-    Case("MOCB-PBM-2", 4, -1.5, 0.5, 5.0, 8.0, 19.0),
-    Case("MOCB-PBM-3", 4, -1.5, -0.5, 5.0, 8.0, 19.0),
-    Case("MOTB-PFM-1", 5, 1.5, 0.0, 13.7, 10.7, 17.0),
-    Case("MOTB-PFM-2", 5, 1.5, 0.5, 13.7, 10.7, 17.0),
-    Case("MOTB-PFM-3", 5, 1.5, -0.5, 13.7, 10.7, 17.0),
-    Case("MOTB-PFM-4", 5, 0.0, 0.5, 13.7, 10.7, 17.0),
-    Case("MOTB-PBM-1", 6, -1.5, 0.0, 15.5, 18.5, 18.5),
-    Case("MOTB-PBM-2", 6, -1.5, 0.5, 15.5, 18.5, 18.5),
-    Case("MOTB-PBM-3", 6, -1.5, -0.5, 15.5, 18.5, 18.5),
-    Case("MOTB-PBM-4", 6, 0.0, -0.5, 15.5, 18.5, 18.5),
-)
-
-FIGURE_TITLES = {
-    3: "Fig. 3: mass on the constant beam, destination in front (MOCB-PFM)",
-    4: "Fig. 4: mass on the constant beam, destination behind (MOCB-PBM)",
-    5: "Fig. 5: mass on the telescopic beam, destination in front (MOTB-PFM)",
-    6: "Fig. 6: mass on the telescopic beam, destination behind (MOTB-PBM)",
-}
-
-
-def case_by_name(name):
-    for case in CASES:
-        if case.name == name:
-            return case
-    names = ", ".join(c.name for c in CASES)
-    raise HarnessError(f"unknown case '{name}' (known: {names})")
-
-
-def cases_of_figure(figure):
-    return [c for c in CASES if c.figure == figure]
 
 
 def extension_limits(geometry):

@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from harness.cases import check_geometry, motion_duration, start_position
+from harness.motion.geometry import check_geometry, motion_duration, start_position
 from harness.errors import HarnessError
 
 DEFAULT_RAMP = 0.2     # s

@@ -1,6 +1,6 @@
 """The paper's seven claims (MODEL.md section 7), judged on per-case figures of merit.
 
-Pure functions of a mapping case name -> metrics (the keys of harness.metrics),
+Pure functions of a mapping case name -> metrics (the keys of harness.motion.metrics),
 so that they can be checked on fixed synthetic data. "Vibration" is the
 peak-to-peak of u_dyn during the motion; a trend of the displacement is read
 on the static part u_static between the start and the arrival (sag_change_motion
@@ -9,7 +9,7 @@ on the static part u_static between the start and the arrival (sag_change_motion
 
 from dataclasses import dataclass
 
-from harness.cases import CASES, cases_of_figure
+from harness.paper.cases import CASES, cases_of_figure
 
 VIBRATION = "u_dyn_p2p_motion"
 SAG_CHANGE = "sag_change_motion"

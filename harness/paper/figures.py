@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from harness.cases import FIGURE_TITLES, cases_of_figure  # noqa: E402
+from harness.paper.cases import FIGURE_TITLES, cases_of_figure  # noqa: E402
 from harness.io import atomic_path  # noqa: E402
 
 LINE_STYLES = ("-", "--", "-.", ":")

@@ -4,7 +4,7 @@ from sweep.csv so the words follow the numbers."""
 
 import os
 
-from harness.sweep import PARETO_CSV, SWEEP_CSV, read_rows
+from harness.sweep.driver import PARETO_CSV, SWEEP_CSV, read_rows
 
 DEMO_SWEEP_DIR = "sweep"
 VIBRATION = "u_dyn_p2p_motion"

@@ -20,7 +20,7 @@ import shutil
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.inputs import communication_times, drive_table, sample_drives
+from harness.motion.profiles import communication_times, drive_table, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
 BUILD_HINT = "build it with: cmake -B build && cmake --build build"

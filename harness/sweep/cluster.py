@@ -24,8 +24,8 @@ import tempfile
 import zipfile
 
 from harness.errors import HarnessError
-from harness.metrics import figures_of_merit
-from harness.simulate import COMMUNICATION_STEP, load_fmu
+from harness.motion.metrics import figures_of_merit
+from harness.master.simulate import COMMUNICATION_STEP, load_fmu
 
 CONNECT_TIMEOUT = 5  # s, for a scheduler address
 
@@ -70,10 +70,10 @@ class _Worker:
         self.instance = None
 
     def simulate(self, motion):
-        """Output series of one run, as harness.simulate.simulate_motion gives
+        """Output series of one run, as harness.master.simulate.simulate_motion gives
         them (same fmpy master loop, same drive table), on the reused instance."""
         from fmpy import simulate_fmu
-        from harness.inputs import communication_times, drive_table
+        from harness.motion.profiles import communication_times, drive_table
         table = drive_table(motion)
         times = communication_times(motion, COMMUNICATION_STEP)
         self.messages.clear()
@@ -180,9 +180,12 @@ def _package_zip(directory):
     package = os.path.dirname(os.path.abspath(harness.__file__))
     path = os.path.join(directory, "harness.zip")
     with zipfile.ZipFile(path, "w") as z:
-        for name in sorted(os.listdir(package)):
-            if name.endswith(".py"):
-                z.write(os.path.join(package, name), f"harness/{name}")
+        for folder, dirs, files in os.walk(package):
+            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            for name in sorted(files):
+                if name.endswith(".py"):
+                    full = os.path.join(folder, name)
+                    z.write(full, os.path.join("harness", os.path.relpath(full, package)))
     return path
 
 

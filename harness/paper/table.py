@@ -10,11 +10,11 @@ import json
 import multiprocessing
 import os
 
-from harness.cases import CASES
-from harness.inputs import DEFAULT_RAMP, DEFAULT_SETTLE, Motion, plan_motion
+from harness.paper.cases import CASES
+from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, Motion, plan_motion
 from harness.io import read_csv, write_csv, write_text
 from harness.errors import HarnessError
-from harness.simulate import load_fmu, run_parameters, simulate_motion
+from harness.master.simulate import load_fmu, run_parameters, simulate_motion
 
 MANIFEST = "table.json"
 

@@ -1,7 +1,7 @@
 """The independent reference solver: Hermite finite elements + Newmark.
 
 Solves the same PDE and formulation options as the FMU (MODEL.md sections
-2-5) with the shared discrete kinematics (harness.kinematics), but in a basis
+2-5) with the shared discrete kinematics (harness.motion.kinematics), but in a basis
 of C1 Hermite cubics on a mesh whose telescopic part stretches with L2e
 instead of the stepped beam's eigenfunctions, so that an error in the FMU's
 eigenfunctions or matrices cannot hide in both.
@@ -24,11 +24,11 @@ import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
-from harness.fe_matrices import (bending_stiffness, build_operators, cholesky_banded, cholesky_solve,
+from harness.reference.matrices import (bending_stiffness, build_operators, cholesky_banded, cholesky_solve,
                                  gravity_load, lowest_eigenpair, mass_matrix, point_basis,
                                  project_load, solve_banded, static_deflection_rate, system_matrices)
-from harness.fe_mesh import displacement_dof, uniform_mesh
-from harness.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
+from harness.reference.mesh import displacement_dof, uniform_mesh
+from harness.motion.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
                                 on_telescopic, overlap_start)
 
 # Elements on EACH beam (constant beam and exposed telescopic part). Static

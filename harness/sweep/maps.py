@@ -14,7 +14,7 @@ import os
 import numpy as np
 
 from harness.io import atomic_path
-from harness.metrics import METRICS
+from harness.motion.metrics import METRICS
 
 DRIVES = ("v_P", "v_B")
 
