@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "beam_model.h"
-#include "fmi/model_api.h"
+#include "model_api.h"
 #include "parameters.h"
 #include "value_refs.h"
 
@@ -316,11 +316,10 @@ public:
             result.message = std::move(report.message);
             return result;
         }
-        if (log.enabled(LogCategory::events)) log_events(log, was_on_telescopic, was_at_stop);
-        if (report.end_stop_hit) {
-            result.status = StepStatus::warning;
-            result.message = std::move(report.message);
-        }
+        // A drive reaching its end stop is normal operation (at_end_stop reports
+        // it): an event, not an fmi2Warning, since strict masters end the run
+        // at the first warning from fmi2DoStep.
+        if (log.enabled(LogCategory::events)) log_events(log, was_on_telescopic, was_at_stop, report);
         return result;
     }
 
@@ -407,9 +406,15 @@ private:
         return bad.empty() ? "" : "the state gives non-finite outputs (" + bad + ")";
     }
 
-    void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop) const {
+    void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop,
+                    const tb::StepReport& report) const {
         const tb::Outputs& o = beam_->outputs();
         const std::string at = "t = " + std::to_string(beam_->time()) + " s: ";
+        if (report.end_stop_hit) {
+            std::string what = report.message;
+            while (!what.empty() && what.back() == ' ') what.pop_back();
+            log.log(fmi2OK, LogCategory::events, what);
+        }
         if (o.on_telescopic != was_on_telescopic)
             log.log(fmi2OK, LogCategory::events,
                     at + "the mass crossed the joint x = L1 onto the " +

@@ -1,6 +1,7 @@
 """Numerical faults and end stops: a state that turns non-finite is an
 fmi2Error with the outputs left at their last finite values; an end stop is
-one fmi2Warning per hit and sets at_end_stop."""
+normal operation, fmi2OK with one logEvents message per hit, and sets
+at_end_stop."""
 
 import math
 import struct
@@ -8,51 +9,68 @@ import zlib
 
 import pytest
 from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import fmi2OK, fmi2True
 
 L1, L2, L_MAX = 10.7, 10.7, 20.0
 L2E_MAX = min(L2, L_MAX - L1)  # MODEL.md section 2
+END_STOP_EVENTS = ("extension reached its end stop", "the mass reached the end of the boom")
 
 
-def step_counting_warnings(slave, t0, n, h=0.01):
-    """n steps from t0; returns the number of steps that returned fmi2Warning."""
-    warnings = 0
+def step_counting_end_stops(slave, t0, n, h=0.01):
+    """n steps from t0, each of which must return fmi2OK; returns the number
+    of end-stop events logged under logEvents."""
+    stops = 0
     for k in range(n):
         before = len(slave.messages)
-        slave.fmu.doStep(t0 + k * h, h)
-        warnings += any(st == 1 for st, _, _ in slave.messages[before:])
-    return warnings
+        assert slave.fmu.fmi2DoStep(slave.fmu.component, t0 + k * h, h, fmi2True) == fmi2OK
+        stops += sum(1 for _, cat, m in slave.messages[before:]
+                     if cat == "logEvents" and m.startswith(END_STOP_EVENTS))
+    return stops
 
 
-def test_extension_stop_warns_once_and_holds_the_boom(new_slave):
+def logging_events(new_slave):
     s = new_slave()
+    s.fmu.setDebugLogging(True, ["logEvents"])
+    return s
+
+
+def test_extension_stop_is_one_event_and_holds_the_boom(new_slave):
+    s = logging_events(new_slave)
     s.initialize(v_B=0.5)                      # 8.3 m -> 9.3 m in 2.0 s
-    assert step_counting_warnings(s, 0.0, 199) == 0 and not s.boolean("at_end_stop")
-    assert step_counting_warnings(s, 1.99, 301) == 1
+    assert step_counting_end_stops(s, 0.0, 199) == 0 and not s.boolean("at_end_stop")
+    assert step_counting_end_stops(s, 1.99, 301) == 1
     assert s.boolean("at_end_stop")
     assert s.real("L2e") == pytest.approx(L2E_MAX, abs=1e-12)
     assert s.real("L_tip") == pytest.approx(L1 + L2E_MAX, abs=1e-12)
 
 
-def test_each_hit_of_the_root_stop_warns_once(new_slave):
-    s = new_slave()
+def test_each_hit_of_the_root_stop_is_one_event(new_slave):
+    s = logging_events(new_slave)
     s.initialize(v_P=-1.5)                     # x_P 2 m -> 0 in 1.33 s
-    assert step_counting_warnings(s, 0.0, 200) == 1
+    assert step_counting_end_stops(s, 0.0, 200) == 1
     assert s.real("x_P") == 0.0 and s.boolean("at_end_stop")
     s.set(v_P=1.5)                             # away from the stop ...
-    assert step_counting_warnings(s, 2.0, 50) == 0
+    assert step_counting_end_stops(s, 2.0, 50) == 0
     assert not s.boolean("at_end_stop") and s.real("x_P") > 0.5
-    s.set(v_P=-1.5)                            # ... and into it again: a second warning
-    assert step_counting_warnings(s, 2.5, 100) == 1
+    s.set(v_P=-1.5)                            # ... and into it again: a second event
+    assert step_counting_end_stops(s, 2.5, 100) == 1
     assert s.real("x_P") == 0.0
 
 
 def test_mass_at_the_tip_rides_with_the_telescopic_beam(new_slave):
-    s = new_slave()
+    s = logging_events(new_slave)
     s.initialize(xP0=18.0, v_P=1.5, v_B=-0.2)  # reaches the retracting tip after ~0.77 s
-    assert step_counting_warnings(s, 0.0, 150) == 1
+    assert step_counting_end_stops(s, 0.0, 150) == 1
     x_P, L_tip = s.real("x_P", "L_tip")
     assert x_P == pytest.approx(L_tip, abs=1e-12)
     assert s.boolean("on_telescopic") and s.boolean("at_end_stop")
+
+
+def test_end_stop_without_logging_is_silent_and_ok(new_slave):
+    s = new_slave(logging_on=False)
+    s.initialize(v_B=0.5)
+    assert step_counting_end_stops(s, 0.0, 250) == 0  # nothing logged: logEvents is off
+    assert s.boolean("at_end_stop") and s.messages == []
 
 
 def modal_coordinate_offset(data):

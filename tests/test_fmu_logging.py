@@ -82,14 +82,16 @@ def test_unknown_category_is_refused_and_nothing_changes(new_slave):
     assert s.messages == []
 
 
-def test_end_stop_is_a_warning(new_slave):
+def test_end_stop_is_an_event_not_a_warning(new_slave):
     s = new_slave()
+    s.fmu.setDebugLogging(True, ["logEvents"])
     s.initialize(v_B=0.5)  # L2e 8.3 -> 9.3 m in 2 s
     for k in range(250):
         s.fmu.doStep(k * 0.01, 0.01)
-    warnings = [(st, m) for st, cat, m in s.messages if cat == "logStatusWarning"]
-    assert len(warnings) == 1 and warnings[0][0] == 1
-    assert warnings[0][1].startswith("fmi2DoStep: extension reached its end stop")
+    assert [m for st, cat, m in s.messages if cat == "logStatusWarning" or st != 0] == []
+    stops = [m for _, cat, m in s.messages if cat == "logEvents" and "end stop" in m]
+    assert len(stops) == 1
+    assert stops[0].startswith("extension reached its end stop at t = 2 s (L2e = 9.3 m")
 
 
 def test_state_save_and_restore_are_events(new_slave):
