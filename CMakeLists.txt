@@ -2,7 +2,12 @@
 #
 #   cmake -B build && cmake --build build     ->  build/TelescopicBeam.fmu
 #
+# The FMU holds binaries/linux64 (this build), binaries/win64 (a second build
+# tree, build/win64, of this same project with the MinGW-w64 toolchain
+# cmake/mingw-w64-x86_64.cmake, driven from here), sources/ and documentation/.
+#
 # Options:
+#   -DTB_WIN64=OFF           no binaries/win64 (no MinGW-w64 needed)
 #   -DFMI2_INCLUDE_DIR=DIR   FMI 2.0 headers (default: fmpy's c-code folder, found
 #                            through the Python interpreter; .venv/bin/python first)
 #   -DTB_SANITIZE=ON         AddressSanitizer + UndefinedBehaviorSanitizer build
@@ -19,6 +24,10 @@ endif()
 
 option(TB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TB_FUZZ "Build the libFuzzer targets under tests/fuzz (needs clang)" OFF)
+option(TB_WIN64 "Cross-compile binaries/win64 with MinGW-w64 into the FMU" ON)
+# This tree is the win64 one, configured by the host build with the MinGW-w64
+# toolchain: it builds the DLL and its test program, not the FMU.
+set(TB_WIN64_TREE ${WIN32})
 include(CTest)  # BUILD_TESTING, default ON
 
 # ---------------------------------------------------------------- dependencies
@@ -63,6 +72,9 @@ function(tb_strict target)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
 endfunction()
+if(TB_WIN64_TREE AND (TB_SANITIZE OR TB_FUZZ))
+  message(FATAL_ERROR "TB_SANITIZE and TB_FUZZ are for the host build, not the MinGW-w64 one")
+endif()
 
 if(TB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -115,6 +127,18 @@ add_library(TelescopicBeam MODULE $<TARGET_OBJECTS:tb_fmi>)
 target_link_libraries(TelescopicBeam PRIVATE tb_core)
 set_target_properties(TelescopicBeam PROPERTIES PREFIX "" OUTPUT_NAME "TelescopicBeam")
 tb_strict(TelescopicBeam)
+if(TB_WIN64_TREE)
+  # fmi2Functions.h marks the fmi2* functions __declspec(dllexport) on Windows:
+  # they are the DLL's only exports (no automatic export of anything else).
+  # -static links libstdc++, libgcc and winpthread in, so the DLL imports
+  # only from KERNEL32 and the C runtime, which every Windows has; -s leaves
+  # out the symbol table of all that (2 MB).
+  target_link_options(TelescopicBeam PRIVATE -static -s "-Wl,--exclude-all-symbols")
+  if(BUILD_TESTING)
+    add_subdirectory(tests/driver)  # the win64 test program, run under Wine
+  endif()
+  return()
+endif()
 set(TB_EXPORTS_MAP "${CMAKE_SOURCE_DIR}/fmu_src/fmi/exports.map")
 set_property(TARGET TelescopicBeam APPEND PROPERTY LINK_DEPENDS "${TB_EXPORTS_MAP}")
 # Only fmi2* leave the library (version script; libstdc++, libgcc and tb_core
@@ -128,25 +152,103 @@ if(NOT TB_SANITIZE AND NOT TB_FUZZ)
   target_link_options(TelescopicBeam PRIVATE -static-libstdc++ -static-libgcc "-Wl,--no-undefined")
 endif()
 
+# ---------------------------------------------------------------- binaries/win64
+# A second build tree of this project with the MinGW-w64 toolchain, built
+# with the FMU: the DLL and the win64 test program (tests/driver).
+set(TB_WIN64_DIR "${CMAKE_BINARY_DIR}/win64")
+set(TB_WIN64_DLL "${TB_WIN64_DIR}/TelescopicBeam.dll")
+set(TB_WIN64_HISTORY "${TB_WIN64_DIR}/tests/driver/fmu_history.exe")
+if(TB_WIN64)
+  find_program(TB_MINGW_CXX x86_64-w64-mingw32-g++-posix)
+  if(NOT TB_MINGW_CXX)
+    message(FATAL_ERROR "x86_64-w64-mingw32-g++-posix not found: apt-get install g++-mingw-w64-x86-64-posix "
+                        "(or configure with -DTB_WIN64=OFF for an FMU without binaries/win64)")
+  endif()
+  include(ExternalProject)
+  ExternalProject_Add(win64
+    SOURCE_DIR "${CMAKE_SOURCE_DIR}"
+    BINARY_DIR "${TB_WIN64_DIR}"
+    CMAKE_ARGS
+      "-DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/cmake/mingw-w64-x86_64.cmake"
+      "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+      "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+      "-DFMI2_INCLUDE_DIR=${FMI2_INCLUDE_DIR}"
+      "-DEigen3_DIR=${Eigen3_DIR}"
+    # Its own make decides what is out of date, as for any source change here.
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS "${TB_WIN64_DLL}" "${TB_WIN64_HISTORY}")
+  set(TB_FMU_WIN64 --binary "win64=${TB_WIN64_DLL}")
+  set(TB_WIN64_DEPENDS "${TB_WIN64_DLL}")
+  set(TB_PLATFORMS --platform linux64 --platform win64)
+else()
+  set(TB_FMU_WIN64)
+  set(TB_WIN64_DEPENDS)
+  set(TB_PLATFORMS --platform linux64)
+endif()
+
+# ---------------------------------------------------------------- documentation
+# documentation/index.html from modelDescription.xml, and the licences: the
+# project's, and Eigen's (its headers are in sources/ and compiled into every
+# binary), taken from where the Eigen package installs its copyright.
+set(TB_DOC_DIR "${CMAKE_BINARY_DIR}/documentation")
+set(TB_DOC_INDEX "${TB_DOC_DIR}/index.html")
+get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_include 0 TB_EIGEN_INCLUDE_DIR)
+set(TB_EIGEN_LICENSE "" CACHE FILEPATH "Eigen's copyright and licence text (default: Debian's libeigen3-dev copyright)")
+if(NOT TB_EIGEN_LICENSE)
+  foreach(_candidate "/usr/share/doc/libeigen3-dev/copyright" "${TB_EIGEN_INCLUDE_DIR}/COPYING.MPL2")
+    if(EXISTS "${_candidate}")
+      set(TB_EIGEN_LICENSE "${_candidate}" CACHE FILEPATH "Eigen's copyright and licence text" FORCE)
+      break()
+    endif()
+  endforeach()
+endif()
+if(NOT EXISTS "${TB_EIGEN_LICENSE}")
+  message(FATAL_ERROR "Eigen's licence text not found (/usr/share/doc/libeigen3-dev/copyright: apt-get install "
+                      "libeigen3-dev, or pass -DTB_EIGEN_LICENSE=<Eigen's COPYING.MPL2>)")
+endif()
+set(TB_DOC_LICENSES "${TB_DOC_DIR}/licenses/LICENSE.txt" "${TB_DOC_DIR}/licenses/Eigen-copyright.txt")
+add_custom_command(
+  OUTPUT "${TB_DOC_INDEX}" ${TB_DOC_LICENSES}
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py"
+          "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_DOC_INDEX}" ${TB_PLATFORMS}
+          --eigen-version "${Eigen3_VERSION}"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/LICENSE" "${TB_DOC_DIR}/licenses/LICENSE.txt"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${TB_EIGEN_LICENSE}" "${TB_DOC_DIR}/licenses/Eigen-copyright.txt"
+  DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py"
+          "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py" "${CMAKE_SOURCE_DIR}/LICENSE" "${TB_EIGEN_LICENSE}"
+  COMMENT "Generating documentation/index.html from modelDescription.xml"
+  VERBATIM)
+
 # ---------------------------------------------------------------- the FMU archive
+# pack_fmu.py checks that <SourceFiles> lists exactly the .cpp files compiled
+# here, lays sources/ out flat and writes the zip under a temporary name, so a
+# failed build never leaves a half-written FMU behind for the tests or the harness.
 set(TB_FMU "${CMAKE_BINARY_DIR}/TelescopicBeam.fmu")
-set(TB_FMU_STAGE "${CMAKE_BINARY_DIR}/fmu_stage")
+set(TB_COMPILED_SOURCES ${TB_FMI_SOURCES} "${CMAKE_SOURCE_DIR}/fmu_src/model.cpp" ${TB_CORE_SOURCES})
+file(GLOB TB_SOURCE_HEADERS CONFIGURE_DEPENDS
+  "${CMAKE_SOURCE_DIR}/fmu_src/*.h" "${CMAKE_SOURCE_DIR}/fmu_src/core/*.h" "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.h")
+set(_compiled_args)
+foreach(_f IN LISTS TB_COMPILED_SOURCES)
+  list(APPEND _compiled_args --compiled "${_f}")
+endforeach()
 add_custom_command(
   OUTPUT "${TB_FMU}"
-  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${TB_FMU_STAGE}"
-  COMMAND "${CMAKE_COMMAND}" -E make_directory "${TB_FMU_STAGE}/binaries/linux64"
-  COMMAND "${CMAKE_COMMAND}" -E copy "$<TARGET_FILE:TelescopicBeam>"
-          "${TB_FMU_STAGE}/binaries/linux64/TelescopicBeam.so"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_FMU_STAGE}/"
-  # Written under a temporary name and renamed: a failed build never leaves a
-  # half-written FMU behind for the tests or the harness.
-  COMMAND "${CMAKE_COMMAND}" -E chdir "${TB_FMU_STAGE}"
-          "${CMAKE_COMMAND}" -E tar cf "${TB_FMU}.tmp" --format=zip modelDescription.xml binaries
-  COMMAND "${CMAKE_COMMAND}" -E rename "${TB_FMU}.tmp" "${TB_FMU}"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
+          --model-description "${CMAKE_SOURCE_DIR}/modelDescription.xml" --out "${TB_FMU}"
+          --binary "linux64=$<TARGET_FILE:TelescopicBeam>" ${TB_FMU_WIN64}
+          ${_compiled_args} --header "${TB_VALUE_REFS}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
+          --documentation "${TB_DOC_DIR}"
   DEPENDS TelescopicBeam "${CMAKE_SOURCE_DIR}/modelDescription.xml"
+          "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py" "${TB_VALUE_REFS}" "${TB_DOC_INDEX}" ${TB_DOC_LICENSES}
+          ${TB_COMPILED_SOURCES} ${TB_SOURCE_HEADERS} ${TB_WIN64_DEPENDS}
   COMMENT "Packaging TelescopicBeam.fmu"
   VERBATIM)
 add_custom_target(fmu ALL DEPENDS "${TB_FMU}")
+if(TB_WIN64)
+  add_dependencies(fmu win64)
+endif()
 
 # ---------------------------------------------------------------- tests
 if(BUILD_TESTING)

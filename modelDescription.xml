@@ -22,7 +22,38 @@
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="false">
+    <!-- sources/ of the FMU, flat, with Eigen's headers in sources/Eigen: every
+         .cpp the binary is built from (the build refuses a list that differs).
+         fmi2_functions.cpp comes first: it stops a pre-C++17 compiler with an
+         #error that says so. -->
+    <SourceFiles>
+      <File name="fmi2_functions.cpp"/>
+      <File name="byte_stream.cpp"/>
+      <File name="call_sequence.cpp"/>
+      <File name="fmu_state.cpp"/>
+      <File name="instance.cpp"/>
+      <File name="lifecycle.cpp"/>
+      <File name="logging.cpp"/>
+      <File name="state_io.cpp"/>
+      <File name="stepping.cpp"/>
+      <File name="values.cpp"/>
+      <File name="variable_table.cpp"/>
+      <File name="model.cpp"/>
+      <File name="basis_source.cpp"/>
+      <File name="beam_model.cpp"/>
+      <File name="fundamental_frequency.cpp"/>
+      <File name="kinematics.cpp"/>
+      <File name="length_table.cpp"/>
+      <File name="modal_basis.cpp"/>
+      <File name="modal_matrices.cpp"/>
+      <File name="mode_shape.cpp"/>
+      <File name="newmark.cpp"/>
+      <File name="parameters.cpp"/>
+      <File name="quadrature.cpp"/>
+      <File name="stepped_modes.cpp"/>
+    </SourceFiles>
+  </CoSimulation>
 
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -37,7 +68,7 @@
 
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error: the call, the variable, its value and the allowed range"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning, e.g. a drive reaching an end stop"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning, e.g. input derivatives of an order the FMU ignores"/>
     <Category name="logEvents" description="Model events: end stops, the mass crossing the joint x = L1, FMU state save/restore"/>
     <Category name="logAll" description="Every fmi2 call with its arguments"/>
   </LogCategories>

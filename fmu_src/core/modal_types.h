@@ -2,7 +2,7 @@
 // fixed-size storage so that the time step never touches the heap.
 #pragma once
 
-#include <Eigen/Dense>
+#include "eigen_dense.h"
 
 #include "parameters.h"
 

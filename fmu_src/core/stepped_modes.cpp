@@ -1,10 +1,10 @@
 #include "stepped_modes.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "eigen_dense.h"
 #include "mode_shape.h"
 #include "quadrature.h"
 

@@ -1,6 +1,16 @@
 // The exported FMI 2.0 co-simulation entry points. Each one finds the
 // instance, traces the call (logAll), checks it against the state machine and
 // hands over to operations.h; no exception ever crosses into the master.
+
+// The sources are C++17 (the adapter's structured bindings, for one). An
+// importer that builds them in its compiler's default mode gets this one
+// message instead of pages of errors where that default is older (GCC before
+// 11); this file comes first in <SourceFiles>. MSVC reports the standard in
+// _MSVC_LANG (__cplusplus only with /Zc:__cplusplus).
+#if defined(_MSVC_LANG) ? (_MSVC_LANG < 201703L) : (__cplusplus < 201703L)
+#error "TelescopicBeam needs C++17 or later: compile with -std=c++17 (MSVC: /std:c++17)"
+#endif
+
 #include <exception>
 #include <string>
 

@@ -1,5 +1,5 @@
-// The FMU's shared library opened with dlopen, as a master would: every fmi2
-// entry point looked up by name, nothing linked at build time.
+// The FMU's shared library opened as a master would (dlopen, or LoadLibrary on
+// Windows): every fmi2 entry point looked up by name, nothing linked at build time.
 #pragma once
 
 #include <string>
@@ -9,7 +9,7 @@
 namespace driver {
 
 struct FmuLibrary {
-    explicit FmuLibrary(const std::string& so_path);  // throws std::runtime_error with dlerror()
+    explicit FmuLibrary(const std::string& so_path);  // throws std::runtime_error saying why
     ~FmuLibrary();
     FmuLibrary(const FmuLibrary&) = delete;
     FmuLibrary& operator=(const FmuLibrary&) = delete;
