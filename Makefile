@@ -1,6 +1,7 @@
 # TelescopicBeam: the two commands of the README, each doing its own set-up on
 # a fresh Debian machine (as root): Debian packages, .venv, the FMU build.
 #
+#   make fmu     build/TelescopicBeam.fmu: linux64 + win64 binaries, sources/, documentation/
 #   make demo    build the FMU, run the paper's Table 1, figures and validation (results/)
 #   make test    C++ unit tests (ctest), pytest, then the ASan/UBSan build and the fuzzers
 #   make bench   benchmarks (results/bench.md)
@@ -21,10 +22,13 @@ BUILD := build
 CLANG_BUILD := $(BUILD)/clang
 FMU := $(BUILD)/TelescopicBeam.fmu
 
-# What the build and the tests need from Debian (clang and its runtime for the
-# sanitizer and libFuzzer build of issue 4).
+# What the build and the tests need from Debian: clang and its runtime for the
+# sanitizer and libFuzzer build; MinGW-w64 (posix threads, see
+# cmake/mingw-w64-x86_64.cmake) and its binutils for binaries/win64, and Wine
+# to run the win64 test program.
 APT_PACKAGES := cmake make g++ libeigen3-dev googletest libgtest-dev python3-venv binutils \
-                clang libclang-rt-14-dev
+                clang libclang-rt-14-dev \
+                g++-mingw-w64-x86-64-posix binutils-mingw-w64-x86-64 wine64
 
 .PHONY: all demo test bench deps venv fmu test-unit test-python test-sanitize clean
 
@@ -77,7 +81,7 @@ test-python: fmu
 # lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS.
 $(CLANG_BUILD)/CMakeCache.txt: | venv
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) \
+	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) -DTB_WIN64=OFF \
 	  -DPython3_EXECUTABLE=$(abspath $(VENV_PYTHON))
 
 test-sanitize: venv $(CLANG_BUILD)/CMakeCache.txt
