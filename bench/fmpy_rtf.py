@@ -35,7 +35,7 @@ def _input_table():
 
 
 def _quiet(component, instance, status, category, message):
-    """The mass reaching the tip at 4.2 s is logged as a warning; not news here."""
+    """Nothing the run logs is news here (the mass reaching the tip at 4.2 s is a logEvents message)."""
 
 
 def time_loop(unzipdir, model_description, outputs, step, reps=REPS):

@@ -73,7 +73,7 @@ Api load(const char* so_path) {
                symbol<fmi2DoStepTYPE>(lib, "fmi2DoStep")};
 }
 
-// Errors only: a warning (an end stop) is part of the run, not a failure.
+// Errors only: an end stop (an event, fmi2OK) or a warning is part of the run, not a failure.
 void print_errors(fmi2ComponentEnvironment, fmi2String, fmi2Status status, fmi2String, fmi2String format, ...) {
     if (status < fmi2Error) return;
     va_list args;
