@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TelescopicBeam"
-  guid="{3453b1a6-c672-4df7-834c-39b249bd5ee1}"
+  guid="{9c0e7d52-3b1f-4e8a-a6d4-5f2b81c47e90}"
   description="Two-stage telescopic Euler-Bernoulli boom (constant beam + axially moving telescopic beam) under a moving mass; modal Galerkin with a time-dependent stepped-beam basis, Newmark average acceleration. u is positive upward."
   version="1.0.0"
   generationTool="TelescopicBeam CMake build"
@@ -33,12 +33,18 @@
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
     <Unit name="N.m2"><BaseUnit kg="1" m="3" s="-2"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="kg.m"><BaseUnit kg="1" m="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
   </UnitDefinitions>
 
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error: the call, the variable, its value and the allowed range"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning, e.g. a drive reaching an end stop"/>
-    <Category name="logEvents" description="Model events: end stops, the mass crossing the joint x = L1, FMU state save/restore"/>
+    <Category name="logEvents" description="Model events: end stops, the mass crossing the joint x = L1, the base turning faster than the small-angle model assumes, FMU state save/restore"/>
     <Category name="logAll" description="Every fmi2 call with its arguments"/>
   </LogCategories>
 
@@ -205,10 +211,57 @@
       description="Interpolate what depends on L2e alone from a table built at initialization (false: evaluate directly)">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- The coupling to a vehicle (the base's motion in, its loads out) is
+         appended so that the indices above stay as they were. The boom's x-u
+         plane is fixed to the base at the root; u, v_P, v_B stay relative to it. -->
+    <!-- index 33 -->
+    <ScalarVariable name="a_base" valueReference="3" causality="input" variability="continuous"
+      description="Acceleration of the base at the root along +u (the motion, not an accelerometer reading: gravity is added by the model)">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="omega_base" valueReference="4" causality="input" variability="continuous"
+      description="Pitch rate of the base, positive when the tip rises (from +x towards +u); small angles">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="alpha_base" valueReference="5" causality="input" variability="continuous"
+      description="Angular acceleration of the base's pitch, positive when the tip rises">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="F_root" valueReference="22" causality="output" variability="continuous" initial="calculated"
+      description="Transverse force of the boom on the base at the root, positive along -u (the weight at rest), by force summation over the real mass distribution">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="M_root" valueReference="23" causality="output" variability="continuous" initial="calculated"
+      description="Moment of the boom on the base about the root, positive tip-down (the weight's moment at rest)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="m_boom" valueReference="24" causality="output" variability="continuous" initial="calculated"
+      description="Mass of the boom and the moving mass: rhoA1 L1 + rhoA2 L2 + m_P">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="S_root" valueReference="25" causality="output" variability="continuous" initial="calculated"
+      description="First moment of that mass about the root (undeformed, overlap where it is)">
+      <Real unit="kg.m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="J_root" valueReference="26" causality="output" variability="continuous" initial="calculated"
+      description="Second moment of that mass about the root (the rigid pitch inertia)">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
-    <!-- Co-simulation outputs change only in fmi2DoStep: no direct feedthrough from the inputs. -->
+    <!-- Co-simulation outputs change only in fmi2DoStep: no direct feedthrough from the inputs.
+         The outputs at a communication point reflect the inputs (and input
+         derivatives) that drove the step ending there, none set after it:
+         F_root and M_root hold m_boom (g + a_base) and the other rigid terms
+         of the a_base, omega_base, alpha_base applied at that time. -->
     <Outputs>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies=""/>
@@ -222,8 +275,15 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
     </Outputs>
-    <!-- At initialization the outputs depend on the parameters and, through the drives already at speed, on the inputs. -->
+    <!-- At initialization the outputs depend on the parameters and, through the drives already at speed and the
+         base's motion at the start (static equilibrium under g + A), on the inputs. The rigid inertia depends
+         on the geometry and masses alone: L1, L2, rhoA1, rhoA2, m_P and, for S_root and J_root, L2e0, xP0. -->
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -237,6 +297,11 @@
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38" dependencies="15 16 17 18 21"/>
+      <Unknown index="39" dependencies="15 16 17 18 21 25 26"/>
+      <Unknown index="40" dependencies="15 16 17 18 21 25 26"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -1,6 +1,7 @@
 // The adapter between the FMI wrapper and the physics core: value references
 // of modelDescription.xml onto tb::Parameters, tb::DriveInputs, tb::Outputs
 // and tb::BeamModel, and the model part of the FMU state.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -33,7 +34,8 @@ std::string non_finite_outputs(const tb::Outputs& o) {
     std::string names;
     const std::pair<const char*, double> all[] = {
         {"u_tip", o.u_tip}, {"v_tip", o.v_tip}, {"a_tip", o.a_tip}, {"u_static", o.u_static}, {"u_dyn", o.u_dyn},
-        {"u_P", o.u_P},     {"x_P", o.x_P},     {"L2e", o.L2e},     {"L_tip", o.L_tip},       {"f1", o.f1}};
+        {"u_P", o.u_P},     {"x_P", o.x_P},     {"L2e", o.L2e},     {"L_tip", o.L_tip},       {"f1", o.f1},
+        {"F_root", o.F_root}, {"M_root", o.M_root}, {"m_boom", o.m_boom}, {"S_root", o.S_root}, {"J_root", o.J_root}};
     for (const auto& [name, value] : all)
         if (!std::isfinite(value)) names += (names.empty() ? "" : ", ") + std::string(name);
     return names;
@@ -56,11 +58,19 @@ void write_parameters(ByteWriter& w, const tb::Parameters& p) {
     w.boolean(p.tabulate);
 }
 
+void write_base(ByteWriter& w, const tb::BaseMotion& b) {
+    w.f64(b.a);
+    w.f64(b.omega);
+    w.f64(b.alpha);
+}
+
 void write_inputs(ByteWriter& w, const tb::DriveInputs& in) {
     w.f64(in.v_P);
     w.f64(in.v_B);
     w.f64(in.dv_P);
     w.f64(in.dv_B);
+    write_base(w, in.base);
+    write_base(w, in.dbase);
     w.boolean(in.has_derivatives);
 }
 
@@ -69,7 +79,8 @@ void write_vector(ByteWriter& w, const std::vector<double>& v) {
 }
 
 void write_integrator(ByteWriter& w, const tb::IntegratorState& s) {
-    for (double x : {s.time, s.L2e, s.x_P, s.v_B, s.v_P, s.v, s.a_B}) w.f64(x);
+    for (double x : {s.time, s.L2e, s.x_P, s.v_B, s.v_P, s.v, s.a_B, s.a}) w.f64(x);
+    write_base(w, s.base);
     w.u32(static_cast<std::uint32_t>(s.q.size()));
     write_vector(w, s.q);
     write_vector(w, s.qd);
@@ -103,7 +114,8 @@ void read_parameters(ByteReader& r, tb::Parameters& p) {
 }
 
 void read_inputs(ByteReader& r, tb::DriveInputs& in) {
-    for (double* x : {&in.v_P, &in.v_B, &in.dv_P, &in.dv_B}) {
+    for (double* x : {&in.v_P, &in.v_B, &in.dv_P, &in.dv_B, &in.base.a, &in.base.omega, &in.base.alpha, &in.dbase.a,
+                      &in.dbase.omega, &in.dbase.alpha}) {
         *x = r.f64();
         if (r.ok() && !std::isfinite(*x)) r.fail("an input or input derivative is not finite");
     }
@@ -119,9 +131,10 @@ void read_vector(ByteReader& r, std::vector<double>& v, std::size_t n) {
 }
 
 void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState& s) {
-    for (double* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B}) {
+    for (double* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B, &s.a, &s.base.a, &s.base.omega,
+                      &s.base.alpha}) {
         *x = r.f64();
-        if (r.ok() && !std::isfinite(*x)) r.fail("the time, a position or a velocity is not finite");
+        if (r.ok() && !std::isfinite(*x)) r.fail("the time, a position, a velocity or an acceleration is not finite");
     }
     const std::uint32_t n = r.u32();
     if (r.ok() && n != static_cast<std::uint32_t>(p.n_modes)) {
@@ -171,6 +184,9 @@ public:
         switch (vr) {
             case vr::v_P: set_input(inputs_.v_P, value); return;
             case vr::v_B: set_input(inputs_.v_B, value); return;
+            case vr::a_base: set_input(inputs_.base.a, value); return;
+            case vr::omega_base: set_input(inputs_.base.omega, value); return;
+            case vr::alpha_base: set_input(inputs_.base.alpha, value); return;
             case vr::L1: set_parameter(params_.L1, value); return;
             case vr::L2: set_parameter(params_.L2, value); return;
             case vr::rhoA1: set_parameter(params_.rhoA1, value); return;
@@ -214,6 +230,9 @@ public:
         switch (vr) {
             case vr::v_P: return inputs_.v_P;
             case vr::v_B: return inputs_.v_B;
+            case vr::a_base: return inputs_.base.a;
+            case vr::omega_base: return inputs_.base.omega;
+            case vr::alpha_base: return inputs_.base.alpha;
             case vr::u_tip: return o.u_tip;
             case vr::v_tip: return o.v_tip;
             case vr::a_tip: return o.a_tip;
@@ -224,6 +243,11 @@ public:
             case vr::L2e: return o.L2e;
             case vr::L_tip: return o.L_tip;
             case vr::f1: return o.f1;
+            case vr::F_root: return o.F_root;
+            case vr::M_root: return o.M_root;
+            case vr::m_boom: return o.m_boom;
+            case vr::S_root: return o.S_root;
+            case vr::J_root: return o.J_root;
             case vr::L1: return params_.L1;
             case vr::L2: return params_.L2;
             case vr::rhoA1: return params_.rhoA1;
@@ -262,9 +286,17 @@ public:
 
     bool set_input_derivative(ValueRef vr, double value) override {
         // MODEL.md section 2: the derivatives of v_P and v_B are the drive
-        // accelerations; the core applies input + derivative * (t - t_c).
-        double* target = vr == vr::v_P ? &inputs_.dv_P : vr == vr::v_B ? &inputs_.dv_B : nullptr;
-        if (target == nullptr) return false;
+        // accelerations; those of the base's motion (section 9) its jerk and
+        // angular acceleration. The core applies input + derivative * (t - t_c).
+        double* target = nullptr;
+        switch (vr) {
+            case vr::v_P: target = &inputs_.dv_P; break;
+            case vr::v_B: target = &inputs_.dv_B; break;
+            case vr::a_base: target = &inputs_.dbase.a; break;
+            case vr::omega_base: target = &inputs_.dbase.omega; break;
+            case vr::alpha_base: target = &inputs_.dbase.alpha; break;
+            default: return false;
+        }
         set_input(*target, value);
         inputs_.has_derivatives = true;
         return true;
@@ -303,6 +335,7 @@ public:
         const bool was_at_stop = beam_->outputs().at_end_stop;
         // Plain data, no allocation: what the getters show if this step fails.
         const tb::Outputs before = beam_->outputs();
+        if (log.enabled(LogCategory::events)) log_fast_rotation(log, h);
         tb::StepReport report = beam_->advance(h, inputs_);
         if (report.ok && !non_finite_outputs(beam_->outputs()).empty()) {
             report.ok = false;
@@ -407,6 +440,26 @@ private:
         return bad.empty() ? "" : "the state gives non-finite outputs (" + bad + ")";
     }
 
+    // MODEL.md section 9 takes the base's rotation as small: the frame turns
+    // by omega_base h within a step while the model keeps g along -u and
+    // neglects the axial components. Past kFastRotation the results are
+    // still computable but leave that assumption: one message when a run
+    // enters that regime (again only after it has left it), not an error and
+    // not a warning status, since nothing is wrong with the call.
+    void log_fast_rotation(const Logger& log, double h) {
+        const double w0 = inputs_.base.omega;
+        const double w1 = w0 + (inputs_.has_derivatives ? inputs_.dbase.omega * h : 0.0);
+        const double turn = std::max(std::abs(w0), std::abs(w1)) * h;
+        const bool fast = turn > kFastRotation;
+        if (fast && !fast_rotation_logged_)
+            log.log(fmi2OK, LogCategory::events,
+                    "t = " + std::to_string(beam_->time()) + " s: omega_base = " + std::to_string(w0) +
+                        " rad/s turns the base by " + std::to_string(turn) + " rad within this communication step of " +
+                        std::to_string(h) + " s (small-angle model: up to " + std::to_string(kFastRotation) +
+                        " rad per step); the results leave the small-angle assumption");
+        fast_rotation_logged_ = fast;
+    }
+
     void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop) const {
         const tb::Outputs& o = beam_->outputs();
         const std::string at = "t = " + std::to_string(beam_->time()) + " s: ";
@@ -427,6 +480,9 @@ private:
     const tb::Outputs no_outputs_{};
     tb::Outputs frozen_outputs_{};
     bool frozen_ = false;  // a step failed: the getters show frozen_outputs_
+    // About 3 degrees: cos of it is 1 - 0.00125 and sin of it the angle within 0.05 %.
+    static constexpr double kFastRotation = 0.05;  // [rad] per communication step
+    bool fast_rotation_logged_ = false;
 };
 
 }  // namespace

@@ -17,6 +17,19 @@ void BasisSource::update(double L2e) {
         terms_ = length_terms(b_, L2_, basis_);
     }
     valid_ = true;
+    loads_valid_ = false;
+}
+
+const LoadTerms& BasisSource::loads(double L2e) {
+    update(L2e);
+    if (!loads_valid_) {
+        if (table_)
+            table_->evaluate_loads(L2e, loads_);
+        else
+            loads_ = load_terms(b_, L2_, basis_);
+        loads_valid_ = true;
+    }
+    return loads_;
 }
 
 const BasisAtLength& BasisSource::basis(double L2e) {

@@ -17,6 +17,9 @@ public:
     // Basis and L2e-only terms at L2e; valid until the next call with another L2e.
     const BasisAtLength& basis(double L2e);
     const LengthTerms& terms(double L2e);
+    // The load integrals at L2e (MODEL.md section 9), for the outputs only;
+    // valid until the next call with another L2e.
+    const LoadTerms& loads(double L2e);
 
 private:
     void update(double L2e);
@@ -27,6 +30,8 @@ private:
     std::shared_ptr<const LengthTable> table_;  // immutable once built: copies of a source may share it
     BasisAtLength basis_;
     LengthTerms terms_;
+    bool loads_valid_ = false;
+    LoadTerms loads_;
 };
 
 }  // namespace tb

@@ -25,6 +25,8 @@ struct BeamModel::Impl {
     NewmarkState nm;
     DriveInputs last_inputs;
     double a_B = 0.0;  // extension acceleration of the last internal step (for a_tip)
+    double a = 0.0;    // ground acceleration of the mass of the last internal step (for the loads)
+    BaseMotion base;   // the base's motion applied at t
     ModalSystem sys;
     PointTerms point;  // at the mass, of the last assembly
     Outputs out;
@@ -33,26 +35,31 @@ struct BeamModel::Impl {
         : p(prm),
           seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2},
           lim{prm.L1, prm.L2e_min, prm.L2e_max()},
-          load{prm.m_P, prm.g, prm.zeta, prm.formulation},
+          load{prm.m_P, prm.g, prm.zeta, prm.formulation, prm.L1},
           source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_min, prm.L2e_max()) {}
 
-    // Commanded drive velocities at time tt within the step that started at tc.
-    static void commanded(const DriveInputs& in, double tt, double tc, double& vP, double& vB) {
+    // Commanded drive velocities and base motion at time tt within the step that started at tc.
+    static void commanded(const DriveInputs& in, double tt, double tc, double& vP, double& vB, BaseMotion& base) {
+        const double s = in.has_derivatives ? tt - tc : 0.0;
         vP = in.v_P + (in.has_derivatives ? in.dv_P * (tt - tc) : 0.0);
         vB = in.v_B + (in.has_derivatives ? in.dv_B * (tt - tc) : 0.0);
+        base = BaseMotion{in.base.a + in.dbase.a * s, in.base.omega + in.dbase.omega * s,
+                          in.base.alpha + in.dbase.alpha * s};
     }
 
-    void assemble_at(const DriveState& d, double aB, double a) {
+    void assemble_at(const DriveState& d, double aB, double a_mass, const BaseMotion& b) {
         const LengthTerms& lt = source.terms(d.L2e);
         point = point_terms(seg, source.basis(d.L2e), d.x_P);
-        assemble_system(lt, point, Motion{d.v_B, aB, d.v, a}, load, sys);
+        assemble_system(lt, point, Motion{d.v_B, aB, d.v, a_mass, b}, load, sys);
     }
 
-    // Static solution K_bend q = F of the configuration (L2e, x_P).
-    Vec static_solution(double L2e, double x_P) {
+    // Static solution K_bend q = F of the configuration (L2e, x_P) with the
+    // base's motion b held and the material speeds v_B, v (MODEL.md section 9:
+    // the Coriolis load is part of F).
+    Vec static_solution(double L2e, double x_P, const BaseMotion& b, double vB, double v) {
         const LengthTerms& lt = source.terms(L2e);
         const PointTerms pt = point_terms(seg, source.basis(L2e), x_P);
-        return lt.Kb.ldlt().solve(Vec(-p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U)));
+        return lt.Kb.ldlt().solve(load_vector(lt, pt, Motion{vB, 0.0, v, 0.0, b}, load));
     }
 
     // d/dt of the static solution along the initial motion of the drives. With
@@ -60,20 +67,26 @@ struct BeamModel::Impl {
     // every basis (u_t = U q' + U_L v_B q); following the static shape,
     // u_t = d(u_static)/dt, is the same field in any basis and is q' = 0 when
     // the drives are at rest (MODEL.md section 5).
-    Vec quasi_static_rate(const DriveState& d) {
+    // The base's motion is held at its value at t0 (MODEL.md section 9: the
+    // boom does not anticipate the base), so only the drives move the shape.
+    Vec quasi_static_rate(const DriveState& d, const BaseMotion& b) {
         const int n = p.n_modes;
         Vec rate = Vec::Zero(n);
         if (d.v_B != 0.0) {
             const double delta = 1e-4;  // [m]: truncation delta^2, round-off eps/delta, both < 1e-8
             const double lo = std::max(p.L2e_min, d.L2e - delta), hi = std::min(lim.L2e_max, d.L2e + delta);
             // The mass keeps its ground position while only the extension changes.
-            rate += (static_solution(hi, d.x_P) - static_solution(lo, d.x_P)) / (hi - lo) * d.v_B;
+            rate += (static_solution(hi, d.x_P, b, d.v_B, d.v) - static_solution(lo, d.x_P, b, d.v_B, d.v)) /
+                    (hi - lo) * d.v_B;
         }
         if (d.v != 0.0) {
-            // dF/dx_P = -g m_P U'(x_P): U' is continuous across the joint.
+            // dF/dx_P = -m_P ((g + A) U'(x_P) + alpha_base U(x_P)), A = A(x_P, v): U' is continuous across the joint.
             const LengthTerms& lt = source.terms(d.L2e);
             const PointTerms pt = point_terms(seg, source.basis(d.L2e), d.x_P);
-            rate += lt.Kb.ldlt().solve(Vec(-p.g * p.m_P * pt.Ux)) * d.v;
+            const double gA = p.g + b.a + b.alpha * d.x_P + 2.0 * b.omega * d.v;
+            Vec dF = -gA * p.m_P * pt.Ux;
+            if (b.alpha != 0.0) dF -= (b.alpha * p.m_P) * pt.U;
+            rate += lt.Kb.ldlt().solve(dF) * d.v;
         }
         return rate;
     }
@@ -82,15 +95,18 @@ struct BeamModel::Impl {
         drive = initial_drive_state(p.L2e0, p.xP0, in.v_P, in.v_B, lim);
         last_inputs = in;
         a_B = 0.0;
+        a = 0.0;
+        base = in.base;
         const int n = p.n_modes;
         if (p.initial_state == InitialState::static_equilibrium) {
-            nm.q = static_solution(drive.L2e, drive.x_P);  // K_bend q0 = F (MODEL.md section 5)
-            nm.qd = quasi_static_rate(drive);
+            // K_bend q0 = F (MODEL.md sections 5 and 9: F with the base's motion at t0)
+            nm.q = static_solution(drive.L2e, drive.x_P, base, drive.v_B, drive.v);
+            nm.qd = quasi_static_rate(drive, base);
         } else {
             nm.q.setZero(n);
             nm.qd.setZero(n);
         }
-        assemble_at(drive, 0.0, 0.0);
+        assemble_at(drive, 0.0, 0.0, base);
         nm.qdd = sys.M.partialPivLu().solve(sys.F - sys.C * nm.qd - sys.K * nm.q);
         update_outputs();
     }
@@ -110,8 +126,9 @@ struct BeamModel::Impl {
         // Total time derivatives at the material tip point, which moves with v_B (MODEL.md section 6).
         o.v_tip = lt.Ut.dot(nm.qd) + vB * lt.Ut_L.dot(nm.q);
         o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
-        // sys holds M and F of this state (assemble_at ran last); neither depends on the accelerations.
-        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(sys.F));
+        // Gravity alone (MODEL.md section 9): u_dyn then holds the response to the base's motion too.
+        const Vec F_gravity = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
+        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(F_gravity));
         o.u_dyn = o.u_tip - o.u_static;
         o.u_P = pt.U.dot(nm.q);
         o.x_P = drive.x_P;
@@ -120,7 +137,44 @@ struct BeamModel::Impl {
         o.f1 = std::sqrt(std::max(0.0, lowest_eigenvalue(lt.Kb, sys.M))) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
+        loads_on_base(o);
         out = o;
+    }
+
+    // MODEL.md section 9: the rigid inertia about the root, and F_root,
+    // M_root summed over the real mass distribution: each material point's
+    // g + A(x, w) and the acceleration of its deflection. Integrals of the
+    // modal accelerations converge with the modes like the displacement does;
+    // EI u''(0) would converge like the curvature at the clamp, far slower.
+    void loads_on_base(Outputs& o) {
+        const double L1 = p.L1, Lt = L1 + drive.L2e, La = L1 - p.L2 + drive.L2e, xP = drive.x_P, mP = p.m_P;
+        const double vB = drive.v_B, v = drive.v, aB = a_B;
+        o.m_boom = p.rhoA1 * L1 + p.rhoA2 * p.L2 + mP;
+        o.S_root = p.rhoA1 * L1 * L1 / 2.0 + p.rhoA2 * (Lt * Lt - La * La) / 2.0 + mP * xP;
+        o.J_root = p.rhoA1 * L1 * L1 * L1 / 3.0 + p.rhoA2 * (Lt * Lt * Lt - La * La * La) / 3.0 + mP * xP * xP;
+        const double gz = p.g + base.a;
+        // Rigid part: the uniform g + a_base, alpha_base x, and 2 omega_base w
+        // of the telescopic material (all of it moves at v_B) and of the mass.
+        double F = o.m_boom * gz + base.alpha * o.S_root + 2.0 * base.omega * (p.rhoA2 * p.L2 * vB + mP * v);
+        double M = o.S_root * gz + base.alpha * o.J_root +
+                   2.0 * base.omega * (p.rhoA2 * (Lt * Lt - La * La) / 2.0 * vB + mP * v * xP);
+        // The deflection's accelerations: u_tt everywhere, D_B u - u_tt on the
+        // telescopic material, D_v u at the mass (sections 3 and 9).
+        const Vec &q = nm.q, &qd = nm.qd, &qdd = nm.qdd;
+        const LoadTerms& ld = source.loads(drive.L2e);
+        auto material = [&](const Vec& P, const Vec& P_L, const Vec& P_LL, const Vec& Tx, const Vec& Tx_L,
+                            const Vec& Txx) {
+            return P.dot(qdd) + 2.0 * vB * P_L.dot(qd) + (vB * vB) * P_LL.dot(q) + aB * P_L.dot(q) +
+                   2.0 * vB * (Tx.dot(qd) + vB * Tx_L.dot(q)) + (vB * vB) * Txx.dot(q) + aB * Tx.dot(q);
+        };
+        F += material(ld.P0, ld.P0_L, ld.P0_LL, ld.T0x, ld.T0x_L, ld.T0xx);
+        M += material(ld.P1, ld.P1_L, ld.P1_LL, ld.T1x, ld.T1x_L, ld.T1xx);
+        const PointTerms& pt = point;
+        const double Dv = pt.U.dot(qdd) + 2.0 * vB * pt.U_L.dot(qd) + (vB * vB) * pt.U_LL.dot(q) +
+                          aB * pt.U_L.dot(q) + 2.0 * v * (pt.Ux.dot(qd) + vB * pt.Ux_L.dot(q)) +
+                          (v * v) * pt.Uxx.dot(q) + a * pt.Ux.dot(q);
+        o.F_root = F + mP * Dv;
+        o.M_root = M + mP * xP * Dv;
     }
 
     StepReport advance(double h, const DriveInputs& in) {
@@ -128,7 +182,8 @@ struct BeamModel::Impl {
         const double tc = t;
         const DriveState drive0 = drive;
         const NewmarkState nm0 = nm;
-        const double aB0 = a_B;
+        const double aB0 = a_B, a0 = a;
+        const BaseMotion base0 = base;
         const long n_steps = std::max(1L, static_cast<long>(std::ceil(h / p.dt - 1e-9)));
         std::ostringstream msg;
         double t_prev = tc;
@@ -136,7 +191,8 @@ struct BeamModel::Impl {
             const double t_next = (k == n_steps - 1) ? tc + h : tc + (k + 1) * p.dt;
             const double hk = t_next - t_prev;
             double vP, vB;
-            commanded(in, t_next, tc, vP, vB);
+            BaseMotion b;
+            commanded(in, t_next, tc, vP, vB, b);
             const DriveStep ds = drive_step(drive, vP, vB, hk, lim);
             if (ds.extension_stop_hit) {
                 rep.end_stop_hit = true;
@@ -150,13 +206,17 @@ struct BeamModel::Impl {
             }
             drive = ds.next;
             a_B = ds.a_B;
-            assemble_at(drive, ds.a_B, ds.a);
+            a = ds.a;
+            base = b;
+            assemble_at(drive, ds.a_B, ds.a, base);
             newmark_step(sys, hk, nm);
             if (!state_is_finite()) {
                 drive = drive0;
                 nm = nm0;
                 a_B = aB0;
-                assemble_at(drive, a_B, 0.0);  // point terms, M and F of the kept state
+                a = a0;
+                base = base0;
+                assemble_at(drive, a_B, a, base);  // point terms, M and F of the kept state
                 rep.ok = false;
                 rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
                               " s; outputs keep their last finite values";
@@ -207,6 +267,8 @@ IntegratorState BeamModel::state() const {
     s.v_P = m.drive.v_P;
     s.v = m.drive.v;
     s.a_B = m.a_B;
+    s.a = m.a;
+    s.base = m.base;
     s.q.assign(m.nm.q.data(), m.nm.q.data() + m.nm.q.size());
     s.qd.assign(m.nm.qd.data(), m.nm.qd.data() + m.nm.qd.size());
     s.qdd.assign(m.nm.qdd.data(), m.nm.qdd.data() + m.nm.qdd.size());
@@ -231,8 +293,10 @@ std::string BeamModel::restore(const IntegratorState& s) {
     for (const std::vector<double>* v : {&s.q, &s.qd, &s.qdd})
         for (double x : *v)
             if (!std::isfinite(x)) return "state holds a non-finite modal coordinate";
-    for (double x : {s.time, s.v_B, s.v_P, s.v, s.a_B, s.last_inputs.v_P, s.last_inputs.v_B, s.last_inputs.dv_P,
-                     s.last_inputs.dv_B})
+    for (double x : {s.time, s.v_B, s.v_P, s.v, s.a_B, s.a, s.base.a, s.base.omega, s.base.alpha, s.last_inputs.v_P,
+                     s.last_inputs.v_B, s.last_inputs.dv_P, s.last_inputs.dv_B, s.last_inputs.base.a,
+                     s.last_inputs.base.omega, s.last_inputs.base.alpha, s.last_inputs.dbase.a,
+                     s.last_inputs.dbase.omega, s.last_inputs.dbase.alpha})
         if (!std::isfinite(x)) return "state holds a non-finite time, velocity or acceleration";
     m.t = s.time;
     m.drive.L2e = s.L2e;
@@ -243,11 +307,13 @@ std::string BeamModel::restore(const IntegratorState& s) {
     m.drive.extension_stopped = s.extension_stopped;
     m.drive.mass_stopped = s.mass_stopped;
     m.a_B = s.a_B;
+    m.a = s.a;
+    m.base = s.base;
     m.nm.q = Eigen::Map<const Vec>(s.q.data(), n);
     m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
     m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
     m.last_inputs = s.last_inputs;
-    m.assemble_at(m.drive, m.a_B, 0.0);  // M, F and the point terms of the restored state
+    m.assemble_at(m.drive, m.a_B, m.a, m.base);  // M, F and the point terms of the restored state
     m.update_outputs();
     return "";
 }

@@ -6,27 +6,36 @@
 #include <string>
 #include <vector>
 
+#include "modal_matrices.h"
 #include "parameters.h"
 
 namespace tb {
 
-// Drive velocities supplied by the master at a communication point, with their
-// optional time derivatives (FMI input derivatives of order 1). When
-// has_derivatives is false a change of velocity is ramped linearly over the
-// first internal step (MODEL.md section 2).
+// The inputs supplied by the master at a communication point: the drive
+// velocities and the base's motion, with their optional time derivatives (FMI
+// input derivatives of order 1). When has_derivatives is false a change of
+// velocity is ramped linearly over the first internal step (MODEL.md section
+// 2); the base's motion enters the load at the end of each internal step
+// (implicit Newmark), so a change of it ramps over the first one as well.
 struct DriveInputs {
     double v_P = 0.0;   // mass velocity relative to the beam it is on [m/s]
     double v_B = 0.0;   // extension velocity of the telescopic beam [m/s]
     double dv_P = 0.0;  // d v_P / dt [m/s^2]
     double dv_B = 0.0;  // d v_B / dt [m/s^2]
+    BaseMotion base;    // a_base, omega_base, alpha_base (MODEL.md section 9)
+    BaseMotion dbase;   // their time derivatives
     bool has_derivatives = false;
 };
 
-// MODEL.md section 6.
+// MODEL.md sections 6 and 9.
 struct Outputs {
     double u_tip = 0.0, v_tip = 0.0, a_tip = 0.0;
     double u_static = 0.0, u_dyn = 0.0, u_P = 0.0;
     double x_P = 0.0, L2e = 0.0, L_tip = 0.0, f1 = 0.0;
+    // Loads on the base by force summation: F_root along -u [N], M_root about
+    // the root, tip-down positive [N m]; the rigid inertia about the root.
+    double F_root = 0.0, M_root = 0.0;
+    double m_boom = 0.0, S_root = 0.0, J_root = 0.0;
     bool on_telescopic = false;
     bool at_end_stop = false;
 };
@@ -38,6 +47,8 @@ struct IntegratorState {
     double L2e = 0.0, x_P = 0.0;
     double v_B = 0.0, v_P = 0.0, v = 0.0;  // drive velocities applied at `time`, v = ground speed of the mass
     double a_B = 0.0;                      // extension acceleration of the last internal step
+    double a = 0.0;                        // ground acceleration of the mass of the last internal step
+    BaseMotion base;                       // the base's motion applied at `time`
     std::vector<double> q, qd, qdd;
     DriveInputs last_inputs;               // inputs the previous step was driven with
     bool extension_stopped = false;        // L2e sits at an end stop

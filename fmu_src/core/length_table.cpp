@@ -29,8 +29,11 @@ double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, c
         return scale > 0.0 ? (approx - exact).cwiseAbs().maxCoeff() / scale : 0.0;
     };
     double err = std::max({rel(t0.Ut, t1.Ut), rel(t0.Ut_L, t1.Ut_L), rel(t0.omega, t1.omega)});
-    const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent};
-    const Motion mo{0.5, 1.0, 2.0, 1.0};
+    const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent, seg.L1};
+    // The base at rest: the measure that chooses the panels and grids stays
+    // as it was before the base's motion existed, so the steps interpolate
+    // the same values (the base's terms fx, f2 are checked by the tests).
+    const Motion mo{0.5, 1.0, 2.0, 1.0, BaseMotion{}};
     for (double x : {0.3 * seg.L1, seg.L1, seg.L1 + 0.6 * t0.L2e}) {
         ModalSystem s0, s1;
         assemble_system(t0, point_terms(seg, b0, x), mo, lc, s0);
@@ -50,8 +53,33 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
     // Mb = I and Kb = diag(omega^2) by orthonormality of the eigenfunctions
     // (tests hold the quadrature to that within 1e-12): only omega is stored.
     for (const Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) add_matrix(f, *m);
-    for (const Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) add_vector(f, *v);
+    for (const Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL, &t.fx, &t.f2})
+        add_vector(f, *v);
     return f;
+}
+
+namespace {
+template <class Loads, class F>
+void for_each_load_vector(Loads& t, F&& f) {
+    for (auto* v : {&t.P0, &t.P0_L, &t.P0_LL, &t.P1, &t.P1_L, &t.P1_LL, &t.T0x, &t.T0x_L, &t.T0xx, &t.T1x, &t.T1x_L,
+                    &t.T1xx})
+        f(*v);
+}
+}  // namespace
+
+std::vector<double> pack_load_data(const LoadTerms& loads) {
+    std::vector<double> f;
+    for_each_load_vector(loads, [&](const Vec& v) { add_vector(f, v); });
+    return f;
+}
+
+void unpack_load_data(const double* p, int n, double L2e, LoadTerms& loads) {
+    loads.L2e = L2e;
+    for_each_load_vector(loads, [&](Vec& v) {
+        v.resize(n);
+        std::copy(p, p + n, v.data());
+        p += n;
+    });
 }
 
 namespace {
@@ -63,7 +91,7 @@ struct Span {
     double* dst;
     std::size_t size;
 };
-constexpr int kTermSpans = 13;
+constexpr int kTermSpans = 15;
 
 void term_spans(int n, LengthTerms& t, Span (&spans)[kTermSpans]) {
     int k = 0;
@@ -71,7 +99,7 @@ void term_spans(int n, LengthTerms& t, Span (&spans)[kTermSpans]) {
         m->resize(n, n);
         spans[k++] = {m->data(), static_cast<std::size_t>(n) * n};
     }
-    for (Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL}) {
+    for (Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL, &t.fx, &t.f2}) {
         v->resize(n);
         spans[k++] = {v->data(), static_cast<std::size_t>(n)};
     }
@@ -124,7 +152,8 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
     while (lo < L2e_max) {
         double hi = std::min(lo + width, L2e_max);
         if (L2e_max - hi < 0.25 * width) hi = L2e_max;  // no sliver at the top
-        std::vector<double> samples = sample_panel(lo, hi);
+        std::vector<double> loads;
+        std::vector<double> samples = sample_panel(lo, hi, &loads);
         const double error = estimate_error(samples, lo, hi);
         if (!std::isfinite(error))
             throw std::runtime_error("L2e table: the modes are not finite between L2e = " + std::to_string(lo) +
@@ -136,6 +165,7 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
             lo_.push_back(lo);
             hi_.push_back(hi);
             samples_.insert(samples_.end(), samples.begin(), samples.end());
+            load_samples_.insert(load_samples_.end(), loads.begin(), loads.end());
             estimated_error_ = std::max(estimated_error_, error);
             width = std::max(kMinWidth, (hi - lo) * std::min(2.0, factor));
             lo = hi;
@@ -310,13 +340,17 @@ std::size_t LengthTable::panel_of(double L2e) const {
     return it == lo_.begin() ? 0 : static_cast<std::size_t>(it - lo_.begin()) - 1;
 }
 
-std::vector<double> LengthTable::sample_panel(double lo, double hi) const {
+std::vector<double> LengthTable::sample_panel(double lo, double hi, std::vector<double>* loads) const {
     // The panel's own nodes give the derivatives too (ChebyshevPanel), so
     // each node costs one mode solve and one set of integrals.
     std::vector<double> out;
     for (const BasisAtLength& basis : basis_on_panel(b_, ChebyshevPanel{lo, hi, kNodes}, n_)) {
         const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis));
         out.insert(out.end(), f.begin(), f.end());
+        if (loads) {
+            const std::vector<double> g = pack_load_data(load_terms(b_, L2_, basis));
+            loads->insert(loads->end(), g.begin(), g.end());
+        }
     }
     if (out.size() != kNodes * width_) throw std::logic_error("L2e table: packed layout and packed_width disagree");
     return out;
@@ -357,6 +391,23 @@ void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms&
     const std::size_t p = panel_of(L2e);
     const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
     evaluate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, basis, terms);
+}
+
+void LengthTable::evaluate_loads(double L2e, LoadTerms& loads) const {
+    const std::size_t p = panel_of(L2e);
+    const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
+    const std::size_t w = packed_load_width(n_);
+    double weights[kNodes];
+    barycentric_weights(lo_[p], hi_[p], L, weights);
+    double flat[packed_load_width(kMaxModes)];
+    std::fill(flat, flat + w, 0.0);
+    const double* base = load_samples_.data() + p * kNodes * w;
+    for (int j = 0; j < kNodes; ++j) {
+        const double c = weights[j];
+        if (c == 0.0) continue;
+        for (std::size_t k = 0; k < w; ++k) flat[k] += c * base[j * w + k];
+    }
+    unpack_load_data(flat, n_, L, loads);
 }
 
 void LengthTable::evaluate_panel(const double* base, double lo, double hi, double L, BasisAtLength& basis,

@@ -22,10 +22,15 @@ namespace tb {
 
 // Flat layout of (BasisAtLength, LengthTerms) so one interpolation serves all:
 // the mode jets (27 per mode), m_e, S1, S2, G1, G2, G3, then omega, fb, UJ,
-// UJ_L, UJ_LL, Ut, Ut_L, Ut_LL.
+// UJ_L, UJ_LL, Ut, Ut_L, Ut_LL, fx, f2.
 constexpr std::size_t packed_width(int n) {
-    return static_cast<std::size_t>(27 * n + 1 + 5 * n * n + 8 * n);
+    return static_cast<std::size_t>(27 * n + 1 + 5 * n * n + 10 * n);
 }
+// LoadTerms in the order of its declaration, kept apart: the steps never
+// interpolate them, the outputs do once per communication step.
+constexpr std::size_t packed_load_width(int n) { return static_cast<std::size_t>(kLoadVectors * n); }
+std::vector<double> pack_load_data(const LoadTerms& loads);
+void unpack_load_data(const double* flat, int n, double L2e, LoadTerms& loads);
 constexpr std::size_t kMaxWidth = packed_width(kMaxModes);
 std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTerms& terms);
 void unpack_length_data(const double* flat, int n, double L2e, BasisAtLength& basis, LengthTerms& terms);
@@ -45,6 +50,12 @@ public:
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
+    // The load integrals, from the same panels (no grid: they are needed once
+    // per communication step, where 16 x width costs nothing). The panels are
+    // chosen on the assembled system alone, as before the loads existed, so
+    // that the steps interpolate exactly what they did; the loads' own
+    // agreement with direct evaluation is held by the table's tests.
+    void evaluate_loads(double L2e, LoadTerms& loads) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
     bool has_grid() const { return !grid_panels_.empty(); }  // false: steps use the panels
@@ -58,7 +69,7 @@ public:
     // The estimate for any panel of this table's data (tests compare it with
     // direct evaluation): samples at the panel's kNodes Chebyshev points.
     double estimate_error(const std::vector<double>& samples, double lo, double hi) const;
-    std::vector<double> sample_panel(double lo, double hi) const;
+    std::vector<double> sample_panel(double lo, double hi) const { return sample_panel(lo, hi, nullptr); }
     // The polynomial of such samples at L.
     void evaluate_panel_samples(const std::vector<double>& samples, double lo, double hi, double L,
                                 BasisAtLength& basis, LengthTerms& terms) const {
@@ -89,6 +100,8 @@ private:
     // Barycentric interpolation of one panel's node rows into out[0..width_).
     void interpolate_panel(const double* rows, double lo, double hi, double L2e, double* out) const;
     std::size_t panel_of(double L2e) const;
+    // The panel's node samples; with `loads`, the load integrals at the same nodes too.
+    std::vector<double> sample_panel(double lo, double hi, std::vector<double>* loads) const;
     void build_grid(const std::vector<double>& spacing);  // one spacing per panel
     void drop_grid();
     // Largest deviation of each panel's grid from the panel at about `checks`
@@ -102,6 +115,7 @@ private:
     std::vector<double> lo_, hi_;  // panels, ascending
     std::vector<double> samples_;      // [panel][node][width_]
     std::vector<double> derivatives_;  // d/dL2e of the panel polynomials at the nodes, same layout
+    std::vector<double> load_samples_; // [panel][node][packed_load_width(n_)]
     double estimated_error_ = 0.0;
     struct GridPanel {
         double lo = 0.0, h = 0.0;  // first point and spacing

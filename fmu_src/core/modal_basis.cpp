@@ -184,6 +184,7 @@ double beta(const BeamSegments& b, double omega, bool telescopic) {
 struct SegmentFields {
     Eigen::MatrixXd U, U_L, U_LL, Ux, Ux_L, Uxx;
     Eigen::VectorXd w;  // quadrature weights
+    Eigen::VectorXd x;  // node positions along the boom
 };
 
 SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, bool tele, int panels) {
@@ -195,6 +196,8 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
     SegmentFields f;
     for (Eigen::MatrixXd* m : {&f.U, &f.U_L, &f.U_LL, &f.Ux, &f.Ux_L, &f.Uxx}) m->resize(n, N);
     f.w.resize(N);
+    f.x.resize(N);
+    const double x0 = tele ? b.L1 : 0.0;
     for (int i = 0; i < n; ++i) {
         const ModeJet& md = basis.modes[i];
         const Jet beta = kappa * sqrt(md.omega);
@@ -202,6 +205,7 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
         const Jet &c1 = md.coef[o], &c2 = md.coef[o + 1], &c3 = md.coef[o + 2], &c4 = md.coef[o + 3];
         for_each_rule_node(bv, len, panels, [&](int col, double xi, double w, double c, double s, double e3, double e4) {
             f.w[col] = w;
+            f.x[col] = x0 + xi;
             // Jets in L2e at fixed x: theta = beta xi moves with beta only,
             // the far-end exponent with beta and the segment length.
             const double r1 = bd * xi, r2 = bdd * xi;
@@ -236,6 +240,8 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
     for (int i = 0; i < n; ++i) t.omega[i] = basis.modes[i].omega.v;
     for (Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) m->setZero(n, n);
     t.fb.setZero(n);
+    t.fx.setZero(n);
+    t.f2.setZero(n);
 
     const double wmax = t.omega[n - 1];
     for (int seg = 0; seg < 2; ++seg) {
@@ -249,7 +255,9 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
         t.S1 += UW * f.U_L.transpose();
         t.S2 += UW * f.U_LL.transpose();
         t.fb += UW.rowwise().sum();
+        t.fx += UW * f.x;
         if (tele) {
+            t.f2 += UW.rowwise().sum();
             t.G1 += UW * f.Ux.transpose();
             t.G2 += UW * f.Ux_L.transpose();
             t.G3 += UW * f.Uxx.transpose();
@@ -268,10 +276,81 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
     return t;
 }
 
+namespace {
+
+// The constant beam's fields on the overlap [a, L1], where the telescopic
+// beam's hidden part rides on it (fixed x, like point_terms).
+SegmentFields overlap_fields(const BeamSegments& b, const BasisAtLength& basis, double a, int panels) {
+    const int n = static_cast<int>(basis.modes.size());
+    const QuadratureRule rule = composite_rule(gauss_legendre_12(), panels, a, b.L1);
+    const int N = static_cast<int>(rule.x.size());
+    SegmentFields f;
+    for (Eigen::MatrixXd* m : {&f.U, &f.U_L, &f.U_LL, &f.Ux, &f.Ux_L, &f.Uxx}) m->resize(n, N);
+    f.w = Eigen::Map<const Eigen::VectorXd>(rule.w.data(), N);
+    f.x = Eigen::Map<const Eigen::VectorXd>(rule.x.data(), N);
+    for (int i = 0; i < n; ++i) {
+        const ModeJet& md = basis.modes[i];
+        for (int k = 0; k < N; ++k) {
+            Jet u[3];
+            shape_derivatives<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(rule.x[k]), false, 3, u);
+            f.U(i, k) = u[0].v;
+            f.U_L(i, k) = u[0].d;
+            f.U_LL(i, k) = u[0].dd;
+            f.Ux(i, k) = u[1].v;
+            f.Ux_L(i, k) = u[1].d;
+            f.Uxx(i, k) = u[2].v;
+        }
+    }
+    return f;
+}
+
+// Adds one stretch of material of density rhoA: its local acceleration
+// terms, and for telescopic material (moving at v_B) the convective ones.
+void add_load_material(const SegmentFields& f, double rhoA, bool moving, LoadTerms& t) {
+    const Eigen::VectorXd w0 = rhoA * f.w;
+    const Eigen::VectorXd w1 = w0.cwiseProduct(f.x);
+    t.P0 += f.U * w0;
+    t.P0_L += f.U_L * w0;
+    t.P0_LL += f.U_LL * w0;
+    t.P1 += f.U * w1;
+    t.P1_L += f.U_L * w1;
+    t.P1_LL += f.U_LL * w1;
+    if (!moving) return;
+    t.T0x += f.Ux * w0;
+    t.T0x_L += f.Ux_L * w0;
+    t.T0xx += f.Uxx * w0;
+    t.T1x += f.Ux * w1;
+    t.T1x_L += f.Ux_L * w1;
+    t.T1xx += f.Uxx * w1;
+}
+
+}  // namespace
+
+LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {
+    const int n = static_cast<int>(basis.modes.size());
+    const double L = basis.L2e;
+    LoadTerms t;
+    t.L2e = L;
+    for (Vec* v : {&t.P0, &t.P0_L, &t.P0_LL, &t.P1, &t.P1_L, &t.P1_LL, &t.T0x, &t.T0x_L, &t.T0xx, &t.T1x, &t.T1x_L,
+                   &t.T1xx})
+        v->setZero(n);
+    const double wmax = basis.modes[n - 1].omega.v;
+    const int panels1 = quadrature_panels(beta(b, wmax, false), b.L1);
+    add_load_material(segment_fields(b, basis, false, panels1), b.rhoA1, false, t);
+    add_load_material(segment_fields(b, basis, true, quadrature_panels(beta(b, wmax, true), L)), b.rhoA2, true, t);
+    const double a = b.L1 - L2 + L;  // where the telescopic beam starts (MODEL.md section 1)
+    if (a < b.L1) {
+        const int panels = quadrature_panels(beta(b, wmax, false), b.L1 - a);
+        add_load_material(overlap_fields(b, basis, a, panels), b.rhoA2, true, t);
+    }
+    return t;
+}
+
 PointTerms point_terms(const BeamSegments& b, const BasisAtLength& basis, double x) {
     const int n = static_cast<int>(basis.modes.size());
     PointTerms p;
     p.telescopic = x > b.L1;
+    p.x = x;
     for (Vec* v : {&p.U, &p.U_L, &p.U_LL, &p.Ux, &p.Ux_L, &p.Uxx}) v->resize(n);
     for (int i = 0; i < n; ++i) {
         const ModeJet& md = basis.modes[i];

@@ -75,14 +75,36 @@ struct LengthTerms {
     Mat S1, S2;              // int rhoA U U_L^T, int rhoA U U_LL^T
     Mat G1, G2, G3;          // int_seg2 rhoA2 U U'^T, U U'_L^T, U U''^T
     Vec fb;                  // int rhoA U
+    // The base's motion in F (MODEL.md section 9): the load alpha_base x and
+    // the Coriolis load 2 omega_base v_B of the exposed telescopic material.
+    Vec fx;                  // int rhoA U x
+    Vec f2;                  // int_seg2 rhoA2 U
     Vec UJ, UJ_L, UJ_LL;     // U, U_L, U_LL at the joint x = L1
     Vec Ut, Ut_L, Ut_LL;     // U at the tip x = L1 + L2e and its total L2e-derivatives along it
 };
 
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);
 
+// The L2e-only integrals of the loads on the base (MODEL.md section 9), over
+// the real mass distribution rho(x): rhoA1 on [0, L1] plus the whole
+// telescopic beam, rhoA2 on [a, L1 + L2e], whose overlap [a, L1] takes the
+// constant beam's deflection (the equation of motion lumps it into m_e
+// instead; the loads must weigh it where it is). Only the outputs need them,
+// once per communication step, so they are kept apart from LengthTerms.
+struct LoadTerms {
+    double L2e = 0.0;
+    Vec P0, P0_L, P0_LL;     // int rho U, U_L, U_LL: the local acceleration u_tt
+    Vec P1, P1_L, P1_LL;     // the same, times x
+    Vec T0x, T0x_L, T0xx;    // int_a^(L1+L2e) rhoA2 U', U'_L, U'': the telescopic material's convective terms
+    Vec T1x, T1x_L, T1xx;    // the same, times x
+};
+constexpr int kLoadVectors = 12;
+
+LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);
+
 struct PointTerms {
     bool telescopic = false;  // x > L1
+    double x = 0.0;           // where they are evaluated
     Vec U, U_L, U_LL;         // at fixed x
     Vec Ux, Ux_L, Uxx;        // U', U'_L, U''
 };

@@ -30,7 +30,20 @@ void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo
                      (vB * vB * p.U_LL + aB * p.U_L + (2.0 * w * vB) * p.Ux_L + (w * w) * p.Uxx + mo.a * p.Ux)
                          .transpose();
 
-    s.F = -lc.g * (t.fb + me * t.UJ + mP * p.U);
+    s.F = load_vector(t, p, mo, lc);
+}
+
+Vec load_vector(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc) {
+    // g + A(x, w) with A = a_base + alpha_base x + 2 omega_base w: the uniform
+    // part acts like gravity; the rest weighs the modes by x and by the
+    // material's speed (0 for the constant beam and m_e, v_B for the exposed
+    // telescopic beam, v for the mass).
+    const BaseMotion& b = mo.base;
+    const double me = t.m_e, mP = lc.m_P;
+    Vec F = -(lc.g + b.a) * (t.fb + me * t.UJ + mP * p.U);
+    if (b.alpha != 0.0) F -= b.alpha * (t.fx + (me * lc.L1) * t.UJ + (mP * p.x) * p.U);
+    if (b.omega != 0.0) F -= (2.0 * b.omega) * (mo.v_B * t.f2 + (mP * mo.v) * p.U);
+    return F;
 }
 
 }  // namespace tb

@@ -8,9 +8,17 @@
 
 namespace tb {
 
+// The rigid motion of the base, small angles (MODEL.md section 9).
+struct BaseMotion {
+    double a = 0.0;      // a_base: acceleration of the root along +u [m/s^2]
+    double omega = 0.0;  // omega_base: pitch rate, positive tip rising [rad/s]
+    double alpha = 0.0;  // alpha_base: its derivative [rad/s^2]
+};
+
 struct Motion {
     double v_B = 0.0, a_B = 0.0;  // extension velocity and acceleration
-    double v = 0.0, a = 0.0;      // ground velocity and acceleration of the mass
+    double v = 0.0, a = 0.0;      // ground velocity and acceleration of the mass (relative to the base)
+    BaseMotion base;
 };
 
 struct ModalSystem {
@@ -21,9 +29,14 @@ struct ModalSystem {
 struct LoadCase {
     double m_P = 0.0, g = 0.0, zeta = 0.0;
     Formulation formulation = Formulation::consistent;
+    double L1 = 0.0;  // where m_e sits: its share of alpha_base x
 };
 
 void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
                      ModalSystem& out);
+
+// F alone: -(g + A) projected on the modes (MODEL.md section 9). Formulation 2
+// changes only M, C and K: here w = v is the mass's real speed in both.
+Vec load_vector(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc);
 
 }  // namespace tb

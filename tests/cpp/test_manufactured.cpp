@@ -85,7 +85,7 @@ std::pair<double, double> run(BasisSource& src, double dt, Formulation form, int
         ModalSystem sys;
         // a_B and a of the exact motion (both B); h_prev unused: no ramps here.
         (void)h_prev;
-        assemble_system(src.terms(L), point_terms(kSeg, src.basis(L), xP_at(t)), Motion{vB_at(t), B, VP + vB_at(t), B}, lc, sys);
+        assemble_system(src.terms(L), point_terms(kSeg, src.basis(L), xP_at(t)), Motion{vB_at(t), B, VP + vB_at(t), B, BaseMotion{}}, lc, sys);
         sys.F += residual_load(src, t, n);
         return sys;
     };

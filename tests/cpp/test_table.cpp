@@ -30,7 +30,7 @@ double worst_table_deviation(const BeamSegments& seg, double L2, double lo, doub
         LengthTerms tt;
         table.evaluate(L, bt, tt);
         const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent};
-        const Motion mo{0.5, 0.3, 2.0, -0.4};  // paper speeds, non-zero accelerations
+        const Motion mo{0.5, 0.3, 2.0, -0.4, BaseMotion{}};  // paper speeds, non-zero accelerations
         ModalSystem sd, st;
         assemble_system(length_terms(seg, L2, direct), point_terms(seg, direct, xP), mo, lc, sd);
         assemble_system(tt, point_terms(seg, bt, xP), mo, lc, st);
