@@ -19,7 +19,7 @@
 namespace tb_fmi {
 
 constexpr std::uint32_t kStateMagic = 0x53464254u;  // the bytes "TBFS"
-constexpr std::uint32_t kStateFormatVersion = 1;
+constexpr std::uint32_t kStateFormatVersion = 2;  // 2: the base's motion in the inputs and the integrator
 
 struct Experiment {
     double start_time = 0.0;
