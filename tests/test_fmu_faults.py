@@ -61,8 +61,8 @@ def modal_coordinate_offset(data):
     (guid_length,) = struct.unpack_from("<I", data, 16)
     envelope = 16 + 4 + guid_length + 4 + 8 + 1 + 8
     parameters = 14 * 8 + 3 * 4 + 1
-    inputs = 4 * 8 + 1
-    integrator_head = 1 + 8 + 7 * 8 + 4  # stepping flag, start time, 7 scalars, n
+    inputs = 10 * 8 + 1  # v_P, v_B, their derivatives, the base's motion and its derivatives, a flag
+    integrator_head = 1 + 8 + 8 * 8 + 3 * 8 + 4  # stepping flag, start time, 8 scalars, the base's motion, n
     return envelope + parameters + inputs + integrator_head
 
 
@@ -71,16 +71,17 @@ def test_state_that_turns_non_finite_is_an_error_and_outputs_stay_finite(new_sla
     s.initialize(v_P=1.5)
     s.fmu.doStep(0.0, 0.1)
     data = s.fmu.serializeFMUstate(s.fmu.getFMUstate())
-    # A modal coordinate of 1e308 is finite (and so are the outputs), but K q overflows on the next
-    # step: the stand-in for a run that blows up.
+    # A modal coordinate of 3e306 is finite, and so are the outputs (M_root the largest, 3e306; from
+    # 1e307 on the state is refused for it), but the modal state overflows on the next step: the
+    # stand-in for a run that blows up.
     at = modal_coordinate_offset(data)
     # The offset really points at the modal coordinates: n = 6 before them,
     # then q, q', q'', the last inputs, two flags and the checksum.
     assert struct.unpack_from("<I", data, at - 4)[0] == 6
-    assert len(data) == at + 3 * 6 * 8 + (4 * 8 + 1) + 2 + 4
-    body = data[:at] + struct.pack("<d", 1e308) + data[at + 8:-4]
+    assert len(data) == at + 3 * 6 * 8 + (10 * 8 + 1) + 2 + 4
+    body = data[:at] + struct.pack("<d", 3e306) + data[at + 8:-4]
     s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(body + struct.pack("<I", zlib.crc32(body))))
-    names = ("u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e", "L_tip", "f1")
+    names = ("u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e", "L_tip", "f1", "F_root", "M_root")
     before = s.real(*names)
     assert all(math.isfinite(x) for x in before)
     with pytest.raises(FMICallException) as e:
