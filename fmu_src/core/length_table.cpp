@@ -345,10 +345,11 @@ std::vector<double> LengthTable::sample_panel(double lo, double hi, std::vector<
     // each node costs one mode solve and one set of integrals.
     std::vector<double> out;
     for (const BasisAtLength& basis : basis_on_panel(b_, ChebyshevPanel{lo, hi, kNodes}, n_)) {
-        const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis));
+        LoadTerms node_loads;
+        const std::vector<double> f = pack_length_data(basis, length_terms(b_, L2_, basis, loads ? &node_loads : nullptr));
         out.insert(out.end(), f.begin(), f.end());
         if (loads) {
-            const std::vector<double> g = pack_load_data(load_terms(b_, L2_, basis));
+            const std::vector<double> g = pack_load_data(node_loads);
             loads->insert(loads->end(), g.begin(), g.end());
         }
     }

@@ -187,9 +187,12 @@ struct SegmentFields {
     Eigen::VectorXd x;  // node positions along the boom
 };
 
-SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, bool tele, int panels) {
+// On the stretch [lo, hi] of the segment's own coordinate (all of it by default).
+SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, bool tele, int panels, double lo = 0.0,
+                             double hi = -1.0) {
     const int n = static_cast<int>(basis.modes.size()), N = panels * 12;
     const double len = tele ? basis.L2e : b.L1;
+    if (hi < 0.0) hi = len;
     const double len_d = tele ? 1.0 : 0.0;  // d len / d L2e
     const double kappa = tele ? std::sqrt(std::sqrt(b.rhoA2 / b.EI2)) : std::sqrt(std::sqrt(b.rhoA1 / b.EI1));
     const int o = tele ? 4 : 0;
@@ -203,7 +206,7 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
         const Jet beta = kappa * sqrt(md.omega);
         const double bv = beta.v, bd = beta.d, bdd = beta.dd;
         const Jet &c1 = md.coef[o], &c2 = md.coef[o + 1], &c3 = md.coef[o + 2], &c4 = md.coef[o + 3];
-        for_each_rule_node(bv, len, panels, [&](int col, double xi, double w, double c, double s, double e3, double e4) {
+        for_each_rule_node_between(bv, lo, hi, len, panels, [&](int col, double xi, double w, double c, double s, double e3, double e4) {
             f.w[col] = w;
             f.x[col] = x0 + xi;
             // Jets in L2e at fixed x: theta = beta xi moves with beta only,
@@ -230,78 +233,12 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
 
 }  // namespace
 
-LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {
-    const int n = static_cast<int>(basis.modes.size());
-    const double L = basis.L2e;
-    LengthTerms t;
-    t.L2e = L;
-    t.m_e = overlap_mass(b.L1, L2, b.rhoA2, L);
-    t.omega.resize(n);
-    for (int i = 0; i < n; ++i) t.omega[i] = basis.modes[i].omega.v;
-    for (Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) m->setZero(n, n);
-    t.fb.setZero(n);
-    t.fx.setZero(n);
-    t.f2.setZero(n);
-
-    const double wmax = t.omega[n - 1];
-    for (int seg = 0; seg < 2; ++seg) {
-        const bool tele = seg == 1;
-        const double len = tele ? L : b.L1;
-        const double rhoA = tele ? b.rhoA2 : b.rhoA1, EI = tele ? b.EI2 : b.EI1;
-        const SegmentFields f = segment_fields(b, basis, tele, quadrature_panels(beta(b, wmax, tele), len));
-        const Eigen::MatrixXd UW = f.U * (rhoA * f.w).asDiagonal();
-        t.Mb += UW * f.U.transpose();
-        t.Kb += f.Uxx * (EI * f.w).asDiagonal() * f.Uxx.transpose();
-        t.S1 += UW * f.U_L.transpose();
-        t.S2 += UW * f.U_LL.transpose();
-        t.fb += UW.rowwise().sum();
-        t.fx += UW * f.x;
-        if (tele) {
-            t.f2 += UW.rowwise().sum();
-            t.G1 += UW * f.Ux.transpose();
-            t.G2 += UW * f.Ux_L.transpose();
-            t.G3 += UW * f.Uxx.transpose();
-        }
-    }
-    t.UJ.resize(n); t.UJ_L.resize(n); t.UJ_LL.resize(n);
-    t.Ut.resize(n); t.Ut_L.resize(n); t.Ut_LL.resize(n);
-    for (int i = 0; i < n; ++i) {
-        const Jet uj = field(b, basis, i, b.L1, 0);
-        t.UJ[i] = uj.v; t.UJ_L[i] = uj.d; t.UJ_LL[i] = uj.dd;
-        // Along the tip x = L1 + L2e the jet's d/dL is the total derivative U' + U_L.
-        const ModeJet& md = basis.modes[i];
-        const Jet ut = shape_derivative<Jet>(b, md.omega, md.coef, Jet(L, 1.0, 0.0), Jet(b.L1 + L, 1.0, 0.0), true, 0);
-        t.Ut[i] = ut.v; t.Ut_L[i] = ut.d; t.Ut_LL[i] = ut.dd;
-    }
-    return t;
-}
-
 namespace {
 
 // The constant beam's fields on the overlap [a, L1], where the telescopic
 // beam's hidden part rides on it (fixed x, like point_terms).
 SegmentFields overlap_fields(const BeamSegments& b, const BasisAtLength& basis, double a, int panels) {
-    const int n = static_cast<int>(basis.modes.size());
-    const QuadratureRule rule = composite_rule(gauss_legendre_12(), panels, a, b.L1);
-    const int N = static_cast<int>(rule.x.size());
-    SegmentFields f;
-    for (Eigen::MatrixXd* m : {&f.U, &f.U_L, &f.U_LL, &f.Ux, &f.Ux_L, &f.Uxx}) m->resize(n, N);
-    f.w = Eigen::Map<const Eigen::VectorXd>(rule.w.data(), N);
-    f.x = Eigen::Map<const Eigen::VectorXd>(rule.x.data(), N);
-    for (int i = 0; i < n; ++i) {
-        const ModeJet& md = basis.modes[i];
-        for (int k = 0; k < N; ++k) {
-            Jet u[3];
-            shape_derivatives<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(rule.x[k]), false, 3, u);
-            f.U(i, k) = u[0].v;
-            f.U_L(i, k) = u[0].d;
-            f.U_LL(i, k) = u[0].dd;
-            f.Ux(i, k) = u[1].v;
-            f.Ux_L(i, k) = u[1].d;
-            f.Uxx(i, k) = u[2].v;
-        }
-    }
-    return f;
+    return segment_fields(b, basis, false, panels, a, b.L1);
 }
 
 // Adds one stretch of material of density rhoA: its local acceleration
@@ -326,23 +263,82 @@ void add_load_material(const SegmentFields& f, double rhoA, bool moving, LoadTer
 
 }  // namespace
 
-LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {
-    const int n = static_cast<int>(basis.modes.size());
-    const double L = basis.L2e;
-    LoadTerms t;
-    t.L2e = L;
+namespace {
+
+void zero_loads(int n, double L2e, LoadTerms& t) {
+    t.L2e = L2e;
     for (Vec* v : {&t.P0, &t.P0_L, &t.P0_LL, &t.P1, &t.P1_L, &t.P1_LL, &t.T0x, &t.T0x_L, &t.T0xx, &t.T1x, &t.T1x_L,
                    &t.T1xx})
         v->setZero(n);
-    const double wmax = basis.modes[n - 1].omega.v;
-    const int panels1 = quadrature_panels(beta(b, wmax, false), b.L1);
-    add_load_material(segment_fields(b, basis, false, panels1), b.rhoA1, false, t);
-    add_load_material(segment_fields(b, basis, true, quadrature_panels(beta(b, wmax, true), L)), b.rhoA2, true, t);
-    const double a = b.L1 - L2 + L;  // where the telescopic beam starts (MODEL.md section 1)
-    if (a < b.L1) {
-        const int panels = quadrature_panels(beta(b, wmax, false), b.L1 - a);
-        add_load_material(overlap_fields(b, basis, a, panels), b.rhoA2, true, t);
+}
+
+// The overlap's share of the loads: the rest comes with the segments' fields.
+void add_overlap_loads(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms& t) {
+    const double a = b.L1 - L2 + basis.L2e;  // where the telescopic beam starts (MODEL.md section 1)
+    if (!(a < b.L1)) return;
+    const double wmax = basis.modes.back().omega.v;
+    add_load_material(overlap_fields(b, basis, a, quadrature_panels(beta(b, wmax, false), b.L1 - a)), b.rhoA2,
+                      true, t);
+}
+
+}  // namespace
+
+LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {
+    return length_terms(b, L2, basis, nullptr);
+}
+
+LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms* loads) {
+    const int n = static_cast<int>(basis.modes.size());
+    const double L = basis.L2e;
+    LengthTerms t;
+    t.L2e = L;
+    t.m_e = overlap_mass(b.L1, L2, b.rhoA2, L);
+    t.omega.resize(n);
+    for (int i = 0; i < n; ++i) t.omega[i] = basis.modes[i].omega.v;
+    for (Mat* m : {&t.Mb, &t.Kb, &t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) m->setZero(n, n);
+    t.fb.setZero(n);
+    t.fx.setZero(n);
+    t.f2.setZero(n);
+    if (loads) zero_loads(n, L, *loads);
+
+    const double wmax = t.omega[n - 1];
+    for (int seg = 0; seg < 2; ++seg) {
+        const bool tele = seg == 1;
+        const double len = tele ? L : b.L1;
+        const double rhoA = tele ? b.rhoA2 : b.rhoA1, EI = tele ? b.EI2 : b.EI1;
+        const SegmentFields f = segment_fields(b, basis, tele, quadrature_panels(beta(b, wmax, tele), len));
+        const Eigen::MatrixXd UW = f.U * (rhoA * f.w).asDiagonal();
+        t.Mb += UW * f.U.transpose();
+        t.Kb += f.Uxx * (EI * f.w).asDiagonal() * f.Uxx.transpose();
+        t.S1 += UW * f.U_L.transpose();
+        t.S2 += UW * f.U_LL.transpose();
+        t.fb += UW.rowwise().sum();
+        t.fx += UW * f.x;
+        if (loads) add_load_material(f, rhoA, tele, *loads);
+        if (tele) {
+            t.f2 += UW.rowwise().sum();
+            t.G1 += UW * f.Ux.transpose();
+            t.G2 += UW * f.Ux_L.transpose();
+            t.G3 += UW * f.Uxx.transpose();
+        }
     }
+    if (loads) add_overlap_loads(b, L2, basis, *loads);
+    t.UJ.resize(n); t.UJ_L.resize(n); t.UJ_LL.resize(n);
+    t.Ut.resize(n); t.Ut_L.resize(n); t.Ut_LL.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const Jet uj = field(b, basis, i, b.L1, 0);
+        t.UJ[i] = uj.v; t.UJ_L[i] = uj.d; t.UJ_LL[i] = uj.dd;
+        // Along the tip x = L1 + L2e the jet's d/dL is the total derivative U' + U_L.
+        const ModeJet& md = basis.modes[i];
+        const Jet ut = shape_derivative<Jet>(b, md.omega, md.coef, Jet(L, 1.0, 0.0), Jet(b.L1 + L, 1.0, 0.0), true, 0);
+        t.Ut[i] = ut.v; t.Ut_L[i] = ut.d; t.Ut_LL[i] = ut.dd;
+    }
+    return t;
+}
+
+LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {
+    LoadTerms t;
+    length_terms(b, L2, basis, &t);
     return t;
 }
 

@@ -101,6 +101,8 @@ struct LoadTerms {
 constexpr int kLoadVectors = 12;
 
 LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);
+// Both from one evaluation of the modes' fields (loads may be null).
+LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms* loads);
 
 struct PointTerms {
     bool telescopic = false;  // x > L1

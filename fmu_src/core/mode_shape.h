@@ -78,12 +78,14 @@ inline double mode_value(const BeamSegments& b, double L2e, const Mode& md, doub
 // the base rule's offsets, so angle addition and exp products give the values
 // from those at the centres and the offsets: 12 + panels calls per function
 // instead of 12 panels (the factors stay below exp(1.5): quadrature_panels
-// keeps beta times the panel width under 3).
+// keeps beta times the panel width under 3). for_each_rule_node_between
+// does the same on a stretch [lo, hi] of the segment [0, len] (the overlap of
+// the telescopic beam on the constant beam).
 template <class F>
-void for_each_rule_node(double beta, double len, int panels, F&& f) {
+void for_each_rule_node_between(double beta, double lo, double hi, double len, int panels, F&& f) {
     const QuadratureRule& g = gauss_legendre_12();
     constexpr int q = 12;
-    const double h = len / panels;
+    const double h = (hi - lo) / panels;
     double ck[q], sk[q], ek[q], ek_inv[q];
     for (int k = 0; k < q; ++k) {
         const double th = beta * 0.5 * h * g.x[k];
@@ -93,13 +95,18 @@ void for_each_rule_node(double beta, double len, int panels, F&& f) {
         ek_inv[k] = std::exp(th);
     }
     for (int p = 0; p < panels; ++p) {
-        const double mid = (p + 0.5) * h;
+        const double mid = lo + (p + 0.5) * h;
         const double cp = std::cos(beta * mid), sp = std::sin(beta * mid);
         const double ep = std::exp(-beta * mid), fp = std::exp(-beta * (len - mid));
         for (int k = 0; k < q; ++k)
             f(p * q + k, mid + 0.5 * h * g.x[k], 0.5 * h * g.w[k], cp * ck[k] - sp * sk[k], sp * ck[k] + cp * sk[k],
               ep * ek[k], fp * ek_inv[k]);
     }
+}
+
+template <class F>
+void for_each_rule_node(double beta, double len, int panels, F&& f) {
+    for_each_rule_node_between(beta, 0.0, len, len, panels, f);
 }
 
 // int rhoA U^2 dx over the boom, by composite Gauss quadrature.
