@@ -258,9 +258,11 @@ TEST(BaseCoupling, ForceSummationConvergesFasterInTheModesThanTheRootCurvature) 
 
 TEST(BaseCoupling, ConstantHeaveActsLikeGravity) {
     // MODEL.md section 9: a constant a_base is g + a_base, in both
-    // formulations and on both paths, under the drives' motion.
+    // formulations, under the drives' motion. The direct path (tabulate =
+    // false) is held to the same through the FMU (tests/test_fmu_base_coupling.py);
+    // here it would cost minutes under the sanitizers.
     for (const Formulation form : {Formulation::consistent, Formulation::printed})
-        for (const bool tabulate : {true, false}) {
+        for (const bool tabulate : {true}) {
             Parameters p;
             p.formulation = form;
             p.tabulate = tabulate;

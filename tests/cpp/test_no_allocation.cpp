@@ -51,6 +51,11 @@ TEST(NoAllocation, TabulatedStepsStayOffTheHeap) {
             EXPECT_EQ(allocations_during(m, tabulate ? 0.5 : 0.01, in), 0) << "tabulate " << tabulate << " n " << n;
             in.v_B = -0.5;  // an input change (ramp) and the comm-step outputs
             EXPECT_EQ(allocations_during(m, 0.003, in), 0) << "tabulate " << tabulate << " n " << n;
+            // The base's motion with its derivatives: the load terms of F and the loads on the base.
+            in.base = BaseMotion{0.8, 0.05, -0.3};
+            in.dbase = BaseMotion{0.1, 0.02, 0.4};
+            in.has_derivatives = true;
+            EXPECT_EQ(allocations_during(m, 0.01, in), 0) << "tabulate " << tabulate << " n " << n;
         }
     }
 }
