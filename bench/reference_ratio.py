@@ -70,12 +70,14 @@ def _motion(fmu):
 
 
 def _reference(parameters, motion, elements):
-    from harness.motion.profiles import communication_times, drive_table, sample_drives
+    from harness.motion.profiles import motion_profile
     from harness.reference.solver import simulate_reference
-    times = communication_times(motion, STEP)
-    v_P, v_B = sample_drives(drive_table(motion), times)
+    # the exact drive profile the harness's master feeds the FMU
+    p = motion_profile(motion, STEP)
     params = {**parameters, **motion.parameters, "dt": STEP}
-    return simulate_reference(params, times, v_P, v_B, n_elements=elements)
+    out = simulate_reference(params, p.times, p.values["v_P"], p.values["v_B"], n_elements=elements,
+                             dv_P=p.slopes["v_P"], dv_B=p.slopes["v_B"])
+    return {key: value[p.outputs] for key, value in out.items()}
 
 
 def _fmu(fmu, motion, n_modes):

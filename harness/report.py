@@ -11,7 +11,7 @@ from harness.motion.metrics import METRICS
 from harness.master.simulate import COMMUNICATION_STEP
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
                               CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
-                              STARTUP_SETTLE, TOLERANCE)
+                              STARTUP_SETTLE, TOLERANCE, RAMP_AFTER)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
@@ -90,22 +90,48 @@ def _formulation_table(validation):
                    "formulation 1, settle window [mm]"], rows)
 
 
-def _comparison_rows(comparisons):
+def _mm(value, digits=4):
+    return "n/a" if value != value else f"{value * 1e3:.{digits}f}"
+
+
+def _comparison_rows(comparisons, held=False):
     rows = []
     for c in comparisons:
-        rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}",
-                     f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
-                     f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
-                     "pass" if c.passed else "**FAIL**"])
+        rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}", _mm(c.max_du_ramp)]
+                    + ([_mm(c.held_du_ramp)] if held else [])
+                    + [f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
+                       f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
+                       "pass" if c.passed else "**FAIL**"])
     return rows
 
 
-COMPARISON_HEADER = ["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_static [mm]",
-                     "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]", "within tolerance"]
+HELD_HEADER = "ramp, FMU fed sample and hold [mm]"
 
 
-def _comparison_table(comparisons):
-    return _table(COMPARISON_HEADER, _comparison_rows(comparisons))
+def comparison_header(held=False):
+    return (["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_tip on the ramp [mm]"]
+            + ([HELD_HEADER] if held else [])
+            + ["max abs du_static [mm]", "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]",
+               "within tolerance"])
+
+
+def _comparison_table(comparisons, held=False):
+    return _table(comparison_header(held), _comparison_rows(comparisons, held))
+
+
+def _held_summary(comparisons):
+    """One sentence on what sample and hold costs on the ramps against what the exact profile leaves."""
+    pairs = [(c.max_du_ramp, c.held_du_ramp, c.name) for c in comparisons if c.held_du_ramp == c.held_du_ramp]
+    if not pairs:
+        return []
+    exact = max(p[0] for p in pairs)
+    worst = max(pairs, key=lambda p: p[1])
+    return [f"On the ramps (arrival to {RAMP_AFTER:g} s after the drives stop) the FMU and the reference, both "
+            f"fed the table exactly, differ by at most {exact * 1e3:.4f} mm. Fed sample and hold instead (each "
+            "drive value set at a communication point and held over the step, as fmpy's input tables do, so "
+            "the FMU sees every change of the table one step late), the same FMU differs from the same "
+            f"reference by up to {worst[1] * 1e3:.4f} mm ({worst[2]}): that part is the lag of the master, "
+            "not a difference of the models.", ""]
 
 
 def _diagnosis(validation):
@@ -152,13 +178,16 @@ def _validation_section(validation):
              f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
              "The reference (harness/reference/) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
-             "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
-             f"at the same communication points ({COMMUNICATION_STEP * 1e3:g} ms) and implement the "
-             "same discrete kinematics: dx_P and dL2e show that they moved the mass and the beam "
-             "identically. du_static compares the static tip sag of the current configuration.", "",
+             "no eigenfunction, root or modal integral with the FMU. Both follow the drive table exactly "
+             "(the harness's master gives the FMU each drive's value and slope at every communication "
+             f"point, every {COMMUNICATION_STEP * 1e3:g} ms and at the table's corners, and the reference "
+             "gets the same) and implement the same discrete kinematics: dx_P and dL2e show that they "
+             "moved the mass and the beam identically. du_static compares the static tip sag of the "
+             "current configuration.", "",
              f"### Table 1 cases (settle {validation.settle:g} s)", "",
-             _comparison_table(validation.group("table")), "",
-             f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
+             _comparison_table(validation.group("table"), held=True), ""]
+    lines += _held_summary(validation.group("table"))
+    lines += [f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
     lines += [f"- {name}: {text}" for name, text in validation.extra_descriptions.items()]
     lines += ["", _comparison_table(validation.group("extra")), "",
               f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
@@ -232,9 +261,10 @@ def render_report(validation, out):
     lines += _summary(validation)
     lines += ["## How the cases are run", "",
               f"- FMU: `{validation.fmu_path}`, default parameters (the paper's values), n_modes = "
-              f"{validation.n_modes}; fmpy `simulate_fmu` with a communication step of "
-              f"{COMMUNICATION_STEP * 1e3:g} ms (equal to the internal step dt, so the drive table is "
-              "followed exactly).",
+              f"{validation.n_modes}; the harness's master (harness/master/profile_master.py, on fmpy's "
+              "FMU2Slave) feeds each drive's value and slope (fmi2SetRealInputDerivatives) at every "
+              "communication point and at the drive table's corners, so the FMU follows the table "
+              f"exactly; outputs every {COMMUNICATION_STEP * 1e3:g} ms.",
               "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
               "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
               "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",

@@ -64,7 +64,13 @@ def test_times_against_closed_form_and_unreachable_is_a_row(fmu_path, tmp_path):
     rows = {(r["v_P"], r["v_B"]): r for r in result["rows"]}
     # On the telescopic beam the ground speed is v_P + v_B (MODEL.md section 2).
     assert rows[(-2.0, -0.5)]["time_to_destination"] == pytest.approx(1.0 / 2.5, abs=1e-9)
-    assert rows[(-2.0, 0.5)]["time_to_destination"] == pytest.approx(1.0 / 1.5, abs=1e-9)
+    # Arrival at 2/3 s falls between samples and the mass decelerates right after
+    # it (the drives follow the ramp from its first instant), so the linear
+    # interpolation of x_P between the two samples around it is late by at most
+    # 2 a h^2 / (27 v): a = 1.5 / 0.2 m/s^2, h = 1 ms, v = 1.5 m/s.
+    a, h, v = 1.5 / 0.2, 1e-3, 1.5
+    assert rows[(-2.0, 0.5)]["time_to_destination"] == pytest.approx(1.0 / 1.5 + a * h * h / (27 * v),
+                                                                      abs=a * h * h / (27 * v) + 1e-9)
     # -0.6 + 0.5: 0.1 m/s until the extension stops at L2e_max = 9.3 m after
     # (9.3 - 7.8) / 0.5 = 3 s, 0.3 m done; then 0.7 m at 0.6 m/s.
     stopped = rows[(-0.6, 0.5)]

@@ -1,16 +1,16 @@
-"""Runs through the FMU with fmpy.simulate_fmu and the drive table of inputs.py.
+"""Runs a motion through the FMU on the harness's own master (profile_master).
 
-Communication step: 1 ms, equal to the FMU's default internal step dt. Then
-every internal step starts at a communication point, so the linear ramp the
-FMU applies to a changed input over the first internal step reproduces the
-drive table's piecewise-linear deceleration exactly; at 10 ms the 0.2 s ramp
-would arrive as 20 one-millisecond jumps (ten times the drive acceleration of
-the table, in the a_B and a terms of K), and the outputs would be sampled only
-3 to 5 times per period of the fourth mode (34-54 Hz), too few for peak |a_tip|.
-The price, one fmpy round trip per millisecond, is a few seconds for Table 1.
+The master sets each drive's value and slope at every communication point and
+steps to every corner of the drive table, so the FMU follows the table of
+harness.motion.profiles exactly at any communication step (fmpy's input tables
+are sample and hold: the FMU would see each change one step late). The step
+then only says how often the outputs are sampled: COMMUNICATION_STEP, 1 ms,
+equal to the FMU's default internal step dt, samples the fourth mode (34-54 Hz)
+about 20 times per period, enough for peak |a_tip| (docs/performance.md has
+what coarser steps do to the figures of merit and to the speed).
 
 The FMU is extracted once per process and its model description read once;
-each run instantiates it afresh (cheap next to the run).
+each run instantiates it afresh unless given an instance (the sweep reuses one).
 """
 
 import atexit
@@ -20,7 +20,8 @@ import shutil
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.motion.profiles import communication_times, drive_table, sample_drives
+from harness.master.profile_master import run_profile
+from harness.motion.profiles import drive_table, motion_profile, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
 BUILD_HINT = "build it with: cmake -B build && cmake --build build"
@@ -122,31 +123,47 @@ def run_parameters(fmu, overrides):
     return values
 
 
-def simulate_motion(fmu, motion, step=COMMUNICATION_STEP):
-    """One run through fmpy: structured array with time, the commanded drive
-    velocities v_P, v_B at each time, then the FMU's outputs."""
-    from fmpy import simulate_fmu
-    table = drive_table(motion)
-    times = communication_times(motion, step)
-    messages = []
+def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, messages=None, sample_and_hold=False):
+    """One run through the harness's master (harness.master.profile_master):
+    structured array with time, the commanded drive velocities v_P, v_B at
+    each time, then the FMU's outputs.
 
-    def logger(component, instance, status, category, message):
-        messages.append((status, message.decode("utf-8", "replace")))
+    `instance`: an fmpy FMU2Slave in the Instantiated state to run on (kept
+    afterwards, terminated; its logger should append (status, text) to
+    `messages`); by default a new instance is made and freed.
+    `sample_and_hold`: feed the table as fmpy's input tables do (each change
+    seen one step late), to show what the exact profile changes."""
+    from fmpy import instantiate_fmu
+    profile = motion_profile(motion, step, sample_and_hold)
+    own = instance is None
+    if own:
+        messages = []
+
+        def logger(component, name, status, category, message):
+            messages.append((status, message.decode("utf-8", "replace")))
+
+    def errors():
+        return [m for s, m in messages if s >= 3]
 
     try:
-        result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
-                              start_time=0.0, stop_time=float(times[-1]), output_interval=step,
-                              input=table, start_values=dict(motion.parameters),
-                              output=fmu.outputs, logger=logger)
+        if own:
+            instance = instantiate_fmu(fmu.unzipdir, fmu.model_description, "CoSimulation", logger=logger)
+        result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), fmu.outputs,
+                             errors)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
-        errors = [m for s, m in messages if s >= 3]
-        detail = errors[-1] if errors else str(exc)
+        logged = errors()
+        detail = logged[-1] if logged else str(exc) or type(exc).__name__
         raise HarnessError(f"FMU failed in run {motion.name}: {detail}") from None
-    v_P, v_B = sample_drives(table, result["time"])
+    finally:
+        if own and instance is not None:
+            try:
+                instance.freeInstance()
+            except Exception:  # an instance in the Error state: freeing is all that is left
+                pass
     names = ["time", "v_P", "v_B"] + [n for n in result.dtype.names if n != "time"]
     dtype = [(n, result.dtype[n] if n in result.dtype.names else np.float64) for n in names]
     series = np.empty(len(result), dtype=dtype)
     for n in result.dtype.names:
         series[n] = result[n]
-    series["v_P"], series["v_B"] = v_P, v_B
+    series["v_P"], series["v_B"] = sample_drives(drive_table(motion), result["time"])
     return series

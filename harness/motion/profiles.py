@@ -119,7 +119,76 @@ def communication_times(motion, step):
 
 
 def sample_drives(table, times):
-    """Drive values the master sets at `times` (linear interpolation, ends held),
-    as fmpy's Input does for continuous Real inputs."""
+    """Drive values of the table at `times` (linear interpolation, ends held)."""
     t = table["time"]
     return np.interp(times, t, table["v_P"]), np.interp(times, t, table["v_B"])
+
+
+BREAKPOINT_MERGE = 1e-9  # s: a table corner this close to an output time is taken at it
+
+
+@dataclass(frozen=True)
+class ExactProfile:
+    """A piecewise-linear drive table as a master sets it, value and slope.
+
+    times: the communication points, the output times and every corner of the
+    table between them; values[name][k] and slopes[name][k]: the drive at
+    times[k] and its slope on [times[k], times[k+1]] (0 after the last point);
+    outputs: the indices of the output times in times. An FMU that applies
+    value + slope * (t - times[k]) inside each step (FMI input derivatives of
+    order 1, MODEL.md section 2) then follows the table exactly, whatever the
+    output step: no corner falls inside a step."""
+    times: np.ndarray
+    values: dict
+    slopes: dict
+    outputs: np.ndarray
+
+    @property
+    def names(self):
+        return tuple(self.values)
+
+
+def exact_profile(table, output_times):
+    """ExactProfile of `table` (structured array: time, then one column per
+    drive, times strictly increasing) over the increasing `output_times`."""
+    output_times = np.asarray(output_times, dtype=float)
+    t_table = np.asarray(table["time"], dtype=float)
+    if t_table.size == 0 or np.any(np.diff(t_table) <= 0):
+        raise HarnessError("a drive table needs strictly increasing times (a drive cannot jump)")
+    if output_times.ndim != 1 or output_times.size < 1 or np.any(np.diff(output_times) <= 0):
+        raise HarnessError("output times must be a non-empty increasing sequence")
+    t0, t1 = output_times[0], output_times[-1]
+    inside = t_table[(t_table > t0) & (t_table < t1)]
+    gap = np.abs(inside[:, None] - output_times[None, :]).min(axis=1) if inside.size else inside
+    corners = inside[gap > BREAKPOINT_MERGE]
+    times = np.union1d(output_times, corners)
+    outputs = np.searchsorted(times, output_times)
+    values, slopes = {}, {}
+    for name in table.dtype.names:
+        if name == "time":
+            continue
+        v = np.interp(times, t_table, np.asarray(table[name], dtype=float))
+        values[name] = v
+        # no corner inside a step: the chord is the table's slope on it
+        slopes[name] = np.append(np.diff(v) / np.diff(times), 0.0)
+    return ExactProfile(times, values, slopes, outputs)
+
+
+def held_profile(table, output_times):
+    """The table as fmpy's input tables feed it: each value set at an output
+    time and held over the step (slope 0, corners not stepped to), so the FMU
+    reaches it one internal step later. For comparison with the exact profile."""
+    output_times = np.asarray(output_times, dtype=float)
+    t_table = np.asarray(table["time"], dtype=float)
+    values = {n: np.interp(output_times, t_table, np.asarray(table[n], dtype=float))
+              for n in table.dtype.names if n != "time"}
+    slopes = {n: np.zeros_like(v) for n, v in values.items()}
+    return ExactProfile(output_times, values, slopes, np.arange(output_times.size))
+
+
+def motion_profile(motion, step, sample_and_hold=False):
+    """The run's drive table as a master feeds it: outputs every `step` seconds
+    up to t_end; exactly (value and slope at every communication point,
+    corners stepped to) unless `sample_and_hold`."""
+    build = held_profile if sample_and_hold else exact_profile
+    return build(drive_table(motion), communication_times(motion, step))

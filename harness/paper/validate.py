@@ -2,9 +2,13 @@
 
 Every Table 1 case and a few extra runs that cross the joint x = L1 and drive
 the telescopic beam onto its end stops are simulated twice, through the FMU
-(fmpy, modal basis of stepped-beam eigenfunctions) and through
+(the harness's master, modal basis of stepped-beam eigenfunctions) and through
 harness.reference.solver.simulate_reference (C1 Hermite finite elements on a
-stretching mesh), with the same drive values at the same communication points.
+stretching mesh), both fed the drive table exactly (the same values and
+slopes at the same communication points, harness.motion.profiles.exact_profile).
+Each Table 1 run is also made with the FMU fed sample and hold (as fmpy's
+input tables do), against the same exact reference: the difference on the
+ramp is what a master that feeds the drives one step late costs.
 The FMU passes when its u_tip agrees with the reference to TOLERANCE over the
 whole history (motion, ramp and settle) at its default n_modes.
 
@@ -38,13 +42,17 @@ import numpy as np
 
 from harness.paper.cases import case_by_name
 from harness.paper.claims import evaluate_claims
-from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
+from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, motion_profile
 from harness.motion.profiles import plan_motion
 from harness.motion.metrics import figures_of_merit
 from harness.master.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
 from harness.paper.table import plan_case, plan_table
 
-TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
+TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
+
+# The ramp window: from arrival to this long after the ramp ends, where the
+# drives change and a master that feeds them late shows.
+RAMP_AFTER = 0.05  # s
 
 # Extra runs: (name, v_P, v_B, start, dest, tip0, what it exercises)
 EXTRA_RUNS = (
@@ -98,6 +106,8 @@ class Comparison:
     max_dL2e: float         # m
     v_tip0_fmu: float       # m/s, tip velocity at t = 0
     v_tip0_ref: float       # m/s
+    max_du_ramp: float = float("nan")   # m, over the deceleration ramp (RAMP_WINDOW)
+    held_du_ramp: float = float("nan")  # m, the same with the FMU fed sample and hold (Table 1 only)
 
     @property
     def passed(self):
@@ -135,8 +145,22 @@ def _with_parameters(motion, **values):
     return dataclasses.replace(motion, parameters={**motion.parameters, **values})
 
 
-def compare(name, formulation, fmu_series, ref_series, group="table"):
-    """Comparison of two series sampled at the same times."""
+def ramp_window(series, motion):
+    """The samples from arrival to RAMP_AFTER past the end of the ramp."""
+    t = np.asarray(series["time"])
+    return (t >= motion.t_arrival - 1e-9) & (t <= motion.t_arrival + motion.ramp + RAMP_AFTER + 1e-9)
+
+
+def ramp_difference(fmu_series, ref_series, motion):
+    """max |u_tip FMU - u_tip reference| over the ramp window."""
+    window = ramp_window(fmu_series, motion)
+    du = np.abs(np.asarray(fmu_series["u_tip"]) - np.asarray(ref_series["u_tip"]))[window]
+    return float(du.max()) if du.size else float("nan")
+
+
+def compare(name, formulation, fmu_series, ref_series, group="table", motion=None):
+    """Comparison of two series sampled at the same times (with the ramp
+    window's difference when the motion is given)."""
     t = np.asarray(fmu_series["time"])
     t_ref = np.asarray(ref_series["time"])
     if t.shape != t_ref.shape or np.max(np.abs(t - t_ref)) > 1e-9:
@@ -147,18 +171,23 @@ def compare(name, formulation, fmu_series, ref_series, group="table"):
     def worst(key):
         return float(np.max(np.abs(np.asarray(fmu_series[key]) - np.asarray(ref_series[key]))))
 
+    ramp = ramp_difference(fmu_series, ref_series, motion) if motion is not None else float("nan")
     return Comparison(name, group, formulation, float(du[k]), float(t[k]), worst("u_static"),
-                      worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]))
+                      worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]),
+                      ramp)
 
 
 def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
-    """The reference solver on the drive values fmpy would set at each communication point."""
+    """The reference solver on the same exact drive profile the harness's master
+    feeds the FMU (values and slopes at the same communication points),
+    sampled at the same output times."""
     from harness.reference.solver import simulate_reference
-    times = communication_times(motion, step)
-    v_P, v_B = sample_drives(drive_table(motion), times)
+    profile = motion_profile(motion, step)
     params = dict(parameters)
     params.update(motion.parameters)
-    return simulate_reference(params, times, v_P, v_B, dt=dt)
+    (v_P, v_B), (dv_P, dv_B) = ([d[n] for n in ("v_P", "v_B")] for d in (profile.values, profile.slopes))
+    out = simulate_reference(params, profile.times, v_P, v_B, dt=dt, dv_P=dv_P, dv_B=dv_B)
+    return {key: value[profile.outputs] for key, value in out.items()}
 
 
 def _job(args):
@@ -172,9 +201,11 @@ def _job(args):
     comparison = ref_metrics = None
     if group in GROUPS:
         ref = reference_run(run_parameters(fmu, {}), motion)
-        comparison = compare(motion.name, formulation, fmu_series, ref, group)
+        comparison = compare(motion.name, formulation, fmu_series, ref, group, motion)
         if group == "table":
             ref_metrics = figures_of_merit(ref, motion)
+            held = simulate_motion(fmu, motion, sample_and_hold=True)
+            comparison.held_du_ramp = ramp_difference(held, ref, motion)
     return motion.name, formulation, group, metrics, comparison, ref_metrics
 
 

@@ -216,14 +216,18 @@ def newmark_step(run, h, v_P_in, v_B_in):
     run.qdd = qdd1
 
 
-def advance(run, H, v_P_in, v_B_in):
-    """Cover a communication step H with internal steps of dt, the last shortened."""
+def advance(run, H, v_P_in, v_B_in, dv_P=0.0, dv_B=0.0):
+    """Cover a communication step H with internal steps of dt, the last shortened.
+    The drives at the end t of each internal step are v_in + dv (t - t_c): the
+    inputs set at t_c with their slopes (0: held), as the FMU applies them
+    (MODEL.md section 2)."""
     dt = run.p["dt"]
     n = max(1, math.ceil(H / dt - 1e-9))
     t_start = run.time
     for i in range(n):
         h = dt if i < n - 1 else (t_start + H) - run.time
-        newmark_step(run, h, v_P_in, v_B_in)
+        elapsed = (i + 1) * dt if i < n - 1 else H
+        newmark_step(run, h, v_P_in + dv_P * elapsed, v_B_in + dv_B * elapsed)
     run.time = t_start + H
 
 
@@ -268,13 +272,15 @@ def energy(run):
 
 
 def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None, *,
-                       initial_velocity="quasi_static"):
+                       initial_velocity="quasi_static", dv_P=0.0, dv_B=0.0):
     """Run the reference through the master's communication grid.
 
     params: FMU parameter names (missing ones take the defaults);
     times: t_0 < t_1 < ...; v_P[k], v_B[k]: the inputs set at t_k (v_*[0] are
-    also the inputs before initialization ends: drives at speed at t_0).
-    dt overrides params['dt']. n_elements: elements on EACH beam.
+    also the inputs before initialization ends: drives at speed at t_0);
+    dv_P[k], dv_B[k]: their slopes on [t_k, t_k+1] (default 0: each input held
+    over its step and reached after the first internal step, as an FMU without
+    input derivatives does). dt overrides params['dt']. n_elements: elements on EACH beam.
     initial_velocity: "quasi_static" (default, as the FMU: q'0 = d/dt K_bend^-1 F)
     or "zero" (q'0 = 0, the literal rule 6; see start_run). Returns one array per output (OUTPUT_KEYS), one value per
     entry of times."""
@@ -283,19 +289,19 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
         params["dt"] = dt
     p = resolve_parameters(params)
     times = np.asarray(times, dtype=float)
-    v_P = np.broadcast_to(np.asarray(v_P, dtype=float), times.shape)
-    v_B = np.broadcast_to(np.asarray(v_B, dtype=float), times.shape)
+    drives = [np.broadcast_to(np.asarray(x, dtype=float), times.shape) for x in (v_P, v_B, dv_P, dv_B)]
     if times.ndim != 1 or times.size < 1:
         raise ValueError("times must be a non-empty 1-D array")
-    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(v_P)) and np.all(np.isfinite(v_B))):
+    if not (np.all(np.isfinite(times)) and all(np.all(np.isfinite(x)) for x in drives)):
         raise ValueError("times and inputs must be finite")
     if np.any(np.diff(times) <= 0):
         raise ValueError("times must be strictly increasing")
+    v_P, v_B, dv_P, dv_B = drives
     run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p,
                     initial_velocity=initial_velocity)
     rows = [outputs(run)]
     for k in range(times.size - 1):
-        advance(run, times[k + 1] - times[k], v_P[k], v_B[k])
+        advance(run, times[k + 1] - times[k], v_P[k], v_B[k], dv_P[k], dv_B[k])
         run.time = times[k + 1]
         rows.append(outputs(run))
     out = {key: np.array([r[key] for r in rows]) for key in OUTPUT_KEYS}

@@ -25,7 +25,7 @@ import zipfile
 
 from harness.errors import HarnessError
 from harness.motion.metrics import figures_of_merit
-from harness.master.simulate import COMMUNICATION_STEP, load_fmu
+from harness.master.simulate import COMMUNICATION_STEP, load_fmu, simulate_motion
 
 CONNECT_TIMEOUT = 5  # s, for a scheduler address
 
@@ -69,25 +69,16 @@ class _Worker:
                 self.instance.freeInstance()
         self.instance = None
 
-    def simulate(self, motion):
+    def simulate(self, motion, step=COMMUNICATION_STEP):
         """Output series of one run, as harness.master.simulate.simulate_motion gives
-        them (same fmpy master loop, same drive table), on the reused instance."""
-        from fmpy import simulate_fmu
-        from harness.motion.profiles import communication_times, drive_table
-        table = drive_table(motion)
-        times = communication_times(motion, COMMUNICATION_STEP)
+        them (the same master, the same exact drive profile), on the reused instance."""
         self.messages.clear()
         try:
             instance = self._ready_instance()
-            return simulate_fmu(self.fmu.unzipdir, model_description=self.fmu.model_description,
-                                start_time=0.0, stop_time=float(times[-1]),
-                                output_interval=COMMUNICATION_STEP, input=table,
-                                start_values=dict(motion.parameters), output=self.fmu.outputs,
-                                fmu_instance=instance)
-        except Exception as exc:
+            return simulate_motion(self.fmu, motion, step, instance=instance, messages=self.messages)
+        except HarnessError:
             self._discard_instance()
-            errors = [m for s, m in self.messages if s >= 3]
-            raise HarnessError(errors[-1] if errors else str(exc) or type(exc).__name__) from None
+            raise
 
 
 def _worker(digest, data):
@@ -108,7 +99,7 @@ def run_batch(digest, data, batch):
             series = worker.simulate(motion)
             results.append((index, figures_of_merit(series, motion), None))
         except HarnessError as exc:
-            results.append((index, None, f"FMU failed: {exc}"))
+            results.append((index, None, str(exc)))
     return results
 
 
