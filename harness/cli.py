@@ -31,6 +31,26 @@ def _common(parser, fmu=True, out=True, windows=True):
                             help=f"rest window after the ramp [s] (default {DEFAULT_SETTLE:g})")
 
 
+def _step(parser, default=None):
+    from harness.master.simulate import COMMUNICATION_STEP
+    default = COMMUNICATION_STEP if default is None else default
+    parser.add_argument("--step", type=_milliseconds, default=default, metavar="MS",
+                        help=f"communication step: outputs every MS milliseconds (default {default * 1e3:g}); "
+                             "the drives follow their table exactly at any step")
+
+
+def _milliseconds(text):
+    try:
+        value = float(text) * 1e-3
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of milliseconds: '{text}'") from None
+    from harness.master.simulate import check_step
+    try:
+        return check_step(value)
+    except HarnessError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _startup(parser):
     parser.add_argument("--startup", type=float, default=0.0,
                         help="accelerate both drives from rest over this time [s] "
@@ -44,14 +64,17 @@ def build_parser():
     p = sub.add_parser("table", help="simulate the 14 cases of Table 1, one CSV each")
     _common(p)
     _startup(p)
+    _step(p)
     p = sub.add_parser("figures", help="redraw Figs. 3-6 and the u_dyn figure from the CSVs")
     _common(p, fmu=False, windows=False)
     p = sub.add_parser("validate", help="FMU against the reference solver and the paper's claims; writes report.md")
     _common(p)
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
+    _step(p)
     p = sub.add_parser("run", help="one case or a custom motion; prints the figures of merit")
     _common(p, out=False)
     _startup(p)
+    _step(p)
     p.add_argument("case", nargs="?", help="a Table 1 case name, e.g. MOTB-PBM-3")
     p.add_argument("--vP", type=float, help="mass velocity relative to its beam [m/s]")
     p.add_argument("--vB", type=float, help="extension velocity [m/s]")
@@ -66,7 +89,7 @@ def build_parser():
 
 
 def _sweep_parser(sub):
-    from harness.sweep.driver import DEFAULT_VIBRATION
+    from harness.sweep.driver import DEFAULT_VIBRATION, SWEEP_STEP
     p = sub.add_parser("sweep", help="a grid of v_P, v_B and FMU parameters on dask.distributed; "
                                      "sweep.csv, pareto.csv and heat maps")
     _common(p)
@@ -83,11 +106,12 @@ def _sweep_parser(sub):
     p.add_argument("--batch", type=int, help="runs per task (default: about four tasks per worker)")
     p.add_argument("--vibration", default=DEFAULT_VIBRATION,
                    help=f"figure of merit for the Pareto front against time (default {DEFAULT_VIBRATION})")
+    _step(p, SWEEP_STEP)
 
 
 def _table(a):
     from harness.paper.table import run_table
-    run_table(a.fmu, a.out, a.ramp, a.settle, a.startup)
+    run_table(a.fmu, a.out, a.ramp, a.settle, a.startup, step=a.step)
     return 0
 
 
@@ -103,7 +127,7 @@ def _figures(a):
 def _validate(a):
     from harness.report import write_report
     from harness.paper.validate import TOLERANCE, run_validation
-    result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
+    result = run_validation(a.fmu, a.ramp, a.settle, a.workers, step=a.step)
     print(write_report(result, a.out))
     if not result.passed:
         worst = max(result.checked, key=lambda c: c.max_du_tip)
@@ -121,7 +145,7 @@ def _run(a):
     if not a.case and "dest" not in custom:
         raise HarnessError("give a case name or a custom motion with at least --dest")
     print(run_one(a.fmu, a.case, a.vP or 0.0, a.vB or 0.0, a.start, a.dest, a.tip0,
-                  a.ramp, a.settle, a.set, a.csv, a.startup))
+                  a.ramp, a.settle, a.set, a.csv, a.startup, a.step))
     return 0
 
 

@@ -8,7 +8,6 @@ from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.sweep.report import sweep_section
 from harness.io import write_text
 from harness.motion.metrics import METRICS
-from harness.master.simulate import COMMUNICATION_STEP
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
                               CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
                               STARTUP_SETTLE, TOLERANCE, RAMP_AFTER)
@@ -98,14 +97,14 @@ def _comparison_rows(comparisons, held=False):
     rows = []
     for c in comparisons:
         rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}", _mm(c.max_du_ramp)]
-                    + ([_mm(c.held_du_ramp)] if held else [])
+                    + ([f"{_mm(c.held_du_tip)} / {_mm(c.held_du_ramp)}"] if held else [])
                     + [f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
                        f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
                        "pass" if c.passed else "**FAIL**"])
     return rows
 
 
-HELD_HEADER = "ramp, FMU fed sample and hold [mm]"
+HELD_HEADER = "FMU fed sample and hold: max abs du_tip, whole / ramp [mm]"
 
 
 def comparison_header(held=False):
@@ -120,18 +119,26 @@ def _comparison_table(comparisons, held=False):
 
 
 def _held_summary(comparisons):
-    """One sentence on what sample and hold costs on the ramps against what the exact profile leaves."""
-    pairs = [(c.max_du_ramp, c.held_du_ramp, c.name) for c in comparisons if c.held_du_ramp == c.held_du_ramp]
-    if not pairs:
+    """What sample and hold costs against what the exact profile leaves."""
+    held = [c for c in comparisons if c.held_du_tip == c.held_du_tip]
+    if not held:
         return []
-    exact = max(p[0] for p in pairs)
-    worst = max(pairs, key=lambda p: p[1])
-    return [f"On the ramps (arrival to {RAMP_AFTER:g} s after the drives stop) the FMU and the reference, both "
-            f"fed the table exactly, differ by at most {exact * 1e3:.4f} mm. Fed sample and hold instead (each "
-            "drive value set at a communication point and held over the step, as fmpy's input tables do, so "
-            "the FMU sees every change of the table one step late), the same FMU differs from the same "
-            f"reference by up to {worst[1] * 1e3:.4f} mm ({worst[2]}): that part is the lag of the master, "
-            "not a difference of the models.", ""]
+    exact_ramp = max(held, key=lambda c: c.max_du_ramp)
+    held_ramp = max(held, key=lambda c: c.held_du_ramp)
+    exact_all = max(held, key=lambda c: c.max_du_tip)
+    held_all = max(held, key=lambda c: c.held_du_tip)
+    better = sum(1 for c in held if c.max_du_ramp < c.held_du_ramp)
+    return [f"Both fed the table exactly, the FMU and the reference differ by at most "
+            f"{exact_ramp.max_du_ramp * 1e3:.4f} mm on the ramps (arrival to {RAMP_AFTER:g} s after the drives "
+            f"stop; {exact_ramp.name}) and {exact_all.max_du_tip * 1e3:.4f} mm over the whole history "
+            f"({exact_all.name}). The column 'FMU fed sample and hold' is the same FMU fed "
+            "sample and hold instead (each drive value set at a communication point and held over the step, as "
+            "fmpy's input tables do, so "
+            "the FMU sees every change of the table one step late) against the same reference: up to "
+            f"{held_ramp.held_du_ramp * 1e3:.4f} mm on the ramps ({held_ramp.name}) and "
+            f"{held_all.held_du_tip * 1e3:.4f} mm over the whole history ({held_all.name}), the lag shifting the "
+            f"residual vibration by one step. The exact profile agrees better on the ramp in {better} of "
+            f"{len(held)} cases.", ""]
 
 
 def _diagnosis(validation):
@@ -180,7 +187,7 @@ def _validation_section(validation):
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
              "no eigenfunction, root or modal integral with the FMU. Both follow the drive table exactly "
              "(the harness's master gives the FMU each drive's value and slope at every communication "
-             f"point, every {COMMUNICATION_STEP * 1e3:g} ms and at the table's corners, and the reference "
+             f"point, every {validation.step * 1e3:g} ms and at the table's corners, and the reference "
              "gets the same) and implement the same discrete kinematics: dx_P and dL2e show that they "
              "moved the mass and the beam identically. du_static compares the static tip sag of the "
              "current configuration.", "",
@@ -264,7 +271,7 @@ def render_report(validation, out):
               f"{validation.n_modes}; the harness's master (harness/master/profile_master.py, on fmpy's "
               "FMU2Slave) feeds each drive's value and slope (fmi2SetRealInputDerivatives) at every "
               "communication point and at the drive table's corners, so the FMU follows the table "
-              f"exactly; outputs every {COMMUNICATION_STEP * 1e3:g} ms.",
+              f"exactly; outputs every {validation.step * 1e3:g} ms.",
               "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
               "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
               "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",

@@ -5,6 +5,7 @@ import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -45,6 +46,10 @@ def test_figures_without_table(tmp_path):
     (("run", "--vP", "fast"), "invalid float value"),
     (("run",), "give a case name or a custom motion"),
     (("run", "MOCB-PFM-1", "--vP", "1"), "not both"),
+    (("run", "MOCB-PFM-1", "--step", "0"), "the communication step must be in (0, 100] ms, got 0 ms"),
+    (("table", "--step", "fine"), "not a number of milliseconds: 'fine'"),
+    (("validate", "--step", "inf"), "must be in (0, 100] ms"),
+    (("sweep", "--dest", "5", "--step", "-1"), "must be in (0, 100] ms"),
 ])
 def test_usage_errors_are_one_line(args, fragment):
     assert_one_line_error(harness(*args), fragment)
@@ -86,6 +91,16 @@ def test_run_prints_figures_of_merit(fmu_path, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "time to destination" in r.stdout and "u_dyn peak-to-peak, motion" in r.stdout
     assert csv.read_text().startswith('"time","v_P","v_B",')
+
+
+def test_run_step_sets_the_output_interval(fmu_path, tmp_path):
+    csv = tmp_path / "run.csv"
+    r = harness("run", "MOCB-PFM-1", "--fmu", fmu_path, "--settle", "0.1", "--step", "5", "--csv", str(csv))
+    assert r.returncode == 0, r.stderr
+    assert "outputs every 5 ms" in r.stdout
+    times = np.loadtxt(csv, delimiter=",", skiprows=1, usecols=0)
+    # arrival 2 s + ramp 0.2 s + settle 0.1 s, a row every 5 ms
+    assert len(times) == 461 and np.allclose(np.diff(times), 5e-3)
 
 
 def test_table_then_figures(fmu_path, tmp_path):

@@ -44,19 +44,21 @@ def serial(fmu_path, tmp_path_factory):
 
 def test_reused_instance_gives_the_numbers_of_fresh_fmpy_runs(fmu_path):
     # harness.master.simulate.simulate_motion instantiates the FMU afresh for each run;
-    # the sweep's worker keeps one instance and resets it between runs.
+    # the sweep's worker keeps one instance and resets it between runs (at the
+    # default step and at a coarser one).
     fmu = load_fmu(fmu_path)
     motions = []
     for v_P, v_B, m_P in ((-2.0, -0.5, 300.0), (-0.6, 0.5, 400.0), (-1.0, 0.5, 250.0)):
         parameters = run_parameters(fmu, {"m_P": m_P})
         motions.append(plan_motion("r", v_P, v_B, 18.5, 17.5, 18.5, parameters, settle=0.5,
                                    overrides={"m_P": m_P}))
-    expected = [figures_of_merit(simulate_motion(fmu, m), m) for m in motions]
     digest, data = fmu_payload(fmu_path)
-    for _ in range(2):  # the second pass starts from a used instance
-        got = run_batch(digest, data, list(enumerate(motions)))
-        assert [g[2] for g in got] == [None] * 3
-        assert [g[1] for g in got] == expected
+    for step in (1e-3, 5e-3):
+        expected = [figures_of_merit(simulate_motion(fmu, m, step), m) for m in motions]
+        for _ in range(2):  # the second pass starts from a used instance
+            got = run_batch(digest, data, list(enumerate(motions)), step)
+            assert [g[2] for g in got] == [None] * 3
+            assert [g[1] for g in got] == expected
 
 
 def test_times_against_closed_form_and_unreachable_is_a_row(fmu_path, tmp_path):
@@ -144,7 +146,7 @@ def test_scheduler_address_gives_the_serial_numbers(fmu_path, tmp_path, serial):
     assert numbers(remote) == numbers(serial)
 
 
-def crash_on_run_zero(digest, data, batch):
+def crash_on_run_zero(digest, data, batch, step):
     """A batch function whose process dies on run 0, as a crashing FMU would."""
     if any(index == 0 for index, _ in batch):
         os._exit(3)
@@ -171,12 +173,12 @@ class Interrupt:
     def __init__(self, stop_at=None):
         self.calls, self.runs, self.stop_at = 0, 0, stop_at
 
-    def __call__(self, digest, data, batch):
+    def __call__(self, digest, data, batch, step):
         self.calls += 1
         if self.calls == self.stop_at:
             raise KeyboardInterrupt
         self.runs += len(batch)
-        return run_batch(digest, data, batch)
+        return run_batch(digest, data, batch, step)
 
 
 def test_interrupted_sweep_resumes_from_the_rows_written(fmu_path, tmp_path, serial):
@@ -199,6 +201,8 @@ def test_another_sweep_in_the_same_directory_is_refused(fmu_path, tmp_path, seri
     before = (tmp_path / "sweep.csv").read_text()
     with pytest.raises(HarnessError, match="holds another sweep"):
         sweep(fmu_path, tmp_path, workers=0, vP="-2", vB="0.5", settle=0.4)
+    with pytest.raises(HarnessError, match="step differs"):
+        sweep(fmu_path, tmp_path, workers=0, vP="-2", vB="0.5", step=5e-3)
     with pytest.raises(HarnessError, match="outside this grid"):
         sweep(fmu_path, tmp_path, workers=0, vP="-1", vB="0.5")
     assert (tmp_path / "sweep.csv").read_text() == before

@@ -19,6 +19,7 @@ warning (an end stop reached) is logged by the FMU and the run goes on.
 """
 
 import ctypes
+import itertools
 
 import numpy as np
 
@@ -26,6 +27,70 @@ from harness.errors import HarnessError
 
 FMI2_WARNING = 1
 FMI2_TRUE = 1
+
+
+# ------------------------------------------------------------------ logging
+# fmpy formats the FMU's printf-style messages through one C proxy per process
+# that calls the Python logger registered LAST. So every instance the harness
+# makes shares one logger that lives as long as this module and files each
+# message under the instance's componentEnvironment; it is registered again at
+# the start of every run, in case other code registered its own since.
+_SINKS = {}
+_KEYS = itertools.count(1)
+
+
+def _file_message(environment, instance_name, status, category, message):
+    sink = _SINKS.get(environment)
+    if sink is not None:
+        sink.append((status, message.decode("utf-8", "replace")))
+
+
+_LOGGER = None
+
+
+def _logger():
+    global _LOGGER
+    if _LOGGER is None:
+        from fmpy.fmi2 import fmi2CallbackLoggerTYPE
+        _LOGGER = fmi2CallbackLoggerTYPE(_file_message)
+    return _LOGGER
+
+
+def _callbacks(environment):
+    from fmpy import calloc, free
+    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions
+    from fmpy.logging import addLoggerProxy
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _logger()
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    callbacks.componentEnvironment = environment
+    addLoggerProxy(ctypes.byref(callbacks))  # the proxy now calls _logger(); callbacks.logger is the proxy
+    return callbacks
+
+
+def instantiate(unzipdir, model_description, messages):
+    """A new co-simulation instance (fmpy FMU2Slave, state Instantiated) whose
+    log messages, (status, text), are appended to `messages`."""
+    from fmpy.fmi2 import FMU2Slave
+    key = next(_KEYS)
+    instance = FMU2Slave(guid=model_description.guid, unzipDirectory=unzipdir,
+                         modelIdentifier=model_description.coSimulation.modelIdentifier,
+                         instanceName=model_description.coSimulation.modelIdentifier)
+    _SINKS[key] = messages
+    try:
+        instance.instantiate(callbacks=_callbacks(key))  # the instance keeps its callbacks
+    except Exception:
+        del _SINKS[key]
+        raise
+    instance.harness_log_key = key
+    return instance
+
+
+def release(instance):
+    """Free an instance made by instantiate (also from the Error state)."""
+    _SINKS.pop(getattr(instance, "harness_log_key", None), None)
+    instance.freeInstance()
 
 _VALUE_TYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32, "Boolean": np.bool_}
 
@@ -123,6 +188,7 @@ def run_profile(instance, model_description, profile, start_values, outputs, err
     error messages logged so far (for the message of a failed call).
 
     Returns a structured array: time (the profile's output times), then `outputs`."""
+    _callbacks(0)  # make the shared logger the proxy's target again (environment 0 files nothing)
     f = _Functions(instance)
     times = profile.times
     vrs, values, slopes = _input_rows(model_description, profile)
@@ -139,22 +205,27 @@ def run_profile(instance, model_description, profile, start_values, outputs, err
             raise HarnessError(logged[-1] if logged else f"{what} returned status {status}")
 
     comp = f.component
-    vr_address = vrs.ctypes.data
-    order_address = orders.ctypes.data
+    set_real, set_derivatives, do_step = f.set_real, f.set_derivatives, f.do_step
+    vr_address, order_address = vrs.ctypes.data, orders.ctypes.data
     value_address, slope_address = values.ctypes.data, slopes.ctypes.data
     row_bytes = values.strides[0]
-
-    def set_inputs(k):
-        check(f.set_real(comp, vr_address, n_in, value_address + k * row_bytes), "fmi2SetReal")
-        check(f.set_derivatives(comp, vr_address, n_in, order_address, slope_address + k * row_bytes),
-              "fmi2SetRealInputDerivatives")
-
+    # An FMI input keeps its value until set again: a point where every input
+    # keeps its value and its slope stays 0 needs no call.
+    unchanged = np.zeros(times.size, dtype=bool)
+    unchanged[1:] = (np.all(values[1:] == values[:-1], axis=1) & ~np.any(slopes[1:], axis=1)
+                     & ~np.any(slopes[:-1], axis=1))
     record_plan = [(getters[kind], vr.ctypes.data, vr.size, rec.ctypes.data, rec.strides[0])
                    for (kind, _, vr), rec in zip(groups, recorded)]
 
+    def set_inputs(k):
+        offset = k * row_bytes
+        check(set_real(comp, vr_address, n_in, value_address + offset), "fmi2SetReal")
+        check(set_derivatives(comp, vr_address, n_in, order_address, slope_address + offset),
+              "fmi2SetRealInputDerivatives")
+
     def record(j):
         for getter, vr_addr, n, rec_addr, stride in record_plan:
-            check(getter(comp, vr_addr, n, rec_addr + j * stride), "fmi2GetReal")
+            check(getter(comp, vr_addr, n, rec_addr + j * stride), "fmi2Get*")
 
     instance.setupExperiment(startTime=float(times[0]), stopTime=float(times[-1]))
     for name, status in _apply_start_values(f, model_description, start_values):
@@ -163,19 +234,20 @@ def run_profile(instance, model_description, profile, start_values, outputs, err
     if n_in:
         set_inputs(0)  # the drives at t0: already at speed when the table starts there
     instance.exitInitializationMode()
-    is_output = np.zeros(times.size, dtype=bool)
-    is_output[profile.outputs] = True
     record(0)
-    j = 1
-    do_step = f.do_step
-    for k in range(times.size - 1):
-        if n_in:
+    # The loop proper, with its calls bound to locals (it runs once per millisecond simulated).
+    output_index = np.zeros(times.size, dtype=np.int64)
+    output_index[profile.outputs] = np.arange(profile.outputs.size)
+    steps = np.diff(times).tolist()
+    plan = zip(times[:-1].tolist(), steps, (unchanged[:-1] | (n_in == 0)).tolist(), output_index[1:].tolist())
+    for k, (t, h, skip, j) in enumerate(plan):
+        if not skip:
             set_inputs(k)
-        t = times[k]
-        check(do_step(comp, t, times[k + 1] - t, FMI2_TRUE), "fmi2DoStep")
-        if is_output[k + 1]:
+        status = do_step(comp, t, h, FMI2_TRUE)
+        if status > FMI2_WARNING:
+            check(status, "fmi2DoStep")
+        if j:
             record(j)
-            j += 1
     instance.terminate()
 
     kinds = {n: kind for kind, group_names, _ in groups for n in group_names}

@@ -14,16 +14,18 @@ each run instantiates it afresh unless given an instance (the sweep reuses one).
 """
 
 import atexit
+import math
 import os
 import shutil
 
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.master.profile_master import run_profile
+from harness.master.profile_master import instantiate, release, run_profile
 from harness.motion.profiles import drive_table, motion_profile, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
+MAX_STEP = 0.1  # s: a tenth of the first period (about 1 s); coarser samples say nothing of the vibration
 BUILD_HINT = "build it with: cmake -B build && cmake --build build"
 
 
@@ -123,31 +125,35 @@ def run_parameters(fmu, overrides):
     return values
 
 
+def check_step(step):
+    """The communication step a user may give: positive, finite, at most MAX_STEP."""
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and 0 < step <= MAX_STEP):
+        raise HarnessError(f"the communication step must be in (0, {MAX_STEP * 1e3:g}] ms, got {step * 1e3:g} ms"
+                           if isinstance(step, (int, float)) else f"the communication step must be a number, got {step!r}")
+    return float(step)
+
+
 def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, messages=None, sample_and_hold=False):
     """One run through the harness's master (harness.master.profile_master):
     structured array with time, the commanded drive velocities v_P, v_B at
     each time, then the FMU's outputs.
 
-    `instance`: an fmpy FMU2Slave in the Instantiated state to run on (kept
-    afterwards, terminated; its logger should append (status, text) to
-    `messages`); by default a new instance is made and freed.
+    `instance`: an instance from profile_master.instantiate in the
+    Instantiated state to run on (kept afterwards, terminated), logging to
+    `messages`; by default a new instance is made and freed.
     `sample_and_hold`: feed the table as fmpy's input tables do (each change
     seen one step late), to show what the exact profile changes."""
-    from fmpy import instantiate_fmu
     profile = motion_profile(motion, step, sample_and_hold)
     own = instance is None
     if own:
         messages = []
-
-        def logger(component, name, status, category, message):
-            messages.append((status, message.decode("utf-8", "replace")))
 
     def errors():
         return [m for s, m in messages if s >= 3]
 
     try:
         if own:
-            instance = instantiate_fmu(fmu.unzipdir, fmu.model_description, "CoSimulation", logger=logger)
+            instance = instantiate(fmu.unzipdir, fmu.model_description, messages)
         result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), fmu.outputs,
                              errors)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
@@ -157,7 +163,7 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     finally:
         if own and instance is not None:
             try:
-                instance.freeInstance()
+                release(instance)
             except Exception:  # an instance in the Error state: freeing is all that is left
                 pass
     names = ["time", "v_P", "v_B"] + [n for n in result.dtype.names if n != "time"]

@@ -14,7 +14,7 @@ from harness.paper.cases import CASES
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, Motion, plan_motion
 from harness.io import read_csv, write_csv, write_text
 from harness.errors import HarnessError
-from harness.master.simulate import load_fmu, run_parameters, simulate_motion
+from harness.master.simulate import COMMUNICATION_STEP, check_step, load_fmu, run_parameters, simulate_motion
 
 MANIFEST = "table.json"
 
@@ -37,19 +37,20 @@ def csv_path(out, name):
 
 def _simulate_case(args):
     """One case in a worker process: simulate and write its CSV."""
-    fmu_path, motion, out = args
-    write_csv(csv_path(out, motion.name), simulate_motion(load_fmu(fmu_path), motion))
+    fmu_path, motion, out, step = args
+    write_csv(csv_path(out, motion.name), simulate_motion(load_fmu(fmu_path), motion, step))
     return motion.name
 
 
 def run_table(fmu_path, out, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, startup=0.0, progress=True,
-              workers=None):
-    """Simulate the 14 cases and write out/<case>.csv and out/table.json."""
+              workers=None, step=COMMUNICATION_STEP):
+    """Simulate the 14 cases and write out/<case>.csv (a row every `step` seconds) and out/table.json."""
     from tqdm import tqdm
+    step = check_step(step)
     fmu = load_fmu(fmu_path)
     motions = plan_table(fmu, ramp, settle, startup=startup)  # every plan checked before the first run
     workers = workers or min(2, os.cpu_count() or 1)
-    jobs = [(fmu_path, m, out) for m in sorted(motions, key=lambda m: -m.t_end)]  # longest first
+    jobs = [(fmu_path, m, out, step) for m in sorted(motions, key=lambda m: -m.t_end)]  # longest first
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         for _ in tqdm(pool.imap_unordered(_simulate_case, jobs), total=len(jobs), desc="Table 1",
                       unit="case", disable=not progress):

@@ -45,7 +45,7 @@ from harness.paper.claims import evaluate_claims
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, motion_profile
 from harness.motion.profiles import plan_motion
 from harness.motion.metrics import figures_of_merit
-from harness.master.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
+from harness.master.simulate import COMMUNICATION_STEP, check_step, load_fmu, run_parameters, simulate_motion
 from harness.paper.table import plan_case, plan_table
 
 TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
@@ -108,6 +108,7 @@ class Comparison:
     v_tip0_ref: float       # m/s
     max_du_ramp: float = float("nan")   # m, over the deceleration ramp (RAMP_WINDOW)
     held_du_ramp: float = float("nan")  # m, the same with the FMU fed sample and hold (Table 1 only)
+    held_du_tip: float = float("nan")   # m, over the whole history, FMU fed sample and hold
 
     @property
     def passed(self):
@@ -120,6 +121,7 @@ class Validation:
     n_modes: int
     ramp: float
     settle: float
+    step: float = COMMUNICATION_STEP                       # s, between outputs
     comparisons: list = field(default_factory=list)        # Comparison of every group
     extra_descriptions: dict = field(default_factory=dict)
     metrics: dict = field(default_factory=dict)            # CLAIM_VARIANTS key -> case -> figures of merit
@@ -193,19 +195,20 @@ def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
 def _job(args):
     """One run (in a worker process): the FMU's figures of merit and, when asked,
     its comparison with the reference."""
-    fmu_path, motion, formulation, group = args
+    fmu_path, motion, formulation, group, step = args
     fmu = load_fmu(fmu_path)
     motion = _with_parameters(motion, formulation=formulation)
-    fmu_series = simulate_motion(fmu, motion)
+    fmu_series = simulate_motion(fmu, motion, step)
     metrics = figures_of_merit(fmu_series, motion)
     comparison = ref_metrics = None
     if group in GROUPS:
-        ref = reference_run(run_parameters(fmu, {}), motion)
+        ref = reference_run(run_parameters(fmu, {}), motion, step)
         comparison = compare(motion.name, formulation, fmu_series, ref, group, motion)
         if group == "table":
             ref_metrics = figures_of_merit(ref, motion)
-            held = simulate_motion(fmu, motion, sample_and_hold=True)
+            held = simulate_motion(fmu, motion, step, sample_and_hold=True)
             comparison.held_du_ramp = ramp_difference(held, ref, motion)
+            comparison.held_du_tip = float(np.max(np.abs(np.asarray(held["u_tip"]) - np.asarray(ref["u_tip"]))))
     return motion.name, formulation, group, metrics, comparison, ref_metrics
 
 
@@ -252,20 +255,23 @@ def convergence(fmu, ramp):
     return by_modes, by_steps
 
 
-def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=None, progress=True):
-    """All comparisons, the claims under both formulations and the convergence study."""
+def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=None, progress=True,
+                   step=COMMUNICATION_STEP):
+    """All comparisons, the claims under both formulations and the convergence study,
+    outputs sampled every `step` seconds (the convergence study keeps its own steps)."""
+    step = check_step(step)
     fmu = load_fmu(fmu_path)
     workers = workers or min(2, os.cpu_count() or 1)
     base = run_parameters(fmu, {})
     table = plan_table(fmu, ramp, settle)
     extras = extra_motions(fmu, ramp)
     printed = [plan_case(case_by_name(n), base, ramp, PRINTED_SETTLE) for n in PRINTED_CASES]
-    jobs = [(fmu_path, m, 1, "table") for m in table]
-    jobs += [(fmu_path, m, 1, "extra") for m in extras]
-    jobs += [(fmu_path, m, 2, "printed") for m in printed]
-    jobs += [(fmu_path, m, 2, "printed-table") for m in table]
-    jobs += [(fmu_path, m, 1, "from-rest") for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
-    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle)
+    jobs = [(fmu_path, m, 1, "table", step) for m in table]
+    jobs += [(fmu_path, m, 1, "extra", step) for m in extras]
+    jobs += [(fmu_path, m, 2, "printed", step) for m in printed]
+    jobs += [(fmu_path, m, 2, "printed-table", step) for m in table]
+    jobs += [(fmu_path, m, 1, "from-rest", step) for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
+    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle, step)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         # the convergence study runs on one worker beside the others
@@ -275,7 +281,8 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
         by_name = {m.name: m for m in table}
         failing = sorted((o[4] for o in outcomes if o[4] is not None and o[4].group == "table" and not o[4].passed),
                          key=lambda c: -c.max_du_tip)[:STARTUP_RUNS]
-        diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup") for c in failing]
+        diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup", step)
+                       for c in failing]
         if diagnostics:
             outcomes += _map(pool, diagnostics, progress, "start-up check")
         result.convergence_modes, result.convergence_steps = study.get()

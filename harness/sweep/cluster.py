@@ -25,6 +25,7 @@ import zipfile
 
 from harness.errors import HarnessError
 from harness.motion.metrics import figures_of_merit
+from harness.master.profile_master import instantiate, release
 from harness.master.simulate import COMMUNICATION_STEP, load_fmu, simulate_motion
 
 CONNECT_TIMEOUT = 5  # s, for a scheduler address
@@ -47,15 +48,10 @@ class _Worker:
         self.fresh = False
         self.messages = []
 
-    def _logger(self, component, instance, status, category, message):
-        self.messages.append((status, message.decode("utf-8", "replace")))
-
     def _ready_instance(self):
         """The instance, reset to the Instantiated state (fmi2Reset) unless new."""
-        from fmpy import instantiate_fmu
         if self.instance is None:
-            self.instance = instantiate_fmu(self.fmu.unzipdir, self.fmu.model_description, "CoSimulation",
-                                            logger=self._logger)
+            self.instance = instantiate(self.fmu.unzipdir, self.fmu.model_description, self.messages)
         elif not self.fresh:
             self.instance.reset()
         self.fresh = False
@@ -66,7 +62,7 @@ class _Worker:
         # fmi2FreeInstance is allowed: start the next run on a new one.
         if self.instance is not None:
             with contextlib.suppress(Exception):
-                self.instance.freeInstance()
+                release(self.instance)
         self.instance = None
 
     def simulate(self, motion, step=COMMUNICATION_STEP):
@@ -88,15 +84,15 @@ def _worker(digest, data):
     return worker
 
 
-def run_batch(digest, data, batch):
-    """Run [(index, Motion), ...] on this process's instance.
+def run_batch(digest, data, batch, step=COMMUNICATION_STEP):
+    """Run [(index, Motion), ...] on this process's instance, outputs every `step` seconds.
     Returns [(index, metrics dict or None, error text or None), ...]: a run
     whose FMU call fails is an error row, the others of the batch go on."""
     worker = _worker(digest, data)
     results = []
     for index, motion in batch:
         try:
-            series = worker.simulate(motion)
+            series = worker.simulate(motion, step)
             results.append((index, figures_of_merit(series, motion), None))
         except HarnessError as exc:
             results.append((index, None, str(exc)))
@@ -119,12 +115,12 @@ def default_batch_size(n_runs, n_workers):
     return max(1, min(20, -(-n_runs // max(1, 4 * n_workers))))
 
 
-def run_serial(payload, batches, on_batch, batch_function=None):
+def run_serial(payload, batches, on_batch, batch_function=None, step=COMMUNICATION_STEP):
     """Every batch in this process, in order; on_batch(results) after each."""
     function = batch_function or run_batch
     digest, data = payload
     for batch in batches:
-        on_batch(function(digest, data, batch))
+        on_batch(function(digest, data, batch, step))
 
 
 @contextlib.contextmanager
@@ -184,14 +180,14 @@ def worker_count(client):
     return max(1, sum(client.nthreads().values()))
 
 
-def run_dask(client, payload, batches, on_batch, batch_function=None):
+def run_dask(client, payload, batches, on_batch, batch_function=None, step=COMMUNICATION_STEP):
     """Every batch as one task on the cluster; on_batch(results) as each ends.
     A batch whose task fails (its worker died) comes back as error rows."""
     from distributed import as_completed
     function = batch_function or run_batch
     digest, data = payload
     shipped = client.scatter(data, broadcast=True, hash=False)
-    futures = {client.submit(function, digest, shipped, batch, pure=False, retries=0): batch
+    futures = {client.submit(function, digest, shipped, batch, step, pure=False, retries=0): batch
                for batch in batches}
     try:
         for future in as_completed(futures):

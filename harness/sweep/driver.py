@@ -30,7 +30,16 @@ from harness.errors import HarnessError
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, plan_motion
 from harness.io import write_text
 from harness.motion.metrics import METRICS
-from harness.master.simulate import load_fmu, parse_assignments, run_parameters
+from harness.master.simulate import check_step, load_fmu, parse_assignments, run_parameters
+
+# The sweep's communication (output) step. The drives follow their table at
+# any step; the step only sets how often the outputs are sampled. Measured on
+# the benchmark sweep (docs/performance.md): 2 ms leaves time and u_dyn within
+# 0.003 mm of 1 ms away from the end stops but lowers the peaks of |a_tip|
+# (modes at 34-54 Hz, 10 samples per period) by up to 7 %, 5 and 10 ms by up
+# to 12 and 29 %, for 1.4 to 2 times the runs per second. 1 ms keeps every
+# figure of merit and already gives 3 times the runs per core of the fmpy master.
+SWEEP_STEP = 1e-3  # s
 
 SWEEP_CSV = "sweep.csv"
 PARETO_CSV = "pareto.csv"
@@ -210,9 +219,9 @@ def read_rows(path):
         return reader.fieldnames or [], rows
 
 
-def _settings(fmu_digest, names, start, dest, tip0, ramp, settle):
+def _settings(fmu_digest, names, start, dest, tip0, ramp, settle, step):
     return {"fmu_sha256": fmu_digest, "columns": list(names), "start": start, "dest": dest,
-            "tip0": tip0, "ramp": ramp, "settle": settle}
+            "tip0": tip0, "ramp": ramp, "settle": settle, "step": step}
 
 
 def load_previous(out, settings, keys):
@@ -248,9 +257,11 @@ def load_previous(out, settings, keys):
 # ------------------------------------------------------------------ the driver
 def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, start=None, dest=None,
               tip0=None, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, scheduler=None, workers=None,
-              batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True):
-    """Run (or finish) one sweep and write its files. Returns a summary dict
-    with the rows, the Pareto rows and the paths written."""
+              batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True,
+              step=SWEEP_STEP):
+    """Run (or finish) one sweep and write its files, each run's outputs
+    sampled every `step` seconds. Returns a summary dict with the rows, the
+    Pareto rows and the paths written."""
     from harness.sweep import cluster, pareto
     if dest is None:
         raise HarnessError("give the destination of the mass with --dest")
@@ -260,6 +271,7 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
         raise HarnessError(f"--workers must be 0 (serial) or more, got {workers}")
     if batch is not None and batch < 1:
         raise HarnessError(f"--batch must be at least 1, got {batch}")
+    check_step(step)
     axes = {"v_P": parse_axis("--vP", vP), "v_B": parse_axis("--vB", vB)}
     axes.update(parse_set_axes(assignments))
     listed = read_list(list_path) if list_path else None
@@ -268,7 +280,7 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
     fmu = load_fmu(fmu_path)
     plans = plan_points(fmu, names, points, start, dest, tip0, ramp, settle)
     payload = cluster.fmu_payload(fmu_path)
-    settings = _settings(payload[0], names, start, dest, tip0, ramp, settle)
+    settings = _settings(payload[0], names, start, dest, tip0, ramp, settle, step)
     keys = [tuple(repr(float(v)) for v in values) for values in points]
     if len(set(keys)) != len(keys):
         raise HarnessError("the grid repeats a run (the same values twice)")
@@ -311,9 +323,9 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
             batches = cluster.batches_of(pending, size)
             with tqdm(total=len(pending), desc="sweep", unit="run", disable=not progress) as bar:
                 if client is None:
-                    cluster.run_serial(payload, batches, on_batch, batch_function)
+                    cluster.run_serial(payload, batches, on_batch, batch_function, step)
                 else:
-                    cluster.run_dask(client, payload, batches, on_batch, batch_function)
+                    cluster.run_dask(client, payload, batches, on_batch, batch_function, step)
     else:
         write_text(os.path.join(out, SETTINGS_JSON), json.dumps(settings, indent=2) + "\n")
         write_sweep()
@@ -350,7 +362,7 @@ def summary_text(result):
 def sweep_command(a):
     """CLI entry: exit 0, or 1 when some runs failed (they are in sweep.csv)."""
     result = run_sweep(a.fmu, a.out, a.vP, a.vB, a.set, a.list, a.start, a.dest, a.tip0, a.ramp, a.settle,
-                       a.scheduler, a.workers, a.batch, a.vibration)
+                       a.scheduler, a.workers, a.batch, a.vibration, step=a.step)
     text, failed = summary_text(result)
     print(text)
     if failed:
