@@ -3,7 +3,8 @@
 #
 #   make demo    build the FMU, run the paper's Table 1, figures and validation (results/)
 #   make test    C++ unit tests (ctest), pytest, then the ASan/UBSan build and the fuzzers
-#   make bench   benchmarks (results/bench.md)
+#   make bench   benchmarks: results/bench.md, a row appended to bench/history.csv,
+#                its table rendered into docs/performance.md
 #
 # Variables: PYTHON (interpreter for .venv, default python3), JOBS,
 # FUZZ_SECONDS (per fuzz target, default 30).
@@ -86,13 +87,9 @@ test-sanitize: venv $(CLANG_BUILD)/CMakeCache.txt
 	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS)
 	@cat $(CLANG_BUILD)/tests/fuzz/*.summary 2>/dev/null || true
 
-# ------------------------------------------------------------------ benchmarks (issue 5)
+# ------------------------------------------------------------------ benchmarks
 bench: fmu
-	@if [ -f bench/__main__.py ]; then \
-	  $(VENV_PYTHON) -m bench; \
-	else \
-	  echo "make bench: no benchmark runner yet (bench/__main__.py, issue 5)" >&2; exit 1; \
-	fi
+	$(VENV_PYTHON) -m bench
 
 clean:
 	rm -rf $(BUILD)

@@ -1,8 +1,9 @@
-"""`python -m bench`: build the native parts, run every benchmark of issue 5
-on one core and write results/bench.md (atomically).
+"""`python -m bench`: build the native parts, run every benchmark on one core,
+write results/bench.md, append a row to bench/history.csv and render the
+history into docs/performance.md (each file atomically).
 
     python -m bench [--fmu build/TelescopicBeam.fmu] [--out results/bench.md]
-                    [--history results/bench_history.csv] [--skip-sweep]
+                    [--history bench/history.csv] [--doc docs/performance.md] [--skip-sweep]
 
 A benchmark that fails is reported in bench.md and on stderr, the others
 still run, and the exit status is 1.
@@ -27,11 +28,13 @@ from bench.report import render  # noqa: E402
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m bench", description="Benchmarks of issue 5.")
+    parser = argparse.ArgumentParser(prog="python -m bench", description="The FMU's and the harness's benchmarks.")
     parser.add_argument("--fmu", default=os.path.join(ROOT, "build", "TelescopicBeam.fmu"))
     parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench.md"))
-    parser.add_argument("--history", default=os.path.join(ROOT, "results", "bench_history.csv"),
-                        help="one line per run is appended here")
+    parser.add_argument("--history", default=os.path.join(ROOT, history.HISTORY),
+                        help="one line per run is appended here (default bench/history.csv, kept in git)")
+    parser.add_argument("--doc", default=os.path.join(ROOT, history.PERFORMANCE_DOC),
+                        help="the page whose bench-history part is rewritten (default docs/performance.md)")
     parser.add_argument("--skip-sweep", action="store_true", help="leave out the sweep scaling (needs 2 cores)")
     a = parser.parse_args(argv)
 
@@ -74,9 +77,17 @@ def main(argv=None):
             section("sweep scaling", "sweep", lambda: sweep_scaling.measure(ROOT, snapshot.fmu))
 
         load_end = machine.load_average()
-        past = history.append(a.history, history.row_of(info, results, started, load_end[0]))
+        try:
+            past = history.append(a.history, history.row_of(info, results, started, load_end[0]))
+        except ValueError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
         text = render(info, results, failures, started, time.perf_counter() - began, load_start, load_end)
-        text += "\n" + "\n".join(history.table_lines(past, root=ROOT))
+        text += "\n" + "\n".join(history.table_lines(past, root=ROOT, last=12,
+                                                      heading="## The last runs, this one last"))
     write_text(a.out, text)
+    history.render_into(a.doc, past, ROOT)
     print(a.out)
+    print(a.history)
+    print(a.doc)
     return 1 if failures else 0

@@ -22,6 +22,7 @@ class SweepResult:
     note: str
     lines: list        # bench_sweep.py's report without its title
     efficiency: str    # as printed, e.g. "45 %"
+    serial_runs_per_cpu_s: float = None  # the serial sweep's runs per second of CPU time
 
 
 def measure(root, fmu):
@@ -49,4 +50,19 @@ def measure(root, fmu):
     m = re.search(r"efficiency on 2 workers:\s*([0-9.]+\s*%)", text)
     if not any(line.startswith("|") for line in body) or m is None:
         return SweepResult(False, "bench/bench_sweep.py wrote a report this runner cannot read: skipped", [], "")
-    return SweepResult(True, f"{GRID} x {GRID} runs each way, one run each (not a median)", body, m.group(1))
+    return SweepResult(True, f"{GRID} x {GRID} runs each way, one run each (not a median)", body, m.group(1),
+                       serial_rate(body))
+
+
+def serial_rate(lines):
+    """Runs per second of CPU time of bench_sweep's serial row
+    (| serial | N of M | wall | runs/s | CPU |), None when absent."""
+    for line in lines:
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 5 and cells[0] == "serial":
+            try:
+                runs, cpu = float(cells[1].split()[0]), float(cells[4])
+            except (ValueError, IndexError):
+                return None
+            return runs / cpu if cpu > 0 else None
+    return None
