@@ -23,7 +23,7 @@ CLANG_BUILD := $(BUILD)/clang
 FMU := $(BUILD)/TelescopicBeam.fmu
 
 # What the build and the tests need from Debian (clang and its runtime for the
-# sanitizer and libFuzzer build of issue 4).
+# AddressSanitizer/UndefinedBehaviorSanitizer and libFuzzer build).
 APT_PACKAGES := cmake make g++ libeigen3-dev googletest libgtest-dev python3-venv binutils \
                 clang libclang-rt-14-dev
 
@@ -58,7 +58,7 @@ fmu: venv $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
-# The sweep runs before validate so that report.md includes its map (issue 6).
+# The sweep runs before validate so that report.md includes its map.
 demo: fmu
 	$(VENV_PYTHON) -m harness table
 	$(VENV_PYTHON) -m harness figures

@@ -1,1 +1,2 @@
-"""Benchmarks of issue 5 (`make bench` -> results/bench.md); see bench/runner.py."""
+"""Benchmarks of the FMU and the harness (`make bench` -> results/bench.md,
+bench/history.csv, docs/performance.md); see bench/runner.py."""

@@ -1,4 +1,4 @@
-"""`python -m bench`: every benchmark of issue 5, written to results/bench.md.
+"""`python -m bench`: every benchmark, written to results/bench.md (see bench/runner.py).
 
 The thread limits are set before numpy is imported anywhere, so that the
 BLAS behind numpy and scipy runs on the one core the benchmarks are pinned to.

@@ -1,6 +1,6 @@
-"""Benchmark of the sweep (issue 6): runs per second serial (in this process)
+"""Benchmark of the sweep: runs per second serial (in this process)
 and on a LocalCluster of two single-threaded workers, for a 400-run sweep
-(20 x 20 over the issue's MOTB-PBM example ranges), and the scaling efficiency
+(20 x 20 over MOTB-PBM ranges of v_P and v_B), and the scaling efficiency
 rate(2 workers) / (2 rate(serial)). The two-worker time includes starting the
 cluster and shipping the FMU, as a user would see it.
 
@@ -44,7 +44,7 @@ def main(argv=None):
     parser.add_argument("--n", type=int, default=20, help="points per axis (n x n runs)")
     parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench_sweep.md"))
     a = parser.parse_args(argv)
-    lines = ["# Sweep benchmark (issue 6)", "",
+    lines = ["# Sweep benchmark", "",
              f"{a.n} x {a.n} runs, MOTB-PBM geometry (18.5 m -> 15.5 m, tip at 18.5 m), m_P = 300 kg, "
              f"v_P -2..-0.5 m/s, v_B -0.5..0.5 m/s; {os.cpu_count()} cores.", "",
              "| execution | runs simulated | wall time [s] | runs/s | CPU time [s] |",

@@ -1,7 +1,7 @@
 """Compiling the benchmark's native parts with the system compilers: the
 step-cost driver (step_cost.cpp) and the do-nothing FMU (null_fmu.c, packaged
 with a model description derived from the real FMU's). The FMI 2.0 headers
-come from fmpy's c-code folder, as for the FMU itself (issue 2)."""
+come from fmpy's c-code folder, as for the FMU itself."""
 
 import os
 import subprocess

@@ -7,7 +7,7 @@ from bench.targets import judge, table_lines
 
 def _header(info, started, elapsed, load_start, load_end):
     return [
-        "# Benchmarks (issue 5)", "",
+        "# Benchmarks", "",
         f"Written by `make bench` (`python -m bench`) at {started} UTC in {elapsed:.0f} s.", "",
         f"- Machine: {info['cpu']}, {info['cores']} cores, Linux {info['kernel']}, Python {info['python']}.",
         f"- Measured: build/TelescopicBeam.fmu (sha256 {info['fmu_sha256']}...) built from commit "
@@ -146,7 +146,7 @@ def _sweep_section(sweep):
 
 def render(info, results, failures, started, elapsed, load_start, load_end):
     lines = _header(info, started, elapsed, load_start, load_end)
-    lines += ["## Targets of issue 5", ""] + table_lines(judge(results)) + [""]
+    lines += ["## Targets", ""] + table_lines(judge(results)) + [""]
     costs = results.get("step_costs") or []
     if costs:
         ratio = max(c.ns_per_step.median / c.ns_per_step_cpu.median for c in costs)

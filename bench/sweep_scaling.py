@@ -1,5 +1,5 @@
 """Runs per second of the parameter sweep, serial against a LocalCluster of two
-workers, by calling bench/bench_sweep.py (the sweep engineer's benchmark) when
+workers, by calling bench/bench_sweep.py (the sweep's own benchmark) when
 it exists. It needs both cores, so it is the one benchmark not pinned to one;
 and it runs once (its own cluster start-up is part of what it measures), so
 its numbers are single runs, not medians.

@@ -3,10 +3,10 @@
 Two ways:
 - the command line `python -m harness table --out TMP`, as `make demo` runs it
   (interpreter start, imports, the harness's worker pool, CSV writing), at the
-  harness's communication step (1 ms; the CLI has no option for another);
+  harness's default communication step (1 ms);
 - the harness's Python API in one process, one case after the other
   (plan_table + simulate_motion) at 10 ms communication steps: the fmpy runs
-  alone, which is what the issue's 2 s target is about. (The same at 1 ms
+  alone, which is what the 2 s target for Table 1 is about. (The same at 1 ms
   would repeat the CLI's figure less its ~1 s of start-up and CSV writing,
   and cost another minute of `make bench`.)
 Everything is pinned to the benchmark core, so the CLI's two workers share it.

@@ -1,6 +1,6 @@
-"""The targets of issue 5 beside the measured numbers.
+"""The performance targets (docs/performance.md) beside the measured numbers.
 
-A target is judged on the median wall time, as the issue states it; the
+A target is judged on the median wall time, as the target is stated; the
 process CPU time is shown beside it, since on a shared machine wall time also
 counts the other processes that ran on the benchmark core.
 """
@@ -77,6 +77,6 @@ def judge(results):
 
 
 def table_lines(verdicts):
-    lines = ["| target (issue 5) | measured (median) | on wall time | on CPU time |", "| --- | --- | --- | --- |"]
+    lines = ["| target | measured (median) | on wall time | on CPU time |", "| --- | --- | --- | --- |"]
     lines += [f"| {v.target} | {v.measured} | {_state(v.met)} | {_state(v.met_cpu)} |" for v in verdicts]
     return lines

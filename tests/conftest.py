@@ -56,7 +56,7 @@ def model_description(fmu_path):
 
 @pytest.fixture(scope="session")
 def fmu_dir(fmu_path, tmp_path_factory):
-    """The FMU extracted once per session (each FMU2Slave loads the .so from here)."""
+    """The FMU extracted once per pytest run (each FMU2Slave loads the .so from here)."""
     from fmpy import extract
     return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
 

@@ -1,6 +1,6 @@
 // Where the model gets the L2e-dependent basis from: evaluated directly at
 // each new L2e (cached for the last one), or interpolated from a table built
-// once per instance (parameter `tabulate`, issue 5).
+// once per instance (parameter `tabulate`, for speed).
 #pragma once
 
 #include <memory>

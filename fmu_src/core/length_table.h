@@ -1,4 +1,4 @@
-// Table of everything that depends on L2e alone (issue 5): the mode jets and
+// Table of everything that depends on L2e alone (for speed): the mode jets and
 // the L2e-only integrals, sampled once per instance on Chebyshev points of
 // panels covering [L2e_min, L2e_max] and interpolated barycentrically. All of
 // it is analytic in L2e (the roots are simple and stay ordered), so the
@@ -76,8 +76,8 @@ public:
     static constexpr int kNodes = 16;           // Chebyshev points per panel (degree 15)
     static constexpr double kCoarseSpacing = 0.05;  // [m], the grid that predicts the spacing
     static constexpr std::size_t kGridChecks = 256; // cell midpoints checked on the final grid
-    // The grid is judged on the assembled system like the panels; issue 5 asks
-    // for 1e-8 against direct evaluation, the panels hold 1e-9 of that.
+    // The grid is judged on the assembled system like the panels; the table's
+    // target is 1e-8 against direct evaluation, the panels hold 1e-9 of that.
     static constexpr double kGridTolerance = 5e-9;
     static constexpr std::size_t kMaxGridBytes = 16u << 20;
 

@@ -1,7 +1,7 @@
 """C1 Hermite cubic beam element: shape functions and their x-derivatives.
 
-The reference solver's basis is independent of the FMU's eigenfunctions
-(issue 3): piecewise cubics with nodal DOFs (w, w' = dw/dx) at each node.
+The reference solver's basis is independent of the FMU's eigenfunctions, so
+that an error in them cannot hide in both: piecewise cubics with nodal DOFs (w, w' = dw/dx) at each node.
 """
 
 import numpy as np

@@ -1,5 +1,5 @@
 // d/dL2e and d^2/dL2e^2 of U, U', U'', U''' at fixed x against central
-// differences of independent mode solutions (issue 2: all four orders).
+// differences of independent mode solutions (all four orders).
 #include <gtest/gtest.h>
 
 #include <cmath>

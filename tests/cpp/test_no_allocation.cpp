@@ -1,4 +1,4 @@
-// Issue 5: a time step touches no heap. The global allocation functions of
+// A tabulated time step touches no heap. The global allocation functions of
 // this test binary count while a step runs.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The L2e table (parameter tabulate, issue 5) against direct evaluation.
+// The L2e table (parameter tabulate) against direct evaluation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +41,7 @@ double worst_table_deviation(const BeamSegments& seg, double L2, double lo, doub
 }
 
 TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
-    // Issue 5: under 1e-8 relative over the whole range, at random L2e. Every
+    // The table's target: under 1e-8 relative over the whole range, at random L2e. Every
     // mode count takes another path: a Hermite grid (<= 8 modes on the paper's
     // boom) or the panels themselves (more modes: the grid would not fit).
     for (int n : {4, 6, 8, 12, 16})
@@ -49,8 +49,8 @@ TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
 }
 
 TEST(LengthTable, UpToEightModesStepOnGridsWithinTheMemoryCap) {
-    // So that the test above covers both paths, and the step target of issue 5
-    // (8 modes) is met on the Hermite grids, not the slower panels.
+    // So that the test above covers both paths, and the step-cost target (2 us
+    // at 8 modes) is met on the Hermite grids, not the slower panels.
     for (int n : {4, 6, 8}) {
         const LengthTable table(kPaper, 10.7, n, 0.5, 9.3);
         EXPECT_TRUE(table.has_grid()) << "n " << n;

@@ -63,7 +63,7 @@ fmi2ValueReference pick_vr(Program& p, VarType type) {
     return 0;
 }
 
-struct Session {
+struct InstanceLife {
     fuzz::LogCount log;
     fmi2CallbackFunctions f = fuzz::callbacks(&log);
     fmi2Component c = nullptr;
@@ -86,7 +86,7 @@ struct Session {
     }
 };
 
-void run_op(Session& s, Program& p) {
+void run_op(InstanceLife& s, Program& p) {
     fmi2Component c = s.c;
     const int before = s.log.errors;
     const std::uint8_t op = p.next() % 17;
@@ -188,7 +188,7 @@ void run_op(Session& s, Program& p) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    Session s;
+    InstanceLife s;
     s.c = fuzz::instantiate(s.f);
     if (s.c == nullptr) fuzz::finding("instantiate failed");
     s.direct_evaluation();
