@@ -49,7 +49,7 @@ def test_fmpy_validate_finds_no_problems(fmu_path):
 
 
 def test_fmpy_validate_command_line_is_clean(fmu_path):
-    # `fmpy validate`, as the README tells users to run it.
+    # `fmpy validate`, as a user of fmpy would run it.
     done = subprocess.run([sys.executable, "-m", "fmpy", "validate", fmu_path], capture_output=True, text=True)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "No problems found" in done.stdout
