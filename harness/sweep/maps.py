@@ -3,9 +3,15 @@ the Pareto front of time against vibration marked, and the front itself
 (time against vibration, every run grey, the front joined).
 
 Unreachable runs and failed runs have no figures of merit: their cells are
-left grey and marked. When the sweep also varies FMU parameters, a map shows
-the runs at the first value of each of them (named in the title), where the
-front runs of that slice are marked.
+left grey and marked. On the maps of the vibration (u_dyn, v_tip, a_tip),
+runs that reach an end stop are set apart too: their cells are hatched, with
+their value written in them but left off the colour scale: the abrupt stop
+shakes the boom far more than any strategy does (up to 20 mm of u_dyn
+against 0.01-1.7 mm in the demo sweep), and on one scale with them the
+differences between the strategies would all be one colour. A scale whose values span more than
+LOG_SPAN is logarithmic. When the sweep also varies FMU parameters, a map
+shows the runs at the first value of each of them (named in the title),
+where the front runs of that slice are marked.
 """
 
 import math
@@ -17,6 +23,11 @@ from harness.io import atomic_path
 from harness.motion.metrics import METRICS
 
 DRIVES = ("v_P", "v_B")
+LOG_SPAN = 20.0          # max / min of a positive colour scale above which it is logarithmic
+END_STOP_KEY = "end_stop"
+# The figures of merit of the vibration, which an end stop blows up; time and
+# the static sags are not distorted by it and keep every run on their scale.
+SET_APART = ("u_dyn_", "v_tip_", "a_tip_")
 
 
 def _slice(rows, names):
@@ -41,13 +52,26 @@ def _edges(values):
 
 
 def _grid(rows, key, factor):
+    """(v_P values, v_B values, the figure of merit on the grid, the cells of runs at an end stop)."""
     vP = sorted({r["v_P"] for r in rows})
     vB = sorted({r["v_B"] for r in rows})
     grid = np.full((len(vB), len(vP)), np.nan)
+    stopped = np.zeros(grid.shape, dtype=bool)
     for r in rows:
         value = r[key]
-        grid[vB.index(r["v_B"]), vP.index(r["v_P"])] = value * factor if math.isfinite(value) else np.nan
-    return vP, vB, grid
+        i, j = vB.index(r["v_B"]), vP.index(r["v_P"])
+        grid[i, j] = value * factor if math.isfinite(value) else np.nan
+        stopped[i, j] = r["status"] == "ok" and bool(r.get(END_STOP_KEY)) and r[END_STOP_KEY] > 0.5
+    return vP, vB, grid, stopped
+
+
+def _norm(values):
+    """The colour scale of the finite values: logarithmic when positive and spanning more than LOG_SPAN."""
+    from matplotlib.colors import LogNorm, Normalize
+    v = values[np.isfinite(values)]
+    if v.size and v.min() > 0 and v.max() > LOG_SPAN * v.min():
+        return LogNorm(v.min(), v.max())
+    return Normalize(v.min(), v.max()) if v.size else Normalize(0.0, 1.0)
 
 
 def draw_map(rows, names, key, label, unit, factor, front, vibration_key, path):
@@ -56,20 +80,36 @@ def draw_map(rows, names, key, label, unit, factor, front, vibration_key, path):
     import matplotlib.pyplot as plt
     labels = {k: text for k, text, _, _ in METRICS}
     rows, note = _slice(rows, names)
-    vP, vB, grid = _grid(rows, key, factor)
+    vP, vB, grid, stopped = _grid(rows, key, factor)
+    if not key.startswith(SET_APART):
+        stopped[:] = False
+    scaled = np.where(stopped, np.nan, grid)
     fig, ax = plt.subplots(figsize=(6.4, 4.8), constrained_layout=True)
-    cmap = plt.get_cmap("viridis").copy()
-    cmap.set_bad("0.8")
-    mesh = ax.pcolormesh(_edges(vP), _edges(vB), np.ma.masked_invalid(grid), cmap=cmap, shading="flat")
+    cmap = plt.get_cmap("viridis").with_extremes(bad="0.8")
+    norm = _norm(scaled)
+    x_edges, y_edges = _edges(vP), _edges(vB)
+    mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(scaled), cmap=cmap, norm=norm, shading="flat")
     bar = fig.colorbar(mesh, ax=ax)
-    bar.set_label(f"{label} [{unit}]" if unit else label)
+    bar.set_label((f"{label} [{unit}]" if unit else label) + (", log scale" if norm.__class__.__name__ == "LogNorm"
+                                                              else ""))
+    extra_handles = []
+    if stopped.any():
+        # light cells, hatched: set apart from the colour scale, value still written
+        ax.pcolor(x_edges, y_edges, np.ma.masked_where(~stopped, np.ones(grid.shape)), cmap="Greys",
+                  vmin=0.0, vmax=8.0, hatch="///", edgecolor="0.55", linewidth=0.0, shading="flat")
+        from matplotlib.patches import Patch
+        extra_handles.append(Patch(facecolor="0.92", hatch="///", edgecolor="0.55",
+                                   label="end stop reached (off the colour scale)"))
     if len(vP) * len(vB) <= 400:  # values in the cells while they stay readable
         for i, b in enumerate(vB):
             for j, p in enumerate(vP):
-                if np.isfinite(grid[i, j]):
-                    light = mesh.norm(grid[i, j]) > 0.6  # viridis turns yellow: dark text there
-                    ax.text(p, b, f"{grid[i, j]:.3g}", ha="center", va="center", fontsize=6,
-                            color="k" if light else "w")
+                if not np.isfinite(grid[i, j]):
+                    continue
+                if stopped[i, j]:
+                    color = "0.15"
+                else:
+                    color = "k" if norm(grid[i, j]) > 0.6 else "w"  # viridis turns yellow: dark text there
+                ax.text(p, b, f"{grid[i, j]:.3g}", ha="center", va="center", fontsize=6, color=color)
     for status, marker in (("unreachable", "x"), ("error", "!")):
         hit = [r for r in rows if r["status"] == status]
         if hit:
@@ -84,8 +124,9 @@ def draw_map(rows, names, key, label, unit, factor, front, vibration_key, path):
     ax.set_xlabel("v_P [m/s] (mass on its beam)")
     ax.set_ylabel("v_B [m/s] (extension)")
     ax.set_title(f"{label}{note}", fontsize=10)
-    if marked or any(r["status"] != "ok" for r in rows):
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, fontsize=8, frameon=False)
+    handles = ax.get_legend_handles_labels()[0] + extra_handles
+    if handles:
+        fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=8, frameon=False)
     _save(fig, path)
     return path
 

@@ -74,6 +74,10 @@ def sweep_section(out, sweep_dir=DEMO_SWEEP_DIR):
              f"`python -m harness sweep` over a grid of v_P and v_B ({len(rows)} runs, `{sweep_dir}/sweep.csv`); "
              "each run starts at speed and decelerates over the ramp at arrival, like Table 1.", ""]
     lines += conclusion_paragraph(rows) + [""]
+    lines += ["In the maps of the vibration, hatched cells are the runs that reach an end stop: their value is "
+              "written in the cell but left off the colour scale, which then spans the strategies' own range "
+              "(logarithmic where the colour bar says so). Grey cells with a cross cannot reach the destination; "
+              "red circles are the Pareto front.", ""]
     for name, caption in MAPS:
         if os.path.isfile(os.path.join(folder, name)):
             lines += [f"![{caption}]({sweep_dir}/{name})", ""]
