@@ -2,8 +2,8 @@
 and over the do-nothing FMU, at 1 ms and 10 ms communication steps, so the
 model's share of a run is visible.
 
-Each timing is one whole simulate_fmu call as the harness makes it (FMU
-already extracted, model description already read; instantiation,
+Each timing is one whole simulate_fmu call as a user of fmpy makes it (the
+harness has its own master, harness/master/profile_master.py; FMU already extracted, model description already read; instantiation,
 initialization, the step loop with inputs set and all outputs recorded):
 MOTB-PFM-2's drives for 5 s.
 """

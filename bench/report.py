@@ -81,8 +81,8 @@ def _table_section(times):
              "| how | communication step | wall [s] | CPU [s] |", "| --- | ---: | ---: | ---: |"]
     for t in times:
         lines.append(f"| {t.how} | {t.step * 1e3:g} ms | {show(t.wall_s, 2)} | {show(t.cpu_s, 2)} |")
-    lines += ["", "The CLI has no option for the communication step (harness.master.simulate.COMMUNICATION_STEP = 1 ms); "
-                  "the 10 ms figure comes from the same harness functions (plan_table, simulate_motion(step=...)). "
+    lines += ["", "The CLI runs at its default communication step (1 ms, `--step` sets another); "
+                  "the 10 ms figure comes from the harness's functions (plan_table, simulate_motion(step=...)). "
                   "CLI CPU time is that of the child processes (interpreter, pool workers).", ""]
     return lines
 

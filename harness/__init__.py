@@ -1,1 +1,1 @@
-"""TelescopicBeam harness: runs the FMU through fmpy, checks it against an independent reference."""
+"""TelescopicBeam harness: runs the FMU on its own master over fmpy, checks it against an independent reference."""
