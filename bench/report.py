@@ -7,7 +7,7 @@ from bench.targets import judge, table_lines
 
 def _header(info, started, elapsed, load_start, load_end):
     return [
-        "# Benchmarks (issue 5)", "",
+        "# Benchmarks", "",
         f"Written by `make bench` (`python -m bench`) at {started} UTC in {elapsed:.0f} s.", "",
         f"- Machine: {info['cpu']}, {info['cores']} cores, Linux {info['kernel']}, Python {info['python']}.",
         f"- Measured: build/TelescopicBeam.fmu (sha256 {info['fmu_sha256']}...) built from commit "
@@ -81,8 +81,8 @@ def _table_section(times):
              "| how | communication step | wall [s] | CPU [s] |", "| --- | ---: | ---: | ---: |"]
     for t in times:
         lines.append(f"| {t.how} | {t.step * 1e3:g} ms | {show(t.wall_s, 2)} | {show(t.cpu_s, 2)} |")
-    lines += ["", "The CLI has no option for the communication step (harness.master.simulate.COMMUNICATION_STEP = 1 ms); "
-                  "the 10 ms figure comes from the same harness functions (plan_table, simulate_motion(step=...)). "
+    lines += ["", "The CLI runs at its default communication step (1 ms, `--step` sets another); "
+                  "the 10 ms figure comes from the harness's functions (plan_table, simulate_motion(step=...)). "
                   "CLI CPU time is that of the child processes (interpreter, pool workers).", ""]
     return lines
 
@@ -146,7 +146,7 @@ def _sweep_section(sweep):
 
 def render(info, results, failures, started, elapsed, load_start, load_end):
     lines = _header(info, started, elapsed, load_start, load_end)
-    lines += ["## Targets of issue 5", ""] + table_lines(judge(results)) + [""]
+    lines += ["## Targets", ""] + table_lines(judge(results)) + [""]
     costs = results.get("step_costs") or []
     if costs:
         ratio = max(c.ns_per_step.median / c.ns_per_step_cpu.median for c in costs)

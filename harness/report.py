@@ -8,10 +8,9 @@ from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.sweep.report import sweep_section
 from harness.io import write_text
 from harness.motion.metrics import METRICS
-from harness.master.simulate import COMMUNICATION_STEP
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
                               CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
-                              STARTUP_SETTLE, TOLERANCE)
+                              STARTUP_SETTLE, TOLERANCE, RAMP_AFTER)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
@@ -90,22 +89,55 @@ def _formulation_table(validation):
                    "formulation 1, settle window [mm]"], rows)
 
 
-def _comparison_rows(comparisons):
+def _mm(value, digits=4):
+    return "n/a" if value != value else f"{value * 1e3:.{digits}f}"
+
+
+def _comparison_rows(comparisons, held=False):
     rows = []
     for c in comparisons:
-        rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}",
-                     f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
-                     f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
-                     "pass" if c.passed else "**FAIL**"])
+        rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}", _mm(c.max_du_ramp)]
+                    + ([f"{_mm(c.held_du_tip)} / {_mm(c.held_du_ramp)}"] if held else [])
+                    + [f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
+                       f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
+                       "pass" if c.passed else "**FAIL**"])
     return rows
 
 
-COMPARISON_HEADER = ["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_static [mm]",
-                     "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]", "within tolerance"]
+HELD_HEADER = "FMU fed sample and hold: max abs du_tip, whole / ramp [mm]"
 
 
-def _comparison_table(comparisons):
-    return _table(COMPARISON_HEADER, _comparison_rows(comparisons))
+def comparison_header(held=False):
+    return (["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_tip on the ramp [mm]"]
+            + ([HELD_HEADER] if held else [])
+            + ["max abs du_static [mm]", "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]",
+               "within tolerance"])
+
+
+def _comparison_table(comparisons, held=False):
+    return _table(comparison_header(held), _comparison_rows(comparisons, held))
+
+
+def _held_summary(comparisons):
+    """What sample and hold costs against what the exact profile leaves."""
+    held = [c for c in comparisons if c.held_du_tip == c.held_du_tip]
+    if not held:
+        return []
+    exact_ramp = max(held, key=lambda c: c.max_du_ramp)
+    held_ramp = max(held, key=lambda c: c.held_du_ramp)
+    exact_all = max(held, key=lambda c: c.max_du_tip)
+    held_all = max(held, key=lambda c: c.held_du_tip)
+    better = sum(1 for c in held if c.max_du_ramp < c.held_du_ramp)
+    return [f"Both fed the table exactly, the FMU and the reference differ by at most "
+            f"{exact_ramp.max_du_ramp * 1e3:.4f} mm on the ramps (arrival to {RAMP_AFTER:g} s after the drives "
+            f"stop; {exact_ramp.name}) and {exact_all.max_du_tip * 1e3:.4f} mm over the whole history "
+            f"({exact_all.name}). The column 'FMU fed sample and hold' runs the same FMU with each drive "
+            "value set at a communication point and held over the step, as fmpy's input tables do (so the FMU "
+            "sees every change of the table one step late), against the same reference: up to "
+            f"{held_ramp.held_du_ramp * 1e3:.4f} mm on the ramps ({held_ramp.name}) and "
+            f"{held_all.held_du_tip * 1e3:.4f} mm over the whole history ({held_all.name}), the lag shifting the "
+            f"residual vibration by one step. The exact profile agrees better on the ramp in {better} of "
+            f"{len(held)} cases.", ""]
 
 
 def _diagnosis(validation):
@@ -152,13 +184,16 @@ def _validation_section(validation):
              f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
              "The reference (harness/reference/) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
-             "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
-             f"at the same communication points ({COMMUNICATION_STEP * 1e3:g} ms) and implement the "
-             "same discrete kinematics: dx_P and dL2e show that they moved the mass and the beam "
-             "identically. du_static compares the static tip sag of the current configuration.", "",
+             "no eigenfunction, root or modal integral with the FMU. Both follow the drive table exactly "
+             "(the harness's master gives the FMU each drive's value and slope at every communication "
+             f"point, every {validation.step * 1e3:g} ms and at the table's corners, and the reference "
+             "gets the same) and implement the same discrete kinematics: dx_P and dL2e show that they "
+             "moved the mass and the beam identically. du_static compares the static tip sag of the "
+             "current configuration.", "",
              f"### Table 1 cases (settle {validation.settle:g} s)", "",
-             _comparison_table(validation.group("table")), "",
-             f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
+             _comparison_table(validation.group("table"), held=True), ""]
+    lines += _held_summary(validation.group("table"))
+    lines += [f"### Extra runs (settle {EXTRA_SETTLE:g} s)", ""]
     lines += [f"- {name}: {text}" for name, text in validation.extra_descriptions.items()]
     lines += ["", _comparison_table(validation.group("extra")), "",
               f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
@@ -225,16 +260,18 @@ def _summary(validation):
 
 def render_report(validation, out):
     lines = ["# TelescopicBeam: the paper's Table 1 through the FMU", "",
-             "Generated by `python -m harness validate` (after `table` and `figures`; `make demo` runs all "
-             "three). Sections: a summary, how the cases are run, the figures, the figures of merit, the "
-             "paper's claims under both formulations with two cross-checks, and the validation of the FMU "
-             "against the independent finite-element reference.", ""]
+             "Generated by `python -m harness validate` (after `table`, `figures` and, for its section, "
+             "`sweep --out results/sweep`; `make demo` runs all four). Sections: a summary, how the cases are "
+             "run, the figures, the figures of merit, the paper's claims under both formulations with two "
+             "cross-checks, a strategy sweep when one was run, and the validation of the FMU against the "
+             "independent finite-element reference.", ""]
     lines += _summary(validation)
     lines += ["## How the cases are run", "",
               f"- FMU: `{validation.fmu_path}`, default parameters (the paper's values), n_modes = "
-              f"{validation.n_modes}; fmpy `simulate_fmu` with a communication step of "
-              f"{COMMUNICATION_STEP * 1e3:g} ms (equal to the internal step dt, so the drive table is "
-              "followed exactly).",
+              f"{validation.n_modes}; the harness's master (harness/master/profile_master.py, on fmpy's "
+              "FMU2Slave) feeds each drive's value and slope (fmi2SetRealInputDerivatives) at every "
+              "communication point and at the drive table's corners, so the FMU follows the table "
+              f"exactly; outputs every {validation.step * 1e3:g} ms.",
               "- Table 1 as MODEL.md section 7 reads it: the column printed L2e is the tip position "
               "L1 + L2e; z_P0 and z_a are ground positions; the motion lasts until the mass reaches z_a, "
               "with ground speed v_P on the constant beam and v_P + v_B on the telescopic beam.",
