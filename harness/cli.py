@@ -62,7 +62,38 @@ def build_parser():
                    help="an FMU parameter (repeatable)")
     p.add_argument("--csv", help="also write the run's series to this CSV")
     _sweep_parser(sub)
+    _plan_parser(sub)
     return parser
+
+
+def _plan_parser(sub):
+    from harness.planning.problem import Limits
+    DEFAULTS = vars(Limits())
+    p = sub.add_parser("plan", help="the fastest rest-to-rest drive profile that meets drive and vibration "
+                                    "limits (simulated search on dask); drive table CSV, figure, figures of merit")
+    _common(p, windows=False)
+    p.set_defaults(out="results/plan")
+    p.add_argument("case", nargs="?", help="a Table 1 case name: its start, destination and extension")
+    p.add_argument("--start", type=float, help="initial ground position of the mass [m] (default: FMU xP0)")
+    p.add_argument("--dest", type=float, help="destination of the mass [m]")
+    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m] (default: FMU L1 + L2e0)")
+    p.add_argument("--tip1", type=float, help="final tip position [m] (default: tip0, no extension)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="an FMU parameter (repeatable)")
+    for option, key, unit in (("--vP-max", "v_P", "m/s"), ("--vB-max", "v_B", "m/s"),
+                              ("--aP-max", "a_P", "m/s^2"), ("--aB-max", "a_B", "m/s^2")):
+        p.add_argument(option, type=float, default=DEFAULTS[key],
+                       help=f"limit [{unit}] (default {DEFAULTS[key]:g})")
+    p.add_argument("--residual", type=float, default=DEFAULTS["residual"] * 1e3,
+                   help=f"peak-to-peak u_dyn after the stop [mm] (default {DEFAULTS['residual'] * 1e3:g})")
+    p.add_argument("--motion-vibration", type=float, help="peak-to-peak u_dyn during the motion [mm] (default: none)")
+    p.add_argument("--a-tip", type=float, help="peak |a_tip| [m/s^2] (default: none)")
+    p.add_argument("--shapes", default="linear,scurve,zv,zvd", help="ramp shapes to search (default all four)")
+    p.add_argument("--mP-range", help="plan for every m_P in LO:HI [kg] (worst of LO, middle, HI)")
+    p.add_argument("--budget", type=int, help="simulations the search may spend (default 40)")
+    p.add_argument("--robustness", action="store_true",
+                   help="also the residual against m_P -30..+30 %% and EI1, EI2 -10..+10 %% per shape")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
 
 
 def _sweep_parser(sub):
@@ -130,7 +161,13 @@ def _sweep(a):
     return sweep_command(a)
 
 
-COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep}
+def _plan(a):
+    from harness.planning.job import plan_command
+    return plan_command(a)
+
+
+COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep,
+            "plan": _plan}
 
 
 def main(argv=None):

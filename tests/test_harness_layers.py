@@ -3,8 +3,10 @@
 Layers, lowest first: the foundation (errors, io); motion (geometry, kinematics,
 profiles, metrics); the two solvers' sides, reference and master, which never
 import each other; the jobs built on them, sweep and paper, which never import
-each other; the run job and the report that assemble them (run, report); and
-the command line above all (cli, then __main__).
+each other; the planner of quiet motions, which runs its simulations on the
+sweep's cluster and compares the paper's cases (planning); the run job and the
+report that assemble them (run, report); and the command line above all (cli,
+then __main__).
 A module may import its own package and any lower layer, nothing else.
 """
 
@@ -20,9 +22,10 @@ LAYER = {
     "motion": 1,
     "reference": 2, "master": 2,
     "sweep": 3, "paper": 3,
-    "run": 4, "report": 4,
-    "cli": 5,
-    "__main__": 6,
+    "planning": 4,
+    "run": 5, "report": 5,
+    "cli": 6,
+    "__main__": 7,
 }
 
 

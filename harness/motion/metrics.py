@@ -1,7 +1,10 @@
 """Figures of merit of one run, from its output series and its Motion.
 
 Windows: the motion is 0 <= t <= t_arrival (drives at speed); the settle window
-is t >= t_arrival + ramp (drives at rest). "Vibration" is u_dyn = u_tip -
+is t >= t_arrival + ramp (drives at rest). A rest-to-rest profile has ramp 0 and
+t_arrival at the stop of its last drive: its motion window holds the whole
+motion with both ramps, its time to destination is that stop (the profile is
+built to end with the mass at the destination). "Vibration" is u_dyn = u_tip -
 u_static (MODEL.md section 6), so the slow change of the sag as the mass and
 the beam move does not count as vibration. Values are SI; METRICS says how
 each one is shown.
@@ -66,8 +69,10 @@ def figures_of_merit(series, motion):
     k_arrival = int(np.nonzero(in_motion)[0][-1])
     v_tip = np.asarray(series["v_tip"])
     a_tip = np.asarray(series["a_tip"])
+    arrival = (motion.t_arrival if motion.table else
+               arrival_time_measured(t, series["x_P"], motion.start, motion.dest))
     return {
-        "time_to_destination": arrival_time_measured(t, series["x_P"], motion.start, motion.dest),
+        "time_to_destination": arrival,
         "u_dyn_p2p_motion": _p2p(u_dyn[in_motion]),
         "u_dyn_peak_motion": _peak_abs(u_dyn[in_motion]),
         "u_dyn_p2p_settle": _p2p(u_dyn[settling]),

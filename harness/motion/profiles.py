@@ -48,6 +48,11 @@ class Motion:
     settle: float       # rest window after the ramp [s]
     startup: float = 0.0  # acceleration from rest at the start [s]; 0: at speed from t = 0
     parameters: dict = field(default_factory=dict)  # FMU start values of this run (L2e0, xP0, --set)
+    # A rest-to-rest profile (harness.motion.rest_to_rest) brings its own drive
+    # table as rows (t, v_P, v_B); then t_arrival is when both drives are at
+    # rest with the mass at its destination, and ramp is 0.
+    table: tuple = ()
+    profile: str = ""   # what the table is, for titles and reports
 
     @property
     def t_end(self):
@@ -93,6 +98,12 @@ def plan_motion(name, v_P, v_B, start, dest, tip0, geometry, ramp=DEFAULT_RAMP,
 
 def drive_table(motion):
     """Structured array (time, v_P, v_B) that fmpy interpolates linearly."""
+    dtype = [("time", np.float64), ("v_P", np.float64), ("v_B", np.float64)]
+    if motion.table:
+        rows = [tuple(r) for r in motion.table]
+        if motion.t_end > rows[-1][0]:
+            rows.append((motion.t_end, 0.0, 0.0))
+        return np.array(rows, dtype=dtype)
     t_a, S = motion.t_arrival, motion.startup
     if S > 0:
         f = min(1.0, t_a / S)  # share of full speed reached at arrival
@@ -107,7 +118,6 @@ def drive_table(motion):
     rows.append((t_a + motion.ramp, 0.0, 0.0))
     if motion.settle > 0:
         rows.append((motion.t_end, 0.0, 0.0))
-    dtype = [("time", np.float64), ("v_P", np.float64), ("v_B", np.float64)]
     return np.array(rows, dtype=dtype)
 
 
