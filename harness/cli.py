@@ -114,6 +114,12 @@ def _sweep_parser(sub):
     p.add_argument("--batch", type=int, help="runs per task (default: about four tasks per worker)")
     p.add_argument("--vibration", default=DEFAULT_VIBRATION,
                    help=f"figure of merit for the Pareto front against time (default {DEFAULT_VIBRATION})")
+    p.add_argument("--shape", help="ramp shapes, a list of linear, scurve, zv, zvd: rest-to-rest runs "
+                                   "with these ramps on both drives")
+    p.add_argument("--start-ramp", help="start ramps (a value, a,b,c or start:stop:count): rest-to-rest runs")
+    p.add_argument("--stop-ramp", help="stop ramps (a value, a,b,c or start:stop:count): rest-to-rest runs")
+    p.add_argument("--start-unit", default="s", help="unit of --start-ramp: s or period (of the local f1)")
+    p.add_argument("--stop-unit", default="s", help="unit of --stop-ramp: s or period (of the local f1)")
 
 
 def _table(a):

@@ -107,3 +107,24 @@ def test_infeasible_plan_names_the_limit_and_the_best_value(fmu_path, tmp_path, 
     assert sum(0.5 * (v[k] + v[k + 1]) * (t[k + 1] - t[k]) for k in range(len(t) - 1)) == pytest.approx(-1.0)
     for name in ("plan_comparison.png", "plan.json", "plan.txt"):
         assert (tmp_path / name).is_file()
+
+
+def test_sweep_over_ramp_shapes_and_stop_ramps(fmu_path, tmp_path):
+    from harness.sweep.driver import run_sweep
+    from harness.sweep.ramp_maps import STOP_RAMP_MAP
+    args = dict(start=START, dest=17.5, tip0=TIP, vP="-1.5", vB="0", settle=1.5, workers=0, progress=False,
+                shapes="linear,zv", start_ramps="1", stop_ramps="0.2,1", start_unit="period",
+                stop_unit="period")
+    result = run_sweep(fmu_path, str(tmp_path), **args)
+    rows = {(r["shape"], r["stop_ramp"]): r for r in result["rows"]}
+    assert set(rows) == {("linear", 0.2), ("linear", 1.0), ("zv", 0.2), ("zv", 1.0)}
+    assert all(r["status"] == "ok" for r in rows.values())
+    # a linear stop of one period is quieter than one of a fifth of a period,
+    # and a zv stop is quiet whatever its base ramp
+    assert rows[("linear", 1.0)]["u_dyn_p2p_settle"] * 10 <= rows[("linear", 0.2)]["u_dyn_p2p_settle"]
+    assert rows[("zv", 0.2)]["u_dyn_p2p_settle"] * 10 <= rows[("linear", 0.2)]["u_dyn_p2p_settle"]
+    assert (tmp_path / STOP_RAMP_MAP).is_file()
+    # the shape column reads back as text, and a second run resumes with nothing to do
+    again = run_sweep(fmu_path, str(tmp_path), figures=False, **args)
+    assert again["executed"] == 0
+    assert [r["shape"] for r in again["rows"]] == [r["shape"] for r in result["rows"]]

@@ -47,34 +47,40 @@ class RampSpec:
     start_B: float = 0.2
     stop_B: float = 0.2
     unit: str = "s"
+    start_unit: str = None   # unit of the start ramps when not `unit`
+
+    def unit_of(self, which):
+        return (self.start_unit or self.unit) if which == "start" else self.unit
 
     def label(self):
+        us = " periods" if self.unit_of("start") == "period" else " s"
         u = " periods" if self.unit == "period" else " s"
         kind = f"{self.shape}-shaped ramps, base" if self.shape in SHAPED else f"{self.shape} ramps,"
         same = self.start_P == self.start_B and self.stop_P == self.stop_B
         if same:
-            return f"{kind} start {self.start_P:.3g}{u}, stop {self.stop_P:.3g}{u}"
-        return (f"{kind} start/stop v_P {self.start_P:.3g}/{self.stop_P:.3g}{u}, "
-                f"v_B {self.start_B:.3g}/{self.stop_B:.3g}{u}")
+            return f"{kind} start {self.start_P:.3g}{us}, stop {self.stop_P:.3g}{u}"
+        return (f"{kind} start v_P {self.start_P:.3g}{us}, v_B {self.start_B:.3g}{us}; "
+                f"stop v_P {self.stop_P:.3g}{u}, v_B {self.stop_B:.3g}{u}")
 
     def needs_frequency(self):
-        return self.shape in SHAPED or self.unit == "period"
+        return self.shape in SHAPED or "period" in (self.unit, self.unit_of("start"))
 
 
 def check_spec(spec):
     if spec.shape not in SHAPES:
         raise HarnessError(f"unknown ramp shape '{spec.shape}' (known: {', '.join(SHAPES)})")
-    if spec.unit not in UNITS:
-        raise HarnessError(f"unknown ramp unit '{spec.unit}' (known: {', '.join(UNITS)})")
+    for unit in (spec.unit, spec.unit_of("start")):
+        if unit not in UNITS:
+            raise HarnessError(f"unknown ramp unit '{unit}' (known: {', '.join(UNITS)})")
     for name in ("start_P", "stop_P", "start_B", "stop_B"):
         value = getattr(spec, name)
         if not (value > 0 and math.isfinite(value)):
             raise HarnessError(f"ramp {name} must be positive and finite, got {value:g}")
 
 
-def uniform_spec(shape, start, stop, unit="s"):
+def uniform_spec(shape, start, stop, unit="s", start_unit=None):
     """The same start ramp and the same stop ramp for both drives."""
-    return RampSpec(shape, start, stop, start, stop, unit)
+    return RampSpec(shape, start, stop, start, stop, unit, start_unit)
 
 
 @dataclass(frozen=True)
@@ -136,7 +142,7 @@ def _moves(spec, travel, frequencies, zeta):
         for which in ("start", "stop"):
             value = getattr(spec, f"{which}_{drive}")
             f = frequencies.get((drive, which))
-            duration = value / f if spec.unit == "period" else value
+            duration = value / f if spec.unit_of(which) == "period" else value
             ends.append(transition(spec.shape, duration, f, zeta))
         moves[drive] = drive_move(D, V, ends[0], reversed_transition(ends[1]))
     return moves
@@ -152,7 +158,7 @@ def _windows(move, spec, frequencies, drive, zeta):
 def _moves_window_length(spec, frequencies, drive, which, zeta):
     value = getattr(spec, f"{which}_{drive}")
     f = frequencies.get((drive, which))
-    duration = value / f if spec.unit == "period" else value
+    duration = value / f if spec.unit_of(which) == "period" else value
     return transition(spec.shape, duration, f, zeta)[-1][0]
 
 

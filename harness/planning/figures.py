@@ -1,6 +1,6 @@
 """Figures of the planner: a planned profile against the naive 0.2 s ramps
 (drives, u_tip, u_dyn, a_tip against time), the robustness curves, and the
-residual vibration against the stop ramp for a sweep with the lines R = k / f1.
+Table 1 comparison of naive, period-timed and planned ramps.
 """
 
 import matplotlib
@@ -64,52 +64,6 @@ def draw_robustness(curves, path, title):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
     fig.suptitle(title, fontsize=10)
-    return _save(fig, path)
-
-
-def draw_stop_ramp_map(rows, key, f1_stop, path, title, ks=(1, 2, 3)):
-    """Residual against the stop ramp R, one line per (shape, other axis
-    values) group, with vertical lines at R = k / f1 of the stop."""
-    fig, ax = plt.subplots(figsize=(7.0, 4.6), constrained_layout=True)
-    groups = {}
-    for r in rows:
-        groups.setdefault(r["group"], []).append(r)
-    for label, members in groups.items():
-        members.sort(key=lambda r: r["stop_ramp"])
-        shape = label.split()[0]
-        ax.plot([r["stop_ramp"] for r in members], [max(r[key], 1e-7) * 1e3 for r in members], "o-", ms=3,
-                label=label, color=SHAPE_COLOURS.get(shape))
-    R_max = max(r["stop_ramp"] for r in rows)
-    for k in ks:
-        R = k / f1_stop
-        if R <= R_max * 1.05:
-            ax.axvline(R, color="k", lw=0.8, ls=":")
-            ax.text(R, 1.0, f" R = {k}/f1", transform=ax.get_xaxis_transform(), va="top", fontsize=8)
-    ax.set_yscale("log")
-    ax.set_xlabel(f"stop ramp R [s] (f1 at the stop = {f1_stop:.3f} Hz)")
-    ax.set_ylabel("peak-to-peak u_dyn after the stop [mm]")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
-    ax.set_title(title, fontsize=10)
-    return _save(fig, path)
-
-
-def draw_stop_ramp_heatmap(R_values, y_values, grid, f1_stop, path, title, y_label, ks=(1, 2, 3)):
-    """grid[i, j]: residual [m] at y_values[i], R_values[j]; lines R = k / f1."""
-    fig, ax = plt.subplots(figsize=(7.0, 4.6), constrained_layout=True)
-    R = np.asarray(R_values)
-    Y = np.asarray(y_values)
-    data = np.log10(np.maximum(np.asarray(grid) * 1e3, 1e-4))
-    mesh = ax.pcolormesh(_edges(R), _edges(Y), np.ma.masked_invalid(data), cmap="viridis", shading="flat")
-    bar = fig.colorbar(mesh, ax=ax)
-    bar.set_label("log10 peak-to-peak u_dyn after the stop [mm]")
-    for k in ks:
-        if k / f1_stop <= R.max() * 1.05:
-            ax.axvline(k / f1_stop, color="w", lw=1.0, ls="--")
-            ax.text(k / f1_stop, 1.0, f" {k}/f1", transform=ax.get_xaxis_transform(), va="bottom", fontsize=8)
-    ax.set_xlabel("stop ramp R [s]")
-    ax.set_ylabel(y_label)
-    ax.set_title(title, fontsize=10)
     return _save(fig, path)
 
 

@@ -41,6 +41,10 @@ METRIC_KEYS = tuple(key for key, _, _, _ in METRICS)
 TIME_KEY = "time_to_destination"
 DEFAULT_VIBRATION = "u_dyn_peak_motion"
 DRIVES = ("v_P", "v_B")
+# Axes of the rest-to-rest profiles (harness.motion.rest_to_rest): with any of
+# them the runs start and end at rest, with these ramps on both drives.
+PROFILE_AXES = ("shape", "start_ramp", "stop_ramp")
+TEXT_AXES = ("shape",)
 
 
 # ------------------------------------------------------------------ the grid
@@ -81,6 +85,8 @@ def parse_set_axes(assignments):
             raise HarnessError(f"--set expects NAME=VALUES, got '{text}'")
         if name in DRIVES:
             raise HarnessError(f"{name} is a drive: give it with --{name.replace('_', '')}")
+        if name in PROFILE_AXES:
+            raise HarnessError(f"{name} is a profile axis: give it with --{name.replace('_', '-')}")
         axes[name] = parse_axis(name, values)
     return axes
 
@@ -133,7 +139,7 @@ def _typed_overrides(fmu, names, values):
     """FMU start values of one point, checked by the harness's own --set parser."""
     texts = []
     for name, value in zip(names, values):
-        if name in DRIVES:
+        if name in DRIVES or name in PROFILE_AXES:
             continue
         variable = fmu.parameters.get(name)
         integral = variable is not None and variable.type in ("Integer", "Enumeration", "Boolean")
@@ -141,11 +147,15 @@ def _typed_overrides(fmu, names, values):
     return parse_assignments(fmu, texts)
 
 
-def plan_points(fmu, names, points, start, dest, tip0, ramp, settle):
+def plan_points(fmu, names, points, start, dest, tip0, ramp, settle, units=None):
     """[(Motion or None, unreachable reason or None)] for every point.
     A geometry off the boom is bad input (HarnessError); a destination the
-    drives never reach is a result."""
+    drives never reach is a result. With profile axes (`units` = (start unit,
+    stop unit)) each point is a rest-to-rest motion over the distances of its
+    constant-speed motion; a motion no rest-to-rest profile can do (the mass
+    crossing the joint while the beam moves) is a result too."""
     plans = []
+    frequency_maps = {}
     for values in points:
         point = dict(zip(names, values))
         overrides = _typed_overrides(fmu, names, values)
@@ -163,13 +173,51 @@ def plan_points(fmu, names, points, start, dest, tip0, ramp, settle):
         except HarnessError as exc:
             plans.append((None, str(exc)))
             continue
-        motion = plan_motion(label, v_P, v_B, x0, dest, tip, parameters, ramp, settle, overrides)
+        if units is None:
+            motion = plan_motion(label, v_P, v_B, x0, dest, tip, parameters, ramp, settle, overrides)
+        else:
+            try:
+                motion = _profile_motion(fmu, label, point, v_P, v_B, x0, dest, tip, parameters, settle,
+                                         overrides, units, frequency_maps)
+            except HarnessError as exc:
+                plans.append((None, str(exc)))
+                continue
         plans.append((motion, None))
     return plans
 
 
+def _profile_motion(fmu, label, point, v_P, v_B, x0, dest, tip, parameters, settle, overrides, units,
+                    frequency_maps):
+    from harness.motion.rest_to_rest import drive_distances, rest_to_rest_motion, uniform_spec
+    travel = drive_distances(v_P, v_B, x0, dest, tip, parameters)
+    spec = uniform_spec(point.get("shape", "linear"), point["start_ramp"], point["stop_ramp"], units[1], units[0])
+    frequency_at = None
+    if spec.needs_frequency():
+        frequency_at = frequency_map(fmu, overrides, travel, parameters["L1"], frequency_maps)
+    motion, _, _ = rest_to_rest_motion(label, spec, travel, parameters, frequency_at, settle, overrides,
+                                       float(parameters.get("zeta", 0.0) or 0.0))
+    return motion
+
+
+def frequency_map(fmu, overrides, travel, L1, cache):
+    """The f1 map of one travel and one set of parameters, made once."""
+    from harness.master.frequency import FrequencyLookup, FrequencyMap
+    key = (tuple(sorted(overrides.items())), travel)
+    if key not in cache:
+        lookup = FrequencyLookup(fmu, overrides)
+        L2e0 = travel.tip0 - L1
+        L2e1 = L2e0 + travel.D_B
+        x1 = travel.start + travel.D_P + (travel.D_B if travel.telescopic else 0.0)
+        own = (travel.start - L2e0, x1 - L2e1) if travel.telescopic else (travel.start, x1)
+        try:
+            cache[key] = FrequencyMap(lookup, (L2e0, L2e1), own, travel.telescopic)
+        finally:
+            lookup.close()
+    return cache[key]
+
+
 def run_label(point):
-    return " ".join(f"{n}={v:g}" for n, v in point.items())
+    return " ".join(f"{n}={v}" if n in TEXT_AXES else f"{n}={v:g}" for n, v in point.items())
 
 
 # ------------------------------------------------------------------ rows and files
@@ -177,13 +225,17 @@ def columns(names):
     return list(names) + ["status"] + list(METRIC_KEYS) + ["error"]
 
 
+def _axis_literal(name, value):
+    return str(value) if name in TEXT_AXES else repr(float(value))
+
+
 def point_key(names, row):
     """Identity of a run for resuming: its axis values, exactly as written."""
-    return tuple(repr(float(row[n])) for n in names)
+    return tuple(_axis_literal(n, row[n]) for n in names)
 
 
 def result_row(names, values, status, metrics=None, error=""):
-    row = dict(zip(names, (float(v) for v in values)))
+    row = {n: (str(v) if n in TEXT_AXES else float(v)) for n, v in zip(names, values)}
     row["status"] = status
     for key in METRIC_KEYS:
         row[key] = float(metrics[key]) if metrics else float("nan")
@@ -206,7 +258,7 @@ def read_rows(path):
         reader = csv.DictReader(f)
         rows = []
         for raw in reader:
-            rows.append({k: (v if k in ("status", "error") else float(v)) for k, v in raw.items()})
+            rows.append({k: (v if k in ("status", "error") + TEXT_AXES else float(v)) for k, v in raw.items()})
         return reader.fieldnames or [], rows
 
 
@@ -248,9 +300,14 @@ def load_previous(out, settings, keys):
 # ------------------------------------------------------------------ the driver
 def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, start=None, dest=None,
               tip0=None, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, scheduler=None, workers=None,
-              batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True):
+              batch=None, vibration=DEFAULT_VIBRATION, progress=True, batch_function=None, figures=True,
+              shapes=None, start_ramps=None, stop_ramps=None, start_unit="s", stop_unit="s"):
     """Run (or finish) one sweep and write its files. Returns a summary dict
-    with the rows, the Pareto rows and the paths written."""
+    with the rows, the Pareto rows and the paths written.
+
+    Any of shapes, start_ramps, stop_ramps (texts like the other axes; shapes
+    a list of ramp shapes) makes the runs rest-to-rest profiles with those
+    ramps on both drives; units "s" or "period" (of the local f1)."""
     from harness.sweep import cluster, pareto
     if dest is None:
         raise HarnessError("give the destination of the mass with --dest")
@@ -262,14 +319,19 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
         raise HarnessError(f"--batch must be at least 1, got {batch}")
     axes = {"v_P": parse_axis("--vP", vP), "v_B": parse_axis("--vB", vB)}
     axes.update(parse_set_axes(assignments))
+    units = None
+    if shapes is not None or start_ramps is not None or stop_ramps is not None:
+        units = _profile_axes(axes, shapes, start_ramps, stop_ramps, start_unit, stop_unit, ramp)
     listed = read_list(list_path) if list_path else None
     names, points = grid_points(axes, listed)
 
     fmu = load_fmu(fmu_path)
-    plans = plan_points(fmu, names, points, start, dest, tip0, ramp, settle)
+    plans = plan_points(fmu, names, points, start, dest, tip0, ramp, settle, units)
     payload = cluster.fmu_payload(fmu_path)
     settings = _settings(payload[0], names, start, dest, tip0, ramp, settle)
-    keys = [tuple(repr(float(v)) for v in values) for values in points]
+    if units is not None:
+        settings["ramp_units"] = list(units)
+    keys = [tuple(_axis_literal(n, v) for n, v in zip(names, values)) for values in points]
     if len(set(keys)) != len(keys):
         raise HarnessError("the grid repeats a run (the same values twice)")
     done = load_previous(out, settings, set(keys))
@@ -324,9 +386,48 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
     drawn = []
     if figures:
         from harness.sweep.maps import draw_sweep
-        drawn = draw_sweep(rows, names, front, vibration, out)
+        f1_stop = _f1_at_stop(fmu, plans) if units is not None else None
+        drawn = draw_sweep(rows, names, front, vibration, out, f1_stop=f1_stop)
     return {"rows": rows, "front": front, "names": names, "paths": [csv_path, pareto_path] + drawn,
             "executed": len(pending)}
+
+
+def _f1_at_stop(fmu, plans):
+    """f1 where the first planned run stops (the map's lines R = k / f1)."""
+    from harness.master.frequency import FrequencyLookup
+    motion = next((m for m, _ in plans if m is not None), None)
+    if motion is None:
+        return None
+    t = [r[0] for r in motion.table]
+    v_B = [r[2] for r in motion.table]
+    D_B = sum(0.5 * (v_B[k] + v_B[k + 1]) * (t[k + 1] - t[k]) for k in range(len(t) - 1))
+    overrides = {k: v for k, v in motion.parameters.items() if k not in ("L2e0", "xP0")}
+    lookup = FrequencyLookup(fmu, overrides)
+    try:
+        return lookup(motion.parameters["L2e0"] + D_B, motion.dest)
+    finally:
+        lookup.close()
+
+
+def _profile_axes(axes, shapes, start_ramps, stop_ramps, start_unit, stop_unit, ramp):
+    from harness.motion.ramps import SHAPES
+    from harness.motion.rest_to_rest import UNITS
+    for option, unit in (("--start-unit", start_unit), ("--stop-unit", stop_unit)):
+        if unit not in UNITS:
+            raise HarnessError(f"{option} must be one of {', '.join(UNITS)}, got '{unit}'")
+    names = [s.strip() for s in str(shapes or "linear").split(",") if s.strip()]
+    for name in names:
+        if name not in SHAPES:
+            raise HarnessError(f"unknown ramp shape '{name}' in --shape (known: {', '.join(SHAPES)})")
+    if not names:
+        raise HarnessError("empty grid: no value for --shape")
+    axes["shape"] = names
+    for key, option, text in (("start_ramp", "--start-ramp", start_ramps), ("stop_ramp", "--stop-ramp", stop_ramps)):
+        values = parse_axis(option, text if text is not None else repr(ramp))
+        if any(v <= 0 for v in values):
+            raise HarnessError(f"{option} values must be positive, got '{text}'")
+        axes[key] = values
+    return start_unit, stop_unit
 
 
 class _no_client:
@@ -350,7 +451,8 @@ def summary_text(result):
 def sweep_command(a):
     """CLI entry: exit 0, or 1 when some runs failed (they are in sweep.csv)."""
     result = run_sweep(a.fmu, a.out, a.vP, a.vB, a.set, a.list, a.start, a.dest, a.tip0, a.ramp, a.settle,
-                       a.scheduler, a.workers, a.batch, a.vibration)
+                       a.scheduler, a.workers, a.batch, a.vibration, shapes=a.shape, start_ramps=a.start_ramp,
+                       stop_ramps=a.stop_ramp, start_unit=a.start_unit, stop_unit=a.stop_unit)
     text, failed = summary_text(result)
     print(text)
     if failed:

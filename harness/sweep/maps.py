@@ -27,7 +27,8 @@ def _slice(rows, names):
     first = {n: rows[0][n] for n in others}
     picked = [r for r in rows if all(r[n] == first[n] for n in others)]
     varying = [n for n in others if len({r[n] for r in rows}) > 1]
-    note = ", ".join(f"{n} = {first[n]:g}" for n in others)
+    note = ", ".join(f"{n} = {first[n]:g}" if isinstance(first[n], float) else f"{n} = {first[n]}"
+                     for n in others)
     return picked, (f" ({note})" if varying or note else "")
 
 
@@ -138,12 +139,16 @@ def _save(fig, path):
     plt.close(fig)
 
 
-def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destination"):
-    """Every map and the front figure; returns their paths."""
+def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destination", f1_stop=None):
+    """Every map and the front figure; returns their paths. A sweep over stop
+    ramps also gets the residual against the stop ramp (harness.sweep.ramp_maps)."""
     rows = [r for r in rows if r is not None]
     paths = []
     if not rows:
         return paths
+    if "stop_ramp" in names and len({r["stop_ramp"] for r in rows}) > 1 and f1_stop:
+        from harness.sweep.ramp_maps import STOP_RAMP_MAP, draw_stop_ramp_map
+        paths.append(draw_stop_ramp_map(rows, names, f1_stop, os.path.join(out, STOP_RAMP_MAP)))
     for key, label, unit, factor in METRICS:
         paths.append(draw_map(rows, names, key, label, unit, factor, front, vibration_key,
                               os.path.join(out, f"sweep_map_{key}.png")))
