@@ -63,6 +63,12 @@ def build_parser():
     p.add_argument("--csv", help="also write the run's series to this CSV")
     _sweep_parser(sub)
     _plan_parser(sub)
+    p = sub.add_parser("quiet", help="Table 1 from rest to rest: naive 0.2 s ramps, one-period ramps and the "
+                                     "planner's profile per case; out/quiet/ (read by validate's report)")
+    _common(p, windows=False)
+    p.add_argument("--budget", type=int, help="planner runs per case (default 12)")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
     return parser
 
 
@@ -167,13 +173,25 @@ def _sweep(a):
     return sweep_command(a)
 
 
+def _quiet(a):
+    from harness.planning.cases import CASE_BUDGET, QUIET_DIR, QUIET_CSV, run_quiet_cases
+    import os
+    if a.budget is not None and a.budget < 8:
+        raise HarnessError(f"--budget must be at least 8 runs per case, got {a.budget}")
+    if a.workers is not None and a.workers < 0:
+        raise HarnessError(f"--workers must be 0 (serial) or more, got {a.workers}")
+    run_quiet_cases(a.fmu, a.out, a.workers, a.scheduler, a.budget or CASE_BUDGET)
+    print(os.path.join(a.out, QUIET_DIR, QUIET_CSV))
+    return 0
+
+
 def _plan(a):
     from harness.planning.job import plan_command
     return plan_command(a)
 
 
 COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep,
-            "plan": _plan}
+            "plan": _plan, "quiet": _quiet}
 
 
 def main(argv=None):

@@ -5,6 +5,7 @@ import os
 from harness.motion.geometry import JOINT_OFFSET
 from harness.paper.cases import CASES
 from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
+from harness.planning.report import quiet_section
 from harness.sweep.report import sweep_section
 from harness.io import write_text
 from harness.motion.metrics import METRICS
@@ -264,6 +265,7 @@ def render_report(validation, out):
               "comparison in the settle window after the stop (formulation 1):", "",
               _formulation_table(validation), ""]
     lines += sweep_section(out)
+    lines += quiet_section(out)
     lines += _validation_section(validation)
     return "\n".join(lines) + "\n"
 

@@ -119,6 +119,11 @@ def drive_distances(v_P, v_B, start, dest, tip0, geometry):
     D_P = dest - x0 - (D_B if telescopic else 0.0)
     if abs(D_P) < 1e-9:
         D_P = 0.0
+    if v_P == 0 and abs(D_P) <= 2 * STOP_MARGIN:
+        # The mass rides with the telescopic beam (MOTB-PFM-4, MOTB-PBM-4); it
+        # arrives where the beam takes it, the stop margin (and the start just
+        # past the joint) short of the destination.
+        dest, D_P = x0 + D_B, 0.0
     if D_P != 0 and v_P == 0:
         raise HarnessError(f"the mass must travel {D_P:g} m on its beam but v_P = 0")
     if D_P * v_P < 0:

@@ -73,3 +73,35 @@ def _edges(values):
         return np.array([v[0] - 0.5, v[0] + 0.5])
     mid = (v[:-1] + v[1:]) / 2
     return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+
+
+VARIANT_COLOURS = {"naive": "0.6", "one period": "tab:blue", "planned": "tab:red"}
+
+
+def draw_cases(rows, path):
+    """Grouped bars per Table 1 case: time to destination, vibration during
+    the motion and after the stop, for each variant."""
+    cases = list(dict.fromkeys(r["case"] for r in rows))
+    variants = list(dict.fromkeys(r["variant"] for r in rows))
+    by = {(r["case"], r["variant"]): r for r in rows}
+    panels = (("time_to_destination", "time to destination [s]", 1.0, False),
+              ("u_dyn_p2p_motion", "p-p u_dyn during the motion [mm]", 1e3, True),
+              ("u_dyn_p2p_settle", "p-p u_dyn after the stop [mm]", 1e3, True))
+    fig, axes = plt.subplots(3, 1, figsize=(9.5, 8.5), sharex=True, constrained_layout=True)
+    x = np.arange(len(cases))
+    width = 0.8 / max(1, len(variants))
+    for ax, (key, label, factor, log) in zip(axes, panels):
+        for k, variant in enumerate(variants):
+            values = [by[(c, variant)][key] * factor for c in cases]
+            ax.bar(x + (k - (len(variants) - 1) / 2) * width, values, width, label=variant,
+                   color=VARIANT_COLOURS.get(variant))
+        ax.set_ylabel(label)
+        if log:
+            ax.set_yscale("log")
+        ax.grid(alpha=0.3, axis="y", which="both")
+    axes[0].legend(fontsize=8, ncol=3)
+    axes[-1].set_xticks(x)
+    axes[-1].set_xticklabels(cases, rotation=45, ha="right", fontsize=8)
+    axes[0].set_title("Table 1 from rest to rest: naive 0.2 s ramps, one-period ramps, planned profile",
+                      fontsize=10)
+    return _save(fig, path)
