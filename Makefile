@@ -1,7 +1,7 @@
 # TelescopicBeam: the two commands of the README, each doing its own set-up on
 # a fresh Debian machine (as root): Debian packages, .venv, the FMU build.
 #
-#   make demo    build the FMU, run the paper's Table 1, figures and validation (results/)
+#   make demo    build the FMU, run the paper's Table 1, figures, sweeps, a plan and validation (results/)
 #   make test    C++ unit tests (ctest), pytest, then the ASan/UBSan build and the fuzzers
 #   make bench   benchmarks (results/bench.md)
 #
@@ -57,11 +57,17 @@ fmu: venv $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
-# The sweep runs before validate so that report.md includes its map (issue 6).
+# The sweeps, the plan and the quiet cases run before validate so that
+# report.md includes their maps, tables and curves.
 demo: fmu
 	$(VENV_PYTHON) -m harness table
 	$(VENV_PYTHON) -m harness figures
 	$(VENV_PYTHON) -m harness sweep --start 18.5 --dest 15.5 --tip0 18.5 --vP=-2:0:9 --vB=-0.5:0.5:9 --out results/sweep
+	$(VENV_PYTHON) -m harness plan MOTB-PBM-3 --robustness --out results/plan
+	$(VENV_PYTHON) -m harness quiet --out results
+	$(VENV_PYTHON) -m harness sweep --start 18.5 --dest 15.5 --tip0 18.5 --vP=-1.5 --vB=0 \
+	  --shape linear,scurve,zv,zvd --start-ramp 2 --start-unit period --stop-ramp 0.2:3.0:15 --settle 2 \
+	  --out results/ramp_sweep
 	$(VENV_PYTHON) -m harness validate
 
 test: test-unit test-python test-sanitize

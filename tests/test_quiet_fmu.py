@@ -128,3 +128,19 @@ def test_sweep_over_ramp_shapes_and_stop_ramps(fmu_path, tmp_path):
     again = run_sweep(fmu_path, str(tmp_path), figures=False, **args)
     assert again["executed"] == 0
     assert [r["shape"] for r in again["rows"]] == [r["shape"] for r in result["rows"]]
+
+
+def test_plan_over_a_range_of_m_P_takes_the_worst(fmu_path, tmp_path, capsys):
+    import json
+    code = main(["plan", "--fmu", fmu_path, "--workers", "0", "--out", str(tmp_path), "--start", "18.5",
+                 "--dest", "17.5", "--tip0", "18.5", "--shapes", "zv", "--budget", "4", "--residual", "50",
+                 "--mP-range", "300:500"])
+    assert code == 0, capsys.readouterr().err
+    summary = json.loads((tmp_path / "plan.json").read_text())
+    assert summary["request"]["m_P_values"] == [300.0, 400.0, 500.0]
+    planned = summary["planned"]
+    # the limited value is the worst over the three masses; the ramps are timed
+    # to the middle mass (the run the figures of merit come from), so the ends
+    # of the range, mistimed, leave more
+    assert planned["limited_values"]["u_dyn_p2p_settle"] > 1.2 * planned["figures_of_merit"]["u_dyn_p2p_settle"]
+    assert summary["request"]["overrides"]["m_P"] == 400.0
