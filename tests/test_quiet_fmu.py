@@ -2,8 +2,6 @@
 0.2 s ramp, the f1 look-ups the ramps are timed with, and the `plan` command's
 refusals and its infeasible answer."""
 
-import math
-
 import pytest
 
 from harness.cli import main

@@ -20,7 +20,7 @@ below a millisecond. The f1 values come from a callable frequency_at(L2e, x_P),
 which the master side provides (harness.master.frequency); motion knows no FMU.
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 import math
 
 from harness.errors import HarnessError
@@ -219,7 +219,3 @@ def rest_to_rest_motion(name, spec, travel, geometry, frequency_at=None, settle=
 
 def _sign(x):
     return 1.0 if x > 0 else (-1.0 if x < 0 else 0.0)
-
-
-def with_settle(motion, settle):
-    return replace(motion, settle=settle)

@@ -22,7 +22,6 @@ import sys
 from harness.errors import HarnessError
 from harness.io import write_text
 from harness.master.simulate import load_fmu, parse_assignments, run_parameters, simulate_motion
-from harness.motion.metrics import figures_of_merit
 from harness.motion.ramps import SHAPES
 from harness.motion.moves import TABLE_DTYPE
 from harness.planning.evaluate import Evaluator
