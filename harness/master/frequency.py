@@ -10,6 +10,7 @@ for (to 0.1 mm), since a profile asks for the same ends several times.
 import contextlib
 
 from harness.errors import HarnessError
+from harness.master.fmu_log import instantiate, messages_into
 
 # Configurations closer than this share a look-up: f1 changes by less than
 # 1e-5 Hz per 0.1 mm of the mass or the beam.
@@ -26,9 +27,6 @@ class FrequencyLookup:
         self.instance = None
         self.messages = []
 
-    def _logger(self, component, instance, status, category, message):
-        self.messages.append((status, message.decode("utf-8", "replace")))
-
     def __call__(self, L2e, x_P):
         key = (round(L2e / POSITION_GRID), round(x_P / POSITION_GRID))
         if key not in self.cache:
@@ -36,25 +34,10 @@ class FrequencyLookup:
         return self.cache[key]
 
     def _read(self, L2e, x_P):
-        from fmpy import instantiate_fmu
-        from fmpy.simulation import apply_start_values
-        md = self.fmu.model_description
-        vr = {v.name: v.valueReference for v in md.modelVariables}
         self.messages.clear()
         try:
-            if self.instance is None:
-                self.instance = instantiate_fmu(self.fmu.unzipdir, md, "CoSimulation", logger=self._logger)
-            else:
-                self.instance.reset()
-            inst = self.instance
-            values = dict(self.overrides)
-            values.update({"L2e0": L2e, "xP0": x_P})
-            apply_start_values(inst, md, values)  # parameters: before initialization
-            inst.setupExperiment(startTime=0.0)
-            inst.enterInitializationMode()
-            inst.exitInitializationMode()
-            f1 = inst.getReal([vr["f1"]])[0]
-            inst.terminate()
+            with messages_into(self.messages):
+                return self._initialize_and_read(L2e, x_P)
         except Exception as exc:
             with contextlib.suppress(Exception):
                 self.instance.freeInstance()
@@ -62,6 +45,23 @@ class FrequencyLookup:
             errors = [m for s, m in self.messages if s >= 3]
             detail = errors[-1] if errors else str(exc)
             raise HarnessError(f"FMU cannot give f1 at L2e = {L2e:g} m, x_P = {x_P:g} m: {detail}") from None
+
+    def _initialize_and_read(self, L2e, x_P):
+        from fmpy.simulation import apply_start_values
+        md = self.fmu.model_description
+        if self.instance is None:
+            self.instance = instantiate(self.fmu.unzipdir, md)
+        else:
+            self.instance.reset()
+        inst = self.instance
+        values = dict(self.overrides)
+        values.update({"L2e0": L2e, "xP0": x_P})
+        apply_start_values(inst, md, values)  # parameters: before initialization
+        inst.setupExperiment(startTime=0.0)
+        inst.enterInitializationMode()
+        inst.exitInitializationMode()
+        f1 = inst.getReal([next(v.valueReference for v in md.modelVariables if v.name == "f1")])[0]
+        inst.terminate()
         return float(f1)
 
     def close(self):

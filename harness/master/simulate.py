@@ -20,6 +20,7 @@ import shutil
 import numpy as np
 
 from harness.errors import HarnessError
+from harness.master.fmu_log import instantiate, messages_into
 from harness.master.profile_master import run_profile
 from harness.motion.profiles import drive_table, motion_profile, sample_drives
 
@@ -129,27 +130,25 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     each time, then the FMU's outputs.
 
     `instance`: an fmpy FMU2Slave in the Instantiated state to run on (kept
-    afterwards, terminated; its logger should append (status, text) to
-    `messages`); by default a new instance is made and freed.
+    afterwards, terminated), made by harness.master.fmu_log.instantiate; the
+    run's messages (status, text) are appended to `messages`. By default a
+    new instance is made and freed.
     `sample_and_hold`: feed the table as fmpy's input tables do (each change
     seen one step late), to show what the exact profile changes."""
-    from fmpy import instantiate_fmu
     profile = motion_profile(motion, step, sample_and_hold)
     own = instance is None
-    if own:
+    if own or messages is None:
         messages = []
-
-        def logger(component, name, status, category, message):
-            messages.append((status, message.decode("utf-8", "replace")))
 
     def errors():
         return [m for s, m in messages if s >= 3]
 
     try:
-        if own:
-            instance = instantiate_fmu(fmu.unzipdir, fmu.model_description, "CoSimulation", logger=logger)
-        result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), fmu.outputs,
-                             errors)
+        with messages_into(messages):
+            if own:
+                instance = instantiate(fmu.unzipdir, fmu.model_description)
+            result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), fmu.outputs,
+                                 errors)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         logged = errors()
         detail = logged[-1] if logged else str(exc) or type(exc).__name__

@@ -25,6 +25,7 @@ import zipfile
 
 from harness.errors import HarnessError
 from harness.motion.metrics import figures_of_merit
+from harness.master.fmu_log import instantiate, messages_into
 from harness.master.simulate import COMMUNICATION_STEP, load_fmu, simulate_motion
 
 CONNECT_TIMEOUT = 5  # s, for a scheduler address
@@ -47,15 +48,11 @@ class _Worker:
         self.fresh = False
         self.messages = []
 
-    def _logger(self, component, instance, status, category, message):
-        self.messages.append((status, message.decode("utf-8", "replace")))
-
     def _ready_instance(self):
         """The instance, reset to the Instantiated state (fmi2Reset) unless new."""
-        from fmpy import instantiate_fmu
         if self.instance is None:
-            self.instance = instantiate_fmu(self.fmu.unzipdir, self.fmu.model_description, "CoSimulation",
-                                            logger=self._logger)
+            with messages_into(self.messages):
+                self.instance = instantiate(self.fmu.unzipdir, self.fmu.model_description)
         elif not self.fresh:
             self.instance.reset()
         self.fresh = False
