@@ -10,7 +10,7 @@ for (to 0.1 mm), since a profile asks for the same ends several times.
 import contextlib
 
 from harness.errors import HarnessError
-from harness.master.fmu_log import instantiate, messages_into
+from harness.master.profile_master import instantiate, release
 
 # Configurations closer than this share a look-up: f1 changes by less than
 # 1e-5 Hz per 0.1 mm of the mass or the beam.
@@ -36,12 +36,9 @@ class FrequencyLookup:
     def _read(self, L2e, x_P):
         self.messages.clear()
         try:
-            with messages_into(self.messages):
-                return self._initialize_and_read(L2e, x_P)
+            return self._initialize_and_read(L2e, x_P)
         except Exception as exc:
-            with contextlib.suppress(Exception):
-                self.instance.freeInstance()
-            self.instance = None
+            self.close()
             errors = [m for s, m in self.messages if s >= 3]
             detail = errors[-1] if errors else str(exc)
             raise HarnessError(f"FMU cannot give f1 at L2e = {L2e:g} m, x_P = {x_P:g} m: {detail}") from None
@@ -50,7 +47,7 @@ class FrequencyLookup:
         from fmpy.simulation import apply_start_values
         md = self.fmu.model_description
         if self.instance is None:
-            self.instance = instantiate(self.fmu.unzipdir, md)
+            self.instance = instantiate(self.fmu.unzipdir, md, self.messages)
         else:
             self.instance.reset()
         inst = self.instance
@@ -67,7 +64,7 @@ class FrequencyLookup:
     def close(self):
         if self.instance is not None:
             with contextlib.suppress(Exception):
-                self.instance.freeInstance()
+                release(self.instance)
             self.instance = None
 
 
