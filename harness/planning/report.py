@@ -86,8 +86,8 @@ def conclusion_paragraphs(rows, settings):
         f"planned profiles meet all the limits), and {1 / hi_m:.2g} to {1 / lo_m:.2g} of the naive vibration "
         f"during the motion, for {min(extra):.2f} to {max(extra):.2f} s more time to destination. Most of that "
         "time is the drives' acceleration limits, which the naive ramps break (up to "
-        f"{max(by[(c.name, 'naive')]['accel_P'] for c in CASES):.3g} m/s^2 on the mass drive): the one-period "
-        "ramps and the planned ones are within them.")
+        f"{max(by[(c.name, 'naive')]['accel_P'] for c in CASES):.3g} m/s^2 on the mass drive). "
+        + _within_limits_sentence(by, settings))
     m_same, m_against, m_n = motion["planned"]
     n_same, n_against, n_n = motion["naive"]
     r_same, r_against, r_n = residual["planned"]
@@ -105,6 +105,24 @@ def conclusion_paragraphs(rows, settings):
           f"leaves the largest residual in {r_same} of {r_n} groups and the opposite directions the smallest "
           f"in {r_against} of {r_n}, all of them within the limit. " + _lever_sentence(rows))
     return text
+
+
+def _within_limits_sentence(by, settings):
+    limits = settings.get("limits", {})
+    a_P, a_B = limits.get("a_P", float("inf")), limits.get("a_B", float("inf"))
+    over = [c.name for c in CASES if (c.name, "one period") in by
+            and (by[(c.name, "one period")]["accel_P"] > a_P * (1 + 1e-9)
+                 or by[(c.name, "one period")]["accel_B"] > a_B * (1 + 1e-9))]
+    planned_ok = all(by[(c.name, "planned")]["accel_P"] <= a_P * (1 + 1e-9) and
+                     by[(c.name, "planned")]["accel_B"] <= a_B * (1 + 1e-9) for c in CASES if (c.name, "planned") in by)
+    text = "The planned profiles are within them" if planned_ok else "Not every planned profile is within them"
+    if over:
+        worst = max(max(by[(n, "one period")]["accel_P"] / a_P, by[(n, "one period")]["accel_B"] / a_B)
+                    for n in over)
+        return (text + f"; the one-period ramps are not in {len(over)} cases ({', '.join(over)}): one period "
+                f"of their boom is too short a ramp for the acceleration limits, by up to "
+                f"{100 * (worst - 1):.2g} %.")
+    return text + ", and so are the one-period ramps."
 
 
 def _lever_sentence(rows):
