@@ -187,10 +187,8 @@ def _robustness_words(curves):
     parts = [f"{s} {nominal[s] * 1e3:.2g} mm at the nominal m_P, {worst[s] * 1e3:.2g} mm at worst" for s in order]
     floor = min(p[1] for per_shape in curves.values() for pts in per_shape.values() for p in pts)
     return ("Over m_P -30..+30 %: " + "; ".join(parts) + ". The flattest curve is the most robust shaper. "
-            f"No curve goes below about {floor * 1e3:.2g} mm: that residual is not the ramps' doing but the "
-            "forcing the ramps do not shape (the static deflection changes along the path, and its second "
-            "time derivative drives the mode during the cruise too), plus a little of the higher modes; "
-            "docs/quiet_motion.md has the measurement.")
+            f"No curve goes below about {floor * 1e3:.2g} mm here, less than the ramps' timing accounts for: "
+            "docs/quiet_motion.md has what that floor is made of and how it depends on the motion.")
 
 
 def quiet_section(out):

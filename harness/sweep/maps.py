@@ -149,7 +149,10 @@ def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destina
     if "stop_ramp" in names and len({r["stop_ramp"] for r in rows}) > 1 and f1_stop:
         from harness.sweep.ramp_maps import STOP_RAMP_MAP, draw_stop_ramp_map
         paths.append(draw_stop_ramp_map(rows, names, f1_stop, os.path.join(out, STOP_RAMP_MAP)))
+    one_cell = len({r["v_P"] for r in rows}) == 1 and len({r["v_B"] for r in rows}) == 1
     for key, label, unit, factor in METRICS:
+        if one_cell:
+            break  # one (v_P, v_B) cell: a map of it says nothing (a ramp sweep, say)
         paths.append(draw_map(rows, names, key, label, unit, factor, front, vibration_key,
                               os.path.join(out, f"sweep_map_{key}.png")))
     paths.append(draw_front(rows, front, time_key, vibration_key, os.path.join(out, "sweep_pareto.png")))
