@@ -85,7 +85,44 @@ def build_parser():
                    help="an FMU parameter (repeatable)")
     p.add_argument("--csv", help="also write the run's series to this CSV")
     _sweep_parser(sub)
+    _plan_parser(sub)
+    p = sub.add_parser("quiet", help="Table 1 from rest to rest: naive 0.2 s ramps, one-period ramps and the "
+                                     "planner's profile per case; out/quiet/ (read by validate's report)")
+    _common(p, windows=False)
+    p.add_argument("--budget", type=int, help="planner runs per case (default 12)")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
     return parser
+
+
+def _plan_parser(sub):
+    from harness.planning.problem import Limits
+    DEFAULTS = vars(Limits())
+    p = sub.add_parser("plan", help="the fastest rest-to-rest drive profile that meets drive and vibration "
+                                    "limits (simulated search on dask); drive table CSV, figure, figures of merit")
+    _common(p, windows=False)
+    p.set_defaults(out="results/plan")
+    p.add_argument("case", nargs="?", help="a Table 1 case name: its start, destination and extension")
+    p.add_argument("--start", type=float, help="initial ground position of the mass [m] (default: FMU xP0)")
+    p.add_argument("--dest", type=float, help="destination of the mass [m]")
+    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m] (default: FMU L1 + L2e0)")
+    p.add_argument("--tip1", type=float, help="final tip position [m] (default: tip0, no extension)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="an FMU parameter (repeatable)")
+    for option, key, unit in (("--vP-max", "v_P", "m/s"), ("--vB-max", "v_B", "m/s"),
+                              ("--aP-max", "a_P", "m/s^2"), ("--aB-max", "a_B", "m/s^2")):
+        p.add_argument(option, type=float, default=DEFAULTS[key],
+                       help=f"limit [{unit}] (default {DEFAULTS[key]:g})")
+    p.add_argument("--residual", type=float, default=DEFAULTS["residual"] * 1e3,
+                   help=f"peak-to-peak u_dyn after the stop [mm] (default {DEFAULTS['residual'] * 1e3:g})")
+    p.add_argument("--motion-vibration", type=float, help="peak-to-peak u_dyn during the motion [mm] (default: none)")
+    p.add_argument("--a-tip", type=float, help="peak |a_tip| [m/s^2] (default: none)")
+    p.add_argument("--shapes", default="linear,scurve,zv,zvd", help="ramp shapes to search (default all four)")
+    p.add_argument("--mP-range", help="plan for every m_P in LO:HI [kg] (worst of LO, middle, HI)")
+    p.add_argument("--budget", type=int, help="simulations the search may spend (default 40)")
+    p.add_argument("--robustness", action="store_true",
+                   help="also the residual against m_P -30..+30 %% and EI1, EI2 -10..+10 %% per shape")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
 
 
 def _sweep_parser(sub):
@@ -106,6 +143,12 @@ def _sweep_parser(sub):
     p.add_argument("--batch", type=int, help="runs per task (default: about four tasks per worker)")
     p.add_argument("--vibration", default=DEFAULT_VIBRATION,
                    help=f"figure of merit for the Pareto front against time (default {DEFAULT_VIBRATION})")
+    p.add_argument("--shape", help="ramp shapes, a list of linear, scurve, zv, zvd: rest-to-rest runs "
+                                   "with these ramps on both drives")
+    p.add_argument("--start-ramp", help="start ramps (a value, a,b,c or start:stop:count): rest-to-rest runs")
+    p.add_argument("--stop-ramp", help="stop ramps (a value, a,b,c or start:stop:count): rest-to-rest runs")
+    p.add_argument("--start-unit", default="s", help="unit of --start-ramp: s or period (of the local f1)")
+    p.add_argument("--stop-unit", default="s", help="unit of --stop-ramp: s or period (of the local f1)")
     _step(p, SWEEP_STEP)
 
 
@@ -154,7 +197,25 @@ def _sweep(a):
     return sweep_command(a)
 
 
-COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep}
+def _quiet(a):
+    from harness.planning.cases import CASE_BUDGET, QUIET_DIR, QUIET_CSV, run_quiet_cases
+    import os
+    if a.budget is not None and a.budget < 8:
+        raise HarnessError(f"--budget must be at least 8 runs per case, got {a.budget}")
+    if a.workers is not None and a.workers < 0:
+        raise HarnessError(f"--workers must be 0 (serial) or more, got {a.workers}")
+    run_quiet_cases(a.fmu, a.out, a.workers, a.scheduler, a.budget or CASE_BUDGET)
+    print(os.path.join(a.out, QUIET_DIR, QUIET_CSV))
+    return 0
+
+
+def _plan(a):
+    from harness.planning.job import plan_command
+    return plan_command(a)
+
+
+COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep,
+            "plan": _plan, "quiet": _quiet}
 
 
 def main(argv=None):
