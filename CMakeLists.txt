@@ -147,6 +147,7 @@ add_custom_command(
   COMMENT "Packaging TelescopicBeam.fmu"
   VERBATIM)
 add_custom_target(fmu ALL DEPENDS "${TB_FMU}")
+include(cmake/fmi3.cmake)
 
 # ---------------------------------------------------------------- tests
 if(BUILD_TESTING)

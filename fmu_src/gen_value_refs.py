@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """Generate the value-reference header of the FMU from modelDescription.xml.
 
+Reads the FMI 2.0 modelDescription.xml and the FMI 3.0 one generated from it
+(fmu_src/fmi3/gen_model_description.py): Float64, Int32 and UInt64 of FMI 3.0
+are the table's Real, Integer and UInt64, and an array's Dimension is kept.
+
 modelDescription.xml is the one source of the FMU's variable names, value
 references, causalities, variabilities, start values and integer ranges; the
 wrapper's checks and the adapter's switch statements use what this script
@@ -21,7 +25,10 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 TYPES = ("Real", "Integer", "Boolean", "String")
-CAUSALITIES = ("parameter", "calculatedParameter", "input", "output", "local", "independent")
+# FMI 3.0 element -> the table's type
+FMI3_TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "UInt64": "UInt64", "String": "String"}
+CAUSALITIES = ("parameter", "calculatedParameter", "structuralParameter", "input", "output", "local",
+               "independent")
 VARIABILITIES = ("constant", "fixed", "tunable", "discrete", "continuous")
 IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -41,14 +48,21 @@ def c_real(text):
     return repr(value) if value == value and abs(value) != float("inf") else None
 
 
-def parse_variable(sv, index):
+def parse_variable(sv, index, fmi3=False):
+    """sv: an FMI 2.0 ScalarVariable, or an FMI 3.0 variable element (fmi3)."""
     name = sv.get("name")
     if not name or not IDENTIFIER.match(name):
         raise XmlError(f"variable {index}: name {name!r} is not a C++ identifier")
-    kinds = [child for child in sv if child.tag in TYPES]
-    if len(kinds) != 1:
-        raise XmlError(f"variable {name}: expected exactly one of {', '.join(TYPES)}")
-    kind = kinds[0]
+    if fmi3:
+        kind, kind_tag = sv, FMI3_TYPES.get(sv.tag)
+        if kind_tag is None:
+            raise XmlError(f"variable {name}: type {sv.tag} is not supported by the wrapper")
+    else:
+        kinds = [child for child in sv if child.tag in TYPES]
+        if len(kinds) != 1:
+            raise XmlError(f"variable {name}: expected exactly one of {', '.join(TYPES)}")
+        kind = kinds[0]
+        kind_tag = kind.tag
     causality = sv.get("causality", "local")
     variability = sv.get("variability", "continuous")
     if causality not in CAUSALITIES:
@@ -65,7 +79,7 @@ def parse_variable(sv, index):
         "index": index,
         "name": name,
         "vr": vr,
-        "type": kind.tag,
+        "type": kind_tag,
         "causality": causality,
         "variability": variability,
         "description": sv.get("description", ""),
@@ -73,22 +87,32 @@ def parse_variable(sv, index):
         "start": kind.get("start"),
         "min": kind.get("min"),
         "max": kind.get("max"),
+        "dimension": None,
+        "intermediate_update": sv.get("intermediateUpdate") == "true",
     }
-    if kind.tag == "String":
+    dimensions = sv.findall("Dimension")
+    if len(dimensions) > 1:
+        raise XmlError(f"variable {name}: only one-dimensional arrays are supported")
+    if dimensions:
+        try:
+            var["dimension"] = int(dimensions[0].get("valueReference"))
+        except (TypeError, ValueError):
+            raise XmlError(f"variable {name}: a Dimension needs the valueReference of a structural parameter")
+    if kind_tag == "String":
         raise XmlError(f"variable {name}: String variables are not supported by the wrapper")
     for key in ("start", "min", "max"):
         text = var[key]
         if text is None:
             continue
         try:
-            if kind.tag == "Real" and c_real(text) is None:
+            if kind_tag == "Real" and c_real(text) is None:
                 raise ValueError
-            if kind.tag == "Integer":
-                int(text)
-            if kind.tag == "Boolean" and text not in ("true", "false", "1", "0"):
+            if kind_tag in ("Integer", "UInt64") and not -2**31 <= int(text) < 2**31:
+                raise ValueError
+            if kind_tag == "Boolean" and text not in ("true", "false", "1", "0"):
                 raise ValueError
         except ValueError:
-            raise XmlError(f"variable {name}: {key}={text!r} is not a finite {kind.tag}")
+            raise XmlError(f"variable {name}: {key}={text!r} is not a {kind_tag} the wrapper can hold")
     return var
 
 
@@ -97,20 +121,22 @@ def read_model_description(path):
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as e:
         raise XmlError(f"cannot read {path}: {e}")
-    if root.tag != "fmiModelDescription" or root.get("fmiVersion") != "2.0":
-        raise XmlError(f"{path} is not an FMI 2.0 model description")
+    fmi3 = root.get("fmiVersion") == "3.0"
+    if root.tag != "fmiModelDescription" or root.get("fmiVersion") not in ("2.0", "3.0"):
+        raise XmlError(f"{path} is not an FMI 2.0 or 3.0 model description")
     cs = root.find("CoSimulation")
     if cs is None or not cs.get("modelIdentifier"):
         raise XmlError(f"{path} has no CoSimulation element with a modelIdentifier")
-    guid = root.get("guid")
+    guid = root.get("instantiationToken" if fmi3 else "guid")
     if not guid:
-        raise XmlError(f"{path} has no guid")
+        raise XmlError(f"{path} has no {'instantiationToken' if fmi3 else 'guid'}")
     variables = []
     model_variables = root.find("ModelVariables")
     if model_variables is None:
         raise XmlError(f"{path} has no ModelVariables")
-    for index, sv in enumerate(model_variables.findall("ScalarVariable"), start=1):
-        variables.append(parse_variable(sv, index))
+    elements = list(model_variables) if fmi3 else model_variables.findall("ScalarVariable")
+    for index, sv in enumerate(elements, start=1):
+        variables.append(parse_variable(sv, index, fmi3))
     names, refs = set(), set()
     for v in variables:
         if v["name"] in names:
@@ -121,6 +147,12 @@ def read_model_description(path):
         if v["vr"] in refs:
             raise XmlError(f"valueReference {v['vr']} of {v['name']} is used twice")
         refs.add(v["vr"])
+    by_vr = {v["vr"]: v for v in variables}
+    for v in variables:
+        d = v["dimension"]
+        if d is not None and not (d in by_vr and by_vr[d]["causality"] == "structuralParameter"
+                                  and by_vr[d]["type"] == "UInt64"):
+            raise XmlError(f"variable {v['name']}: its Dimension {d} is not a UInt64 structural parameter")
     categories = [c.get("name") for c in root.findall("LogCategories/Category")]
     return {
         "model_identifier": cs.get("modelIdentifier"),
@@ -137,7 +169,7 @@ def start_fields(v):
         return "0.0, 0, false, false"
     if v["type"] == "Real":
         return f"{c_real(start)}, 0, false, true"
-    if v["type"] == "Integer":
+    if v["type"] in ("Integer", "UInt64"):
         return f"0.0, {int(start)}, false, true"
     return f"0.0, 0, {'true' if start in ('true', '1') else 'false'}, true"
 
@@ -148,6 +180,13 @@ def range_fields(v):
     lo_c = repr(float(lo)) if lo is not None else "0.0"
     hi_c = repr(float(hi)) if hi is not None else "0.0"
     return f"{lo_c}, {hi_c}, {'true' if lo is not None else 'false'}, {'true' if hi is not None else 'false'}"
+
+
+def array_fields(v):
+    """dimension, has_dimension, intermediate_update"""
+    d = v["dimension"]
+    return f"{d if d is not None else 0}, {'true' if d is not None else 'false'}, " \
+           f"{'true' if v['intermediate_update'] else 'false'}"
 
 
 def render(md, source_name):
@@ -174,14 +213,15 @@ def render(md, source_name):
     lines += [
         f"constexpr int kNumVariables = {len(md['variables'])};",
         "// name, vr, type, causality, variability, unit,",
-        "// start_real, start_integer, start_boolean, has_start, min, max, has_min, has_max",
+        "// start_real, start_integer, start_boolean, has_start, min, max, has_min, has_max,",
+        "// dimension, has_dimension, intermediate_update",
         "constexpr VariableInfo kVariables[kNumVariables] = {",
     ]
     for v in md["variables"]:
         lines.append(
             f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type'].lower()}, "
             f"Causality::{v['causality']}, Variability::{v['variability']}, {c_string(v['unit'])}, "
-            f"{start_fields(v)}, {range_fields(v)}}},"
+            f"{start_fields(v)}, {range_fields(v)}, {array_fields(v)}}},"
         )
     lines += ["};", "", "}  // namespace tb_fmi", ""]
     return "\n".join(lines)

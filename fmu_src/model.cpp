@@ -152,9 +152,9 @@ std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s)
     if (!r.ok()) return r.error();
     if (!std::isfinite(s.start_time)) return "the start time is not finite";
     if (need == SteppingRequirement::stepping && !s.stepping)
-        return "the state was taken before fmi2ExitInitializationMode but its machine state is after it";
+        return "the state was taken before initialization mode ended but its machine state is after it";
     if (need == SteppingRequirement::not_stepping && s.stepping)
-        return "the state was taken after fmi2ExitInitializationMode but its machine state is before it";
+        return "the state was taken after initialization mode ended but its machine state is before it";
     if (s.stepping) {
         const std::vector<std::string> errors = tb::parameter_errors(s.params);
         if (!errors.empty()) return "the state's parameters are not admissible: " + errors.front();
@@ -164,6 +164,21 @@ std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s)
     if (r.remaining() != 0) return std::to_string(r.remaining()) + " unexpected bytes after the model state";
     return "";
 }
+
+// An intermediate update between internal steps: the master may set the
+// inputs during hook.reached(); they drive the rest of the communication step.
+class HookedInputs final : public tb::InputUpdate {
+public:
+    HookedInputs(IntermediateHook* hook, const tb::DriveInputs& inputs) : hook_(hook), inputs_(inputs) {}
+    void at(double t, tb::DriveInputs& in) override {
+        hook_->reached(t);
+        in = inputs_;
+    }
+
+private:
+    IntermediateHook* hook_;
+    const tb::DriveInputs& inputs_;
+};
 
 class TelescopicBeamModel final : public Model {
 public:
@@ -297,13 +312,14 @@ public:
     bool stepping() const override { return stepping_; }
     double time() const override { return (beam_ && stepping_) ? beam_->time() : start_time_; }
 
-    StepResult step(double h, const Logger& log) override {
+    StepResult step(double h, const Logger& log, IntermediateHook* hook) override {
         StepResult result;
         const bool was_on_telescopic = beam_->outputs().on_telescopic;
         const bool was_at_stop = beam_->outputs().at_end_stop;
         // Plain data, no allocation: what the getters show if this step fails.
         const tb::Outputs before = beam_->outputs();
-        tb::StepReport report = beam_->advance(h, inputs_);
+        HookedInputs update(hook, inputs_);
+        tb::StepReport report = beam_->advance(h, inputs_, hook != nullptr ? &update : nullptr);
         if (report.ok && !non_finite_outputs(beam_->outputs()).empty()) {
             report.ok = false;
             report.message = "the outputs became non-finite (" + non_finite_outputs(beam_->outputs()) +
@@ -324,6 +340,17 @@ public:
         return result;
     }
 
+    void deflection_line(std::size_t n, double x[], double u[]) const override {
+        const double tip = outputs().L_tip;
+        // i / (n - 1) reaches 1 exactly at the last station: x[n - 1] is the tip.
+        for (std::size_t i = 0; i < n; ++i) x[i] = tip * (static_cast<double>(i) / static_cast<double>(n - 1));
+        if (!beam_) {
+            for (std::size_t i = 0; i < n; ++i) u[i] = 0.0;
+            return;
+        }
+        beam_->deflection(n, x, u);
+    }
+
     void save(ByteWriter& w) const override {
         write_parameters(w, params_);
         write_inputs(w, inputs_);
@@ -342,7 +369,7 @@ public:
         std::string error = parse_snapshot(r, need, s);
         if (!error.empty()) return error;
         if (!s.stepping) {
-            // Before initialization ends there is no integrator state: the
+            // Before initialization mode ends there is no integrator state: the
             // model is built again from these parameters when it is needed.
             beam_.reset();
             dirty_ = true;
@@ -411,11 +438,12 @@ private:
         const tb::Outputs& o = beam_->outputs();
         const std::string at = "t = " + std::to_string(beam_->time()) + " s: ";
         if (o.on_telescopic != was_on_telescopic)
-            log.log(fmi2OK, LogCategory::events,
+            log.log(Status::ok, LogCategory::events,
                     at + "the mass crossed the joint x = L1 onto the " +
                         (o.on_telescopic ? "telescopic" : "constant") + " beam (x_P = " + std::to_string(o.x_P) +
                         " m)");
-        if (was_at_stop && !o.at_end_stop) log.log(fmi2OK, LogCategory::events, at + "the drives left the end stop");
+        if (was_at_stop && !o.at_end_stop)
+            log.log(Status::ok, LogCategory::events, at + "the drives left the end stop");
     }
 
     tb::Parameters params_;
@@ -431,6 +459,6 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Model> make_model() { return std::make_unique<TelescopicBeamModel>(); }
+std::unique_ptr<Model> make_beam_model() { return std::make_unique<TelescopicBeamModel>(); }
 
 }  // namespace tb_fmi

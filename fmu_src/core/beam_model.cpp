@@ -123,7 +123,8 @@ struct BeamModel::Impl {
         out = o;
     }
 
-    StepReport advance(double h, const DriveInputs& in) {
+    StepReport advance(double h, const DriveInputs& given, InputUpdate* update) {
+        DriveInputs in = given;
         StepReport rep;
         const double tc = t;
         const DriveState drive0 = drive;
@@ -133,6 +134,7 @@ struct BeamModel::Impl {
         std::ostringstream msg;
         double t_prev = tc;
         for (long k = 0; k < n_steps; ++k) {
+            if (k > 0 && update != nullptr) update->at(t_prev, in);
             const double t_next = (k == n_steps - 1) ? tc + h : tc + (k + 1) * p.dt;
             const double hk = t_next - t_prev;
             double vP, vB;
@@ -192,7 +194,17 @@ BeamModel::BeamModel(const Parameters& p, const DriveInputs& initial_inputs, dou
 
 BeamModel::~BeamModel() = default;
 
-StepReport BeamModel::advance(double h, const DriveInputs& inputs) { return impl_->advance(h, inputs); }
+StepReport BeamModel::advance(double h, const DriveInputs& inputs, InputUpdate* update) {
+    return impl_->advance(h, inputs, update);
+}
+
+void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
+    Impl& m = *impl_;
+    const double tip = m.p.L1 + m.drive.L2e;
+    const BasisAtLength& basis = m.source.basis(m.drive.L2e);
+    for (std::size_t i = 0; i < n; ++i)
+        u[i] = x[i] == tip ? m.out.u_tip : point_terms(m.seg, basis, x[i]).U.dot(m.nm.q);
+}
 const Outputs& BeamModel::outputs() const { return impl_->out; }
 const Parameters& BeamModel::parameters() const { return impl_->p; }
 double BeamModel::time() const { return impl_->t; }

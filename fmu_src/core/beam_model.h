@@ -50,6 +50,16 @@ struct StepReport {
     std::string message;          // what happened, for the log
 };
 
+// Between two internal steps of BeamModel::advance (a co-simulation master's
+// intermediate update): may replace the inputs that drive the remaining
+// internal steps of the communication step. A changed velocity is ramped over
+// the next internal step as at a communication point (MODEL.md section 2).
+class InputUpdate {
+public:
+    virtual ~InputUpdate() = default;
+    virtual void at(double t, DriveInputs& inputs) = 0;
+};
+
 class BeamModel {
 public:
     // Throws std::invalid_argument with the messages of parameter_errors()
@@ -65,8 +75,14 @@ public:
     BeamModel& operator=(const BeamModel&) = delete;
 
     // Advance from the current time by h > 0 with the given inputs. Covers h
-    // with whole internal steps, the last one shortened.
-    StepReport advance(double h, const DriveInputs& inputs);
+    // with whole internal steps, the last one shortened; update, when given,
+    // is asked for new inputs after each internal step but the last.
+    StepReport advance(double h, const DriveInputs& inputs, InputUpdate* update = nullptr);
+
+    // The deflection u(x) = U(x)^T q of the current modal state at n ground
+    // positions 0 <= x <= L1 + L2e (MODEL.md section 4); the tip x = L1 + L2e
+    // is evaluated as u_tip is, so it equals outputs().u_tip exactly.
+    void deflection(std::size_t n, const double x[], double u[]);
 
     const Outputs& outputs() const;
     const Parameters& parameters() const;

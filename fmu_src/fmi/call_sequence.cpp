@@ -4,23 +4,15 @@ namespace tb_fmi {
 
 namespace {
 
-// One bit per MachineState.
-constexpr unsigned bit(MachineState s) { return 1u << static_cast<unsigned>(s); }
-
-constexpr unsigned kInstantiated = bit(MachineState::instantiated);
-constexpr unsigned kInit = bit(MachineState::initialization_mode);
-constexpr unsigned kStep = bit(MachineState::step_complete);
-constexpr unsigned kTerminated = bit(MachineState::terminated);
-constexpr unsigned kError = bit(MachineState::error);
+constexpr unsigned kInstantiated = state_bit(MachineState::instantiated);
+constexpr unsigned kInit = state_bit(MachineState::initialization_mode);
+constexpr unsigned kStep = state_bit(MachineState::step_complete);
+constexpr unsigned kTerminated = state_bit(MachineState::terminated);
+constexpr unsigned kError = state_bit(MachineState::error);
 constexpr unsigned kAnyInstance = kInstantiated | kInit | kStep | kTerminated | kError;
 
-struct CallRule {
-    const char* name;
-    unsigned allowed;  // mask of MachineState bits
-};
-
 // Rows follow the order of enum Call; columns are the standard's state table.
-constexpr CallRule kRules[] = {
+constexpr CallRule kFmi2Rules[] = {
     {"fmi2SetDebugLogging", kAnyInstance},
     {"fmi2FreeInstance", kAnyInstance},
     {"fmi2SetupExperiment", kInstantiated},
@@ -54,38 +46,53 @@ constexpr CallRule kRules[] = {
     {"fmi2GetIntegerStatus", kStep | kTerminated},
     {"fmi2GetBooleanStatus", kStep | kTerminated},
     {"fmi2GetStringStatus", kStep | kTerminated},
+    {"fmi2Instantiate", 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+    {nullptr, 0u},
+};
+static_assert(sizeof(kFmi2Rules) / sizeof(kFmi2Rules[0]) == kNumCalls, "one rule per Call");
+
+constexpr const char* kFmi2StateNames[kNumMachineStates] = {
+    "instantiated", "initializationMode", "stepComplete", "terminated", "error", "-", "-",
 };
 
-constexpr unsigned kNumCalls = sizeof(kRules) / sizeof(kRules[0]);
-static_assert(kNumCalls == static_cast<unsigned>(Call::GetStringStatus) + 1, "one rule per Call");
+constexpr CallTable kFmi2Calls{kFmi2Rules, kFmi2StateNames};
 
-constexpr const char* kStateNames[kNumMachineStates] = {
-    "instantiated", "initializationMode", "stepComplete", "terminated", "error",
-};
-
-const CallRule& rule(Call call) { return kRules[static_cast<unsigned>(call)]; }
+const CallRule& rule(const CallTable& t, Call call) { return t.rules[static_cast<unsigned>(call)]; }
 
 }  // namespace
 
-bool call_allowed(Call call, MachineState state) { return (rule(call).allowed & bit(state)) != 0; }
+const CallTable& fmi2_calls() { return kFmi2Calls; }
 
-const char* call_name(Call call) { return rule(call).name; }
+bool call_allowed(const CallTable& t, Call call, MachineState state) {
+    return (rule(t, call).allowed & state_bit(state)) != 0;
+}
 
-const char* state_name(MachineState s) { return kStateNames[static_cast<unsigned>(s)]; }
+const char* call_name(const CallTable& t, Call call) {
+    const char* name = rule(t, call).name;
+    return name != nullptr ? name : "?";
+}
 
-std::string allowed_states(Call call) {
+const char* state_name(const CallTable& t, MachineState s) { return t.state_names[static_cast<unsigned>(s)]; }
+
+std::string allowed_states(const CallTable& t, Call call) {
     std::string out;
     for (unsigned i = 0; i < kNumMachineStates; ++i) {
-        if (rule(call).allowed & (1u << i)) {
+        if (rule(t, call).allowed & (1u << i)) {
             if (!out.empty()) out += ", ";
-            out += kStateNames[i];
+            out += t.state_names[i];
         }
     }
     return out.empty() ? std::string("none: this FMU steps synchronously and never enters stepInProgress") : out;
 }
 
 bool machine_state_from_code(unsigned code, MachineState& out) {
-    if (code >= kNumMachineStates) return false;
+    if (code >= kNumSavableStates) return false;
     out = static_cast<MachineState>(code);
     return true;
 }

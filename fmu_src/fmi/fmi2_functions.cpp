@@ -1,15 +1,115 @@
 // The exported FMI 2.0 co-simulation entry points. Each one finds the
 // instance, traces the call (logAll), checks it against the state machine and
 // hands over to operations.h; no exception ever crosses into the master.
+// What only FMI 2.0 has lives here: its logger callback, fmi2Instantiate's
+// checks and the fmi2Get*Status queries.
+#include <cctype>
+#include <cstring>
 #include <exception>
 #include <string>
+#include <type_traits>
 
 #include "fmi2Functions.h"
 #include "operations.h"
+#include "value_refs.h"
 
 using namespace tb_fmi;
 
 namespace {
+
+static_assert(static_cast<int>(Status::ok) == fmi2OK && static_cast<int>(Status::warning) == fmi2Warning &&
+                  static_cast<int>(Status::discard) == fmi2Discard && static_cast<int>(Status::error) == fmi2Error,
+              "Status numbers its values as fmi2Status does");
+static_assert(std::is_same<fmi2ValueReference, ValueRef>::value && std::is_same<fmi2Real, double>::value &&
+                  std::is_same<fmi2Integer, int>::value && std::is_same<fmi2Boolean, int>::value,
+              "the operations take FMI 2.0's own types");
+
+fmi2Status to_fmi2(Status s) { return static_cast<fmi2Status>(s); }
+
+// The message goes through "%s": a '%' in a variable value or an instance
+// name must not be read as a format directive by the master's logger.
+void emit_fmi2(const LogSink& sink, const std::string& instance_name, Status status, const char* category,
+               const char* message) {
+    const auto logger = reinterpret_cast<fmi2CallbackLogger>(sink.callback);
+    logger(sink.environment, instance_name.c_str(), to_fmi2(status), category, "%s", message);
+}
+
+LogSink fmi2_sink(const fmi2CallbackFunctions& functions) {
+    LogSink sink;
+    sink.emit = emit_fmi2;
+    sink.callback = reinterpret_cast<LogSink::AnyFunction>(functions.logger);
+    sink.environment = functions.componentEnvironment;
+    return sink;
+}
+
+// RFC 3986: scheme ":" ..., scheme = ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ).
+bool looks_like_uri(const char* s) {
+    if (!std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+    std::size_t i = 1;
+    while (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '+' || s[i] == '-' || s[i] == '.') ++i;
+    return s[i] == ':';
+}
+
+// Why fmi2Instantiate must refuse, or "" when the arguments are usable.
+std::string instantiate_problem(fmi2String instance_name, fmi2Type type, fmi2String guid,
+                                fmi2String resource_location) {
+    const std::string name_problem = instance_name_problem(instance_name);
+    if (!name_problem.empty()) return name_problem;
+    if (type != fmi2CoSimulation)
+        return "fmuType = " + std::to_string(static_cast<int>(type)) +
+               " is not supported (allowed: fmi2CoSimulation = 1; this FMU has no model-exchange interface)";
+    if (guid == nullptr) return "fmuGUID is NULL (expected " + std::string(kGuid) + ")";
+    if (std::strcmp(guid, kGuid) != 0)
+        return "fmuGUID = " + std::string(guid) + " does not match this FMU's " + kGuid +
+               " (the binary and modelDescription.xml come from different builds)";
+    // The FMU needs no resources, so NULL is accepted; a value given must be a
+    // URI such as file:///path/to/resources, not a plain path.
+    if (resource_location != nullptr && !looks_like_uri(resource_location))
+        return "fmuResourceLocation = \"" + std::string(resource_location) +
+               "\" is not a URI (expected e.g. file:///path/to/extracted/resources)";
+    return "";
+}
+
+fmi2Component instantiate(fmi2String instance_name, fmi2Type type, fmi2String guid, fmi2String resource_location,
+                          const fmi2CallbackFunctions* functions, fmi2Boolean logging_on) {
+    // Without the callback structure there is nobody to tell.
+    if (functions == nullptr) return nullptr;
+    const std::string problem = instantiate_problem(instance_name, type, guid, resource_location);
+    if (!problem.empty()) {
+        const Logger logger(fmi2_sink(*functions), instance_name != nullptr ? instance_name : "", true);
+        logger.log(Status::error, LogCategory::status_error, "fmi2Instantiate: " + problem);
+        return nullptr;
+    }
+    try {
+        auto* inst = new Instance(instance_name, fmi2_sink(*functions), logging_on != fmi2False, fmi2_calls());
+        inst->log.log(Status::ok, LogCategory::all,
+                      "fmi2Instantiate(instanceName = \"" + std::string(instance_name) + "\", fmuGUID = " + guid +
+                          ", fmuResourceLocation = " + (resource_location ? resource_location : "NULL") + ")");
+        return inst;
+    } catch (const std::exception& e) {
+        const Logger logger(fmi2_sink(*functions), instance_name, true);
+        logger.log(Status::error, LogCategory::status_error, std::string("fmi2Instantiate: ") + e.what());
+        return nullptr;
+    }
+}
+
+Status get_status(Instance& inst, Call call, int kind, void* value) {
+    if (value == nullptr) return fail(inst, call, "value is NULL");
+    // fmi2DoStep never returns fmi2Pending or fmi2Discard, so only the last
+    // successful time and "not terminated" are meaningful.
+    if (call == Call::GetRealStatus && kind == fmi2LastSuccessfulTime) {
+        *static_cast<fmi2Real*>(value) = inst.model->time();
+        return Status::ok;
+    }
+    if (call == Call::GetBooleanStatus && kind == fmi2Terminated) {
+        *static_cast<fmi2Boolean*>(value) = fmi2False;
+        return Status::ok;
+    }
+    inst.log.log(Status::discard, LogCategory::status_warning,
+                 std::string(name_of(inst, call)) + ": status kind " + std::to_string(kind) +
+                     " is not available (this FMU steps synchronously and never returns fmi2Pending)");
+    return Status::discard;
+}
 
 template <class Work>
 fmi2Status guarded(fmi2Component c, Call call, Work work) {
@@ -17,11 +117,11 @@ fmi2Status guarded(fmi2Component c, Call call, Work work) {
     if (inst == nullptr) return fmi2Error;  // no instance, so no logger to tell
     try {
         if (!call_permitted(*inst, call)) return fmi2Error;
-        return work(*inst);
+        return to_fmi2(work(*inst));
     } catch (const std::exception& e) {
-        return fail(*inst, call, std::string("internal error: ") + e.what());
+        return to_fmi2(fail(*inst, call, std::string("internal error: ") + e.what()));
     } catch (...) {
-        return fail(*inst, call, "internal error");
+        return to_fmi2(fail(*inst, call, "internal error"));
     }
 }
 
@@ -110,14 +210,14 @@ fmi2Status fmi2Reset(fmi2Component c) {
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
     return guarded(c, Call::GetReal, [&](Instance& inst) {
         trace(inst, Call::GetReal, [&] { return list(vr, nvr); });
-        return get_reals(inst, vr, nvr, value);
+        return get_reals(inst, vr, nvr, value, nvr);
     });
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
     return guarded(c, Call::GetInteger, [&](Instance& inst) {
         trace(inst, Call::GetInteger, [&] { return list(vr, nvr); });
-        return get_integers(inst, vr, nvr, value);
+        return get_integers(inst, vr, nvr, value, nvr);
     });
 }
 
@@ -131,7 +231,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
     return guarded(c, Call::GetString, [&](Instance& inst) {
         trace(inst, Call::GetString, [&] { return list(vr, nvr); });
-        return get_strings(inst, vr, nvr, value);
+        return get_strings(inst, vr, nvr, const_cast<const char**>(value));
     });
 }
 
@@ -142,7 +242,7 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
             for (size_t i = 0; value != nullptr && i < nvr; ++i) s += (i ? ", " : "") + number(value[i]);
             return s + "]";
         });
-        return set_reals(inst, vr, nvr, value);
+        return set_reals(inst, vr, nvr, value, nvr);
     });
 }
 
@@ -153,7 +253,7 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
             for (size_t i = 0; value != nullptr && i < nvr; ++i) s += (i ? ", " : "") + std::to_string(value[i]);
             return s + "]";
         });
-        return set_integers(inst, vr, nvr, value);
+        return set_integers(inst, vr, nvr, value, nvr);
     });
 }
 
@@ -206,7 +306,7 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
     return guarded(c, Call::SerializeFMUstate, [&](Instance& inst) {
         trace(inst, Call::SerializeFMUstate, [&] { return "size = " + std::to_string(size); });
-        return serialize_fmu_state(inst, FMUstate, serializedState, size);
+        return serialize_fmu_state(inst, FMUstate, reinterpret_cast<std::uint8_t*>(serializedState), size);
     });
 }
 
@@ -214,7 +314,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
                                    fmi2FMUstate* FMUstate) {
     return guarded(c, Call::DeSerializeFMUstate, [&](Instance& inst) {
         trace(inst, Call::DeSerializeFMUstate, [&] { return "size = " + std::to_string(size); });
-        return deserialize_fmu_state(inst, serializedState, size, FMUstate);
+        return deserialize_fmu_state(inst, reinterpret_cast<const std::uint8_t*>(serializedState), size, FMUstate);
     });
 }
 
@@ -259,7 +359,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
 
 fmi2Status fmi2CancelStep(fmi2Component c) {
     // The call rules allow it in no state: fmi2DoStep never returns fmi2Pending.
-    return guarded(c, Call::CancelStep, [](Instance&) { return fmi2Error; });
+    return guarded(c, Call::CancelStep, [](Instance&) { return Status::error; });
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {

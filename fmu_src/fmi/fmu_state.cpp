@@ -93,6 +93,8 @@ SteppingRequirement stepping_requirement(MachineState s) {
         case MachineState::step_complete:
         case MachineState::terminated: return SteppingRequirement::stepping;
         case MachineState::error: return SteppingRequirement::either;
+        case MachineState::configuration_mode: return SteppingRequirement::not_stepping;
+        case MachineState::intermediate_update: return SteppingRequirement::stepping;
     }
     return SteppingRequirement::either;
 }

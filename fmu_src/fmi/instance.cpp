@@ -6,8 +6,8 @@
 
 namespace tb_fmi {
 
-Instance::Instance(const std::string& name, const fmi2CallbackFunctions& callbacks, bool logging_on)
-    : log(callbacks.logger, callbacks.componentEnvironment, name, logging_on), model(make_model_at_start_values()) {}
+Instance::Instance(const std::string& name, LogSink sink, bool logging_on, const CallTable& call_table)
+    : calls(call_table), log(sink, name, logging_on), model(make_model_at_start_values()) {}
 
 Instance::~Instance() {
     // fmi2FreeInstance frees everything the FMU allocated, states the master
@@ -19,7 +19,7 @@ Instance::~Instance() {
     tag = 0;
 }
 
-Instance* as_instance(fmi2Component c) {
+Instance* as_instance(void* c) {
     auto* inst = static_cast<Instance*>(c);
     return (inst != nullptr && inst->tag == Instance::kTag) ? inst : nullptr;
 }
@@ -27,35 +27,40 @@ Instance* as_instance(fmi2Component c) {
 std::unique_ptr<Model> make_model_at_start_values() {
     std::unique_ptr<Model> model = make_model();
     for (const VariableInfo& v : kVariables) {
-        if (!v.has_start || (v.causality != Causality::parameter && v.causality != Causality::input)) continue;
+        if (!v.has_start || (v.causality != Causality::parameter && v.causality != Causality::structuralParameter &&
+                             v.causality != Causality::input))
+            continue;
         switch (v.type) {
             case VarType::real: model->set_real(v.vr, v.start_real); break;
             case VarType::integer: model->set_integer(v.vr, v.start_integer); break;
             case VarType::boolean: model->set_boolean(v.vr, v.start_boolean); break;
+            case VarType::uint64: model->set_uint64(v.vr, static_cast<std::uint64_t>(v.start_integer)); break;
             case VarType::string: break;  // the generator refuses String variables
         }
     }
     return model;
 }
 
-fmi2Status fail(Instance& inst, Call call, const std::string& message) {
-    inst.log.log(fmi2Error, LogCategory::status_error, std::string(call_name(call)) + ": " + message);
+const char* name_of(const Instance& inst, Call call) { return call_name(inst.calls, call); }
+
+Status fail(Instance& inst, Call call, const std::string& message) {
+    inst.log.log(Status::error, LogCategory::status_error, std::string(name_of(inst, call)) + ": " + message);
     inst.state = MachineState::error;
-    return fmi2Error;
+    return Status::error;
 }
 
-fmi2Status fail(Instance& inst, Call call, const std::vector<std::string>& messages) {
+Status fail(Instance& inst, Call call, const std::vector<std::string>& messages) {
     for (const std::string& m : messages)
-        inst.log.log(fmi2Error, LogCategory::status_error, std::string(call_name(call)) + ": " + m);
+        inst.log.log(Status::error, LogCategory::status_error, std::string(name_of(inst, call)) + ": " + m);
     inst.state = MachineState::error;
-    return fmi2Error;
+    return Status::error;
 }
 
 bool call_permitted(Instance& inst, Call call) {
-    if (call_allowed(call, inst.state)) return true;
+    if (call_allowed(inst.calls, call, inst.state)) return true;
     fail(inst, call,
-         std::string("not allowed in state ") + state_name(inst.state) + " (allowed in: " + allowed_states(call) +
-             ")");
+         std::string("not allowed in state ") + state_name(inst.calls, inst.state) +
+             " (allowed in: " + allowed_states(inst.calls, call) + ")");
     return false;
 }
 

@@ -1,5 +1,7 @@
 // One FMU instance: everything the wrapper keeps lives here (no globals), so
-// instances on different threads never share mutable data.
+// instances on different threads never share mutable data. The same for both
+// standards: the call table names the calls and states the way the
+// instance's standard does.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "call_sequence.h"
-#include "fmi2Functions.h"
 #include "fmu_state.h"
 #include "logging.h"
 #include "model_api.h"
@@ -19,12 +20,13 @@ namespace tb_fmi {
 struct Instance {
     static constexpr std::uint64_t kTag = 0x54656c6573636f70ull;
 
-    Instance(const std::string& name, const fmi2CallbackFunctions& callbacks, bool logging_on);
-    ~Instance();
+    Instance(const std::string& name, LogSink sink, bool logging_on, const CallTable& calls);
+    virtual ~Instance();
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;
 
     std::uint64_t tag = kTag;  // cleared on destruction: a freed instance is refused, not used
+    const CallTable& calls;
     Logger log;
     MachineState state = MachineState::instantiated;
     Experiment experiment;
@@ -34,18 +36,21 @@ struct Instance {
 
 // The component handle as an instance, or nullptr for NULL or a handle that is
 // not a live instance of this FMU.
-Instance* as_instance(fmi2Component c);
+Instance* as_instance(void* c);
 
-// A fresh model with the start values of modelDescription.xml applied.
+// A fresh model with the start values of the model description applied.
 std::unique_ptr<Model> make_model_at_start_values();
 
+// The call's name in the instance's standard ("fmi2DoStep", "fmi3DoStep").
+const char* name_of(const Instance& inst, Call call);
+
 // The one way a call fails: logs "<call>: <message>" under logStatusError,
-// puts the instance in the error state (FMI 2.0: after fmi2Error only
-// fmi2Reset, fmi2SetFMUstate, the getters and fmi2FreeInstance remain) and
-// returns fmi2Error.
-fmi2Status fail(Instance& inst, Call call, const std::string& message);
+// puts the instance in the error state (after an error only reset, restoring
+// an FMU state, the getters and freeing the instance remain) and returns
+// Status::error.
+Status fail(Instance& inst, Call call, const std::string& message);
 // Several problems of one call, each logged as its own message.
-fmi2Status fail(Instance& inst, Call call, const std::vector<std::string>& messages);
+Status fail(Instance& inst, Call call, const std::vector<std::string>& messages);
 
 // Checks the call against the state machine; logs and fails when it is not allowed.
 bool call_permitted(Instance& inst, Call call);
@@ -54,7 +59,7 @@ bool call_permitted(Instance& inst, Call call);
 template <class Describe>
 void trace(const Instance& inst, Call call, Describe describe) {
     if (inst.log.enabled(LogCategory::all))
-        inst.log.log(fmi2OK, LogCategory::all, std::string(call_name(call)) + "(" + describe() + ")");
+        inst.log.log(Status::ok, LogCategory::all, std::string(name_of(inst, call)) + "(" + describe() + ")");
 }
 
 // "1.25" with all digits needed to read the double back.

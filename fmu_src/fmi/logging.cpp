@@ -37,19 +37,15 @@ unsigned initial_mask(bool logging_on) {
 
 }  // namespace
 
-Logger::Logger(fmi2CallbackLogger callback, fmi2ComponentEnvironment environment, std::string instance_name,
-               bool logging_on)
-    : callback_(callback),
-      environment_(environment),
+Logger::Logger(LogSink sink, std::string instance_name, bool logging_on)
+    : sink_(sink),
       instance_name_(std::move(instance_name)),
       mask_(initial_mask(logging_on)),
       initial_mask_(mask_) {}
 
-void Logger::log(fmi2Status status, LogCategory c, const std::string& message) const {
-    if (!enabled(c) || callback_ == nullptr) return;
-    // The message goes through "%s": a '%' in a variable value or an instance
-    // name must not be read as a format directive by the master's logger.
-    callback_(environment_, instance_name_.c_str(), status, category_name(c), "%s", message.c_str());
+void Logger::log(Status status, LogCategory c, const std::string& message) const {
+    if (!enabled(c) || sink_.emit == nullptr || sink_.callback == nullptr) return;
+    sink_.emit(sink_, instance_name_, status, category_name(c), message.c_str());
 }
 
 bool Logger::set_categories(bool on, const std::vector<std::string>& names, std::string& unknown) {

@@ -4,7 +4,10 @@
 // reference, type, causality, variability, finiteness, XML range).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,7 +24,16 @@ struct StepResult {
     std::string message;  // why, for warning and error
 };
 
-// What a restored state must be: taken before fmi2ExitInitializationMode
+// Called by step() after each internal step but the last, at the time t the
+// internal steps have reached (FMI 3.0 intermediate update): inputs set
+// during the call drive the following internal steps.
+class IntermediateHook {
+public:
+    virtual ~IntermediateHook() = default;
+    virtual void reached(double t) = 0;
+};
+
+// What a restored state must be: taken before initialization mode ended
 // (no integrator state), after it, or either (a state taken in the error state).
 enum class SteppingRequirement { not_stepping, stepping, either };
 
@@ -48,8 +60,26 @@ public:
     virtual void start_stepping() = 0;
     virtual bool stepping() const = 0;
     virtual double time() const = 0;
-    // Advances by h > 0 with the inputs (and derivatives) set last.
-    virtual StepResult step(double h, const Logger& log) = 0;
+    // Advances by h > 0 with the inputs (and derivatives) set last; hook, when
+    // given, between the internal steps.
+    virtual StepResult step(double h, const Logger& log, IntermediateHook* hook = nullptr) = 0;
+
+    // The deflection at n >= 2 stations evenly spaced from the root to the
+    // tip of the current configuration (the last is u_tip), and their
+    // positions. Zeros before the model is built.
+    virtual void deflection_line(std::size_t n, double x[], double u[]) const = 0;
+
+    // FMI 3.0 only: UInt64 variables and Real arrays (the model of the FMI 2.0
+    // FMU has neither, and the wrapper never asks it for them).
+    virtual void set_uint64(ValueRef vr, std::uint64_t) {
+        throw std::logic_error("set_uint64: no UInt64 with value reference " + std::to_string(vr));
+    }
+    virtual std::uint64_t get_uint64(ValueRef vr) const {
+        throw std::logic_error("get_uint64: no UInt64 with value reference " + std::to_string(vr));
+    }
+    virtual void get_real_array(ValueRef vr, double*, std::size_t) const {
+        throw std::logic_error("get_real_array: no Real array with value reference " + std::to_string(vr));
+    }
 
     // The FMU state: save() appends everything needed to continue bit for
     // bit; check() reads and validates such bytes without applying them;
@@ -59,6 +89,10 @@ public:
     virtual std::string restore(ByteReader& r, SteppingRequirement need) = 0;
 };
 
+// The telescopic beam (fmu_src/model.cpp).
+std::unique_ptr<Model> make_beam_model();
+// The model an instance of this FMU wraps: the beam itself for FMI 2.0
+// (fmi2_model.cpp), the beam with its deflection line for FMI 3.0.
 std::unique_ptr<Model> make_model();
 
 }  // namespace tb_fmi

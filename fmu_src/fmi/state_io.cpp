@@ -1,4 +1,5 @@
-// fmi2GetFMUstate and friends. An fmi2FMUstate is an FmuStateBlob holding the
+// Getting, setting and serializing FMU states (fmi2GetFMUstate, fmi3GetFMUState
+// and friends). An fmi2FMUstate / fmi3FMUState is an FmuStateBlob holding the
 // serialized bytes, registered with the instance that made it, so a pointer
 // that is stale, foreign or garbage is refused instead of dereferenced.
 #include <cstring>
@@ -12,15 +13,16 @@ namespace tb_fmi {
 
 namespace {
 
-FmuStateBlob* owned_state(Instance& inst, fmi2FMUstate state) {
+FmuStateBlob* owned_state(Instance& inst, void* state) {
     auto* blob = static_cast<FmuStateBlob*>(state);
     return inst.fmu_states.count(blob) != 0 ? blob : nullptr;
 }
 
-std::string not_owned(fmi2FMUstate state) {
+std::string not_owned(const Instance& inst, void* state) {
     return state == nullptr ? std::string("FMUstate is NULL")
                             : std::string("FMUstate is not a live state of this instance (freed, or from another "
-                                          "instance; use fmi2SerializeFMUstate to move a state between instances)");
+                                          "instance; use ") +
+                                  name_of(inst, Call::SerializeFMUstate) + " to move a state between instances)";
 }
 
 // Validates bytes completely: envelope, then the model payload.
@@ -33,13 +35,13 @@ std::string check_bytes(const Instance& inst, const std::uint8_t* data, std::siz
 
 }  // namespace
 
-fmi2Status get_fmu_state(Instance& inst, fmi2FMUstate* state) {
+Status get_fmu_state(Instance& inst, void** state) {
     if (state == nullptr) return fail(inst, Call::GetFMUstate, "FMUstate is NULL (expected a pointer to a state)");
     FmuStateBlob* blob = nullptr;
     if (*state != nullptr) {
-        // A state handed out before is overwritten in place (FMI 2.0).
+        // A state handed out before is overwritten in place (FMI 2.0 and 3.0).
         blob = owned_state(inst, *state);
-        if (blob == nullptr) return fail(inst, Call::GetFMUstate, "*" + not_owned(*state));
+        if (blob == nullptr) return fail(inst, Call::GetFMUstate, "*" + not_owned(inst, *state));
     } else {
         auto fresh = std::make_unique<FmuStateBlob>();
         inst.fmu_states.insert(fresh.get());
@@ -48,15 +50,15 @@ fmi2Status get_fmu_state(Instance& inst, fmi2FMUstate* state) {
     encode_state(inst.state, inst.experiment, *inst.model, blob->bytes);
     *state = blob;
     if (inst.log.enabled(LogCategory::events))
-        inst.log.log(fmi2OK, LogCategory::events,
-                     "fmi2GetFMUstate: state saved at t = " + number(inst.model->time()) + " s in state " +
-                         state_name(inst.state));
-    return fmi2OK;
+        inst.log.log(Status::ok, LogCategory::events,
+                     std::string(name_of(inst, Call::GetFMUstate)) + ": state saved at t = " + number(inst.model->time()) + " s in state " +
+                         state_name(inst.calls, inst.state));
+    return Status::ok;
 }
 
-fmi2Status set_fmu_state(Instance& inst, fmi2FMUstate state) {
+Status set_fmu_state(Instance& inst, void* state) {
     FmuStateBlob* blob = owned_state(inst, state);
-    if (blob == nullptr) return fail(inst, Call::SetFMUstate, not_owned(state));
+    if (blob == nullptr) return fail(inst, Call::SetFMUstate, not_owned(inst, state));
     DecodedEnvelope env;
     std::string problem = decode_envelope(blob->bytes.data(), blob->bytes.size(), env);
     if (problem.empty()) {
@@ -67,66 +69,66 @@ fmi2Status set_fmu_state(Instance& inst, fmi2FMUstate state) {
     inst.state = env.state;
     inst.experiment = env.experiment;
     if (inst.log.enabled(LogCategory::events))
-        inst.log.log(fmi2OK, LogCategory::events,
-                     "fmi2SetFMUstate: restored t = " + number(inst.model->time()) + " s in state " +
-                         state_name(inst.state));
-    return fmi2OK;
+        inst.log.log(Status::ok, LogCategory::events,
+                     std::string(name_of(inst, Call::SetFMUstate)) + ": restored t = " + number(inst.model->time()) + " s in state " +
+                         state_name(inst.calls, inst.state));
+    return Status::ok;
 }
 
-fmi2Status free_fmu_state(Instance& inst, fmi2FMUstate* state) {
-    // FMI 2.0: freeing NULL is ignored.
-    if (state == nullptr || *state == nullptr) return fmi2OK;
+Status free_fmu_state(Instance& inst, void** state) {
+    // Freeing NULL is ignored (FMI 2.0 and 3.0).
+    if (state == nullptr || *state == nullptr) return Status::ok;
     FmuStateBlob* blob = owned_state(inst, *state);
-    if (blob == nullptr) return fail(inst, Call::FreeFMUstate, not_owned(*state));
+    if (blob == nullptr) return fail(inst, Call::FreeFMUstate, not_owned(inst, *state));
     inst.fmu_states.erase(blob);
     blob->tag = 0;
     delete blob;
     *state = nullptr;
-    return fmi2OK;
+    return Status::ok;
 }
 
-fmi2Status serialized_fmu_state_size(Instance& inst, fmi2FMUstate state, std::size_t* size) {
+Status serialized_fmu_state_size(Instance& inst, void* state, std::size_t* size) {
     FmuStateBlob* blob = owned_state(inst, state);
-    if (blob == nullptr) return fail(inst, Call::SerializedFMUstateSize, not_owned(state));
+    if (blob == nullptr) return fail(inst, Call::SerializedFMUstateSize, not_owned(inst, state));
     if (size == nullptr) return fail(inst, Call::SerializedFMUstateSize, "size is NULL");
     *size = blob->bytes.size();
-    return fmi2OK;
+    return Status::ok;
 }
 
-fmi2Status serialize_fmu_state(Instance& inst, fmi2FMUstate state, fmi2Byte bytes[], std::size_t size) {
+Status serialize_fmu_state(Instance& inst, void* state, std::uint8_t bytes[], std::size_t size) {
     FmuStateBlob* blob = owned_state(inst, state);
-    if (blob == nullptr) return fail(inst, Call::SerializeFMUstate, not_owned(state));
+    if (blob == nullptr) return fail(inst, Call::SerializeFMUstate, not_owned(inst, state));
     if (bytes == nullptr) return fail(inst, Call::SerializeFMUstate, "serializedState is NULL");
     if (size != blob->bytes.size())
         return fail(inst, Call::SerializeFMUstate,
                     "size = " + std::to_string(size) + " does not match the serialized state's " +
-                        std::to_string(blob->bytes.size()) + " bytes (from fmi2SerializedFMUstateSize)");
+                        std::to_string(blob->bytes.size()) + " bytes (from " + name_of(inst, Call::SerializedFMUstateSize) + ")");
     std::memcpy(bytes, blob->bytes.data(), size);
-    return fmi2OK;
+    return Status::ok;
 }
 
-fmi2Status deserialize_fmu_state(Instance& inst, const fmi2Byte bytes[], std::size_t size, fmi2FMUstate* state) {
+Status deserialize_fmu_state(Instance& inst, const std::uint8_t bytes[], std::size_t size, void** state) {
     if (bytes == nullptr) return fail(inst, Call::DeSerializeFMUstate, "serializedState is NULL");
     if (state == nullptr) return fail(inst, Call::DeSerializeFMUstate, "FMUstate is NULL");
     FmuStateBlob* reuse = nullptr;
     if (*state != nullptr) {
         reuse = owned_state(inst, *state);
-        if (reuse == nullptr) return fail(inst, Call::DeSerializeFMUstate, "*" + not_owned(*state));
+        if (reuse == nullptr) return fail(inst, Call::DeSerializeFMUstate, "*" + not_owned(inst, *state));
     }
-    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes);
+    const std::uint8_t* data = bytes;
     DecodedEnvelope env;
     const std::string problem = check_bytes(inst, data, size, env);
     if (!problem.empty())
         return fail(inst, Call::DeSerializeFMUstate, "the serialized state is rejected: " + problem);
     if (reuse != nullptr) {
         reuse->bytes.assign(data, data + size);
-        return fmi2OK;
+        return Status::ok;
     }
     auto fresh = std::make_unique<FmuStateBlob>();
     fresh->bytes.assign(data, data + size);
     inst.fmu_states.insert(fresh.get());
     *state = fresh.release();
-    return fmi2OK;
+    return Status::ok;
 }
 
 }  // namespace tb_fmi

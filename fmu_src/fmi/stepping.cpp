@@ -1,4 +1,4 @@
-// fmi2DoStep and the co-simulation status queries.
+// fmi2DoStep and fmi3DoStep.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -24,45 +24,29 @@ std::string step_problem(const Instance& inst, double t, double h) {
     if (std::fabs(t - now) > time_tolerance(now))
         return "currentCommunicationPoint = " + number(t) + " is not the time the FMU has reached, " + number(now) +
                " (allowed: within " + number(time_tolerance(now)) +
-               "; use fmi2SetFMUstate to go back in time)";
+               "; use " + name_of(inst, Call::SetFMUstate) + " to go back in time)";
     if (inst.experiment.stop_time_defined && t + h > inst.experiment.stop_time + time_tolerance(t + h))
         return "currentCommunicationPoint + communicationStepSize = " + number(t + h) + " is past stopTime = " +
-               number(inst.experiment.stop_time) + " (set in fmi2SetupExperiment)";
+               number(inst.experiment.stop_time) + " (set in " + name_of(inst, Call::SetupExperiment) + ")";
     return "";
 }
 
 }  // namespace
 
-fmi2Status do_step(Instance& inst, fmi2Real current_communication_point, fmi2Real communication_step_size) {
+Status do_step(Instance& inst, double current_communication_point, double communication_step_size,
+               IntermediateHook* hook) {
     const std::string problem = step_problem(inst, current_communication_point, communication_step_size);
     if (!problem.empty()) return fail(inst, Call::DoStep, problem);
-    StepResult result = inst.model->step(communication_step_size, inst.log);
+    StepResult result = inst.model->step(communication_step_size, inst.log, hook);
     switch (result.status) {
-        case StepStatus::ok: return fmi2OK;
+        case StepStatus::ok: return Status::ok;
         case StepStatus::warning:
-            inst.log.log(fmi2Warning, LogCategory::status_warning, "fmi2DoStep: " + result.message);
-            return fmi2Warning;
+            inst.log.log(Status::warning, LogCategory::status_warning,
+                         std::string(name_of(inst, Call::DoStep)) + ": " + result.message);
+            return Status::warning;
         case StepStatus::error: break;
     }
     return fail(inst, Call::DoStep, result.message);
-}
-
-fmi2Status get_status(Instance& inst, Call call, int kind, void* value) {
-    if (value == nullptr) return fail(inst, call, "value is NULL");
-    // fmi2DoStep never returns fmi2Pending or fmi2Discard, so only the last
-    // successful time and "not terminated" are meaningful.
-    if (call == Call::GetRealStatus && kind == fmi2LastSuccessfulTime) {
-        *static_cast<fmi2Real*>(value) = inst.model->time();
-        return fmi2OK;
-    }
-    if (call == Call::GetBooleanStatus && kind == fmi2Terminated) {
-        *static_cast<fmi2Boolean*>(value) = fmi2False;
-        return fmi2OK;
-    }
-    inst.log.log(fmi2Discard, LogCategory::status_warning,
-                 std::string(call_name(call)) + ": status kind " + std::to_string(kind) +
-                     " is not available (this FMU steps synchronously and never returns fmi2Pending)");
-    return fmi2Discard;
 }
 
 }  // namespace tb_fmi

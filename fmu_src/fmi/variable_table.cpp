@@ -22,6 +22,7 @@ const char* type_name(VarType t) {
         case VarType::integer: return "Integer";
         case VarType::boolean: return "Boolean";
         case VarType::string: return "String";
+        case VarType::uint64: return "UInt64";
     }
     return "?";
 }
@@ -30,6 +31,7 @@ const char* causality_name(Causality c) {
     switch (c) {
         case Causality::parameter: return "parameter";
         case Causality::calculatedParameter: return "calculatedParameter";
+        case Causality::structuralParameter: return "structuralParameter";
         case Causality::input: return "input";
         case Causality::output: return "output";
         case Causality::local: return "local";

@@ -5,10 +5,11 @@
 
 namespace tb_fmi {
 
-using ValueRef = unsigned int;  // fmi2ValueReference
+using ValueRef = unsigned int;  // fmi2ValueReference, fmi3ValueReference
 
-enum class VarType { real, integer, boolean, string };
-enum class Causality { parameter, calculatedParameter, input, output, local, independent };
+// real, integer: FMI 2.0 Real, Integer = FMI 3.0 Float64, Int32; uint64 only in FMI 3.0.
+enum class VarType { real, integer, boolean, string, uint64 };
+enum class Causality { parameter, calculatedParameter, structuralParameter, input, output, local, independent };
 enum class Variability { constant, fixed, tunable, discrete, continuous };
 
 struct VariableInfo {
@@ -24,6 +25,9 @@ struct VariableInfo {
     bool has_start;
     double min, max;  // the XML's min/max (Integer ranges are exact in a double)
     bool has_min, has_max;
+    ValueRef dimension;        // FMI 3.0 array: the structural parameter holding its length
+    bool has_dimension;
+    bool intermediate_update;  // FMI 3.0: settable in intermediate update mode
 };
 
 // The variable of that type with that value reference, or nullptr.
