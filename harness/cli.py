@@ -11,6 +11,7 @@ from harness.errors import HarnessError
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE
 
 DEFAULT_FMU = "build/TelescopicBeam.fmu"
+DEFAULT_FMU3 = "build/TelescopicBeam-fmi3.fmu"
 DEFAULT_OUT = "results"
 
 
@@ -49,6 +50,9 @@ def build_parser():
     p = sub.add_parser("validate", help="FMU against the reference solver and the paper's claims; writes report.md")
     _common(p)
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
+    p.add_argument("--fmu3", default=DEFAULT_FMU3,
+                   help=f"FMI 3.0 FMU whose Table 1 runs are compared with --fmu's (default {DEFAULT_FMU3}; "
+                        "'none' skips the comparison)")
     p = sub.add_parser("run", help="one case or a custom motion; prints the figures of merit")
     _common(p, out=False)
     _startup(p)
@@ -102,9 +106,17 @@ def _figures(a):
 
 def _validate(a):
     from harness.report import write_report
-    from harness.paper.validate import TOLERANCE, run_validation
-    result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
+    from harness.paper.validate import STANDARDS_TOLERANCE, TOLERANCE, run_validation
+    fmu3 = None if a.fmu3 == "none" else a.fmu3
+    result = run_validation(a.fmu, a.ramp, a.settle, a.workers, fmu3_path=fmu3)
     print(write_report(result, a.out))
+    if result.standards:
+        worst = max(result.standards, key=lambda c: c.max_du_tip)
+        print(f"FMI 3.0 against FMI 2.0, Table 1: largest u_tip difference {worst.max_du_tip:.3e} m ({worst.name})")
+        if not all(c.passed for c in result.standards):
+            print(f"validation FAILED: the FMI 3.0 FMU differs from the FMI 2.0 FMU by more than "
+                  f"{STANDARDS_TOLERANCE:g} m on u_tip", file=sys.stderr)
+            return 1
     if not result.passed:
         worst = max(result.checked, key=lambda c: c.max_du_tip)
         print(f"validation FAILED: {worst.name} differs from the reference by "

@@ -186,6 +186,22 @@ def _validation_section(validation):
     return lines
 
 
+def _standards_section(validation):
+    """Table 1 through the FMI 2.0 and the FMI 3.0 FMU, side by side."""
+    from harness.paper.validate import STANDARDS_TOLERANCE
+    if not validation.standards:
+        return []
+    worst = max(validation.standards, key=lambda c: c.max_du_tip)
+    verdict = "PASS" if all(c.passed for c in validation.standards) else "FAIL"
+    rows = [[c.name, c.samples, f"{c.max_du_tip:.3e}", f"{c.t_max_du_tip:.3f}", "yes" if c.passed else "NO"]
+            for c in validation.standards]
+    return ["## FMI 2.0 and FMI 3.0 FMUs", "",
+            f"**{verdict}**: every Table 1 case through {validation.fmu3_path} against {validation.fmu_path}, "
+            f"same drive table and communication points; the largest difference of u_tip is "
+            f"{worst.max_du_tip:.3e} m ({worst.name}), tolerance {STANDARDS_TOLERANCE:g} m.", "",
+            _table(["case", "samples", "max abs du_tip [m]", "at t [s]", "within"], rows), ""]
+
+
 def _figures_section(out):
     lines = ["## Figures", ""]
     for number in FIGURES:
@@ -212,6 +228,10 @@ def _summary(validation):
         verdict = (f"**PASS**: all {len(checked)} runs agree with the reference within {TOLERANCE * 1e3:g} mm "
                    f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}).")
     lines = ["## Summary", "", f"- Validation of the FMU: {verdict}"]
+    if validation.standards:
+        worst = max(validation.standards, key=lambda c: c.max_du_tip)
+        lines.append(f"- FMI 3.0 FMU against FMI 2.0 FMU, Table 1: largest u_tip difference "
+                     f"{worst.max_du_tip:.3e} m ({worst.name}).")
     for variant, name in CLAIM_VARIANTS.items():
         claims = validation.claims[variant]
         holding = [c.number for c in claims if c.holds]
@@ -265,6 +285,7 @@ def render_report(validation, out):
               _formulation_table(validation), ""]
     lines += sweep_section(out)
     lines += _validation_section(validation)
+    lines += _standards_section(validation)
     return "\n".join(lines) + "\n"
 
 

@@ -1,4 +1,4 @@
-"""Runs through the FMU with fmpy.simulate_fmu and the drive table of inputs.py.
+"""Runs through the FMU (FMI 2.0 or 3.0) with fmpy.simulate_fmu and the drive table of inputs.py.
 
 Communication step: 1 ms, equal to the FMU's default internal step dt. Then
 every internal step starts at a communication point, so the linear ramp the
@@ -27,17 +27,40 @@ BUILD_HINT = "build it with: cmake -B build && cmake --build build"
 
 
 class LoadedFmu:
-    """An extracted FMU with what the harness needs from its model description."""
+    """An extracted FMU (FMI 2.0 or 3.0) with what the harness needs from its model description."""
 
     def __init__(self, path, unzipdir, model_description):
         self.path = path
         self.unzipdir = unzipdir
         self.model_description = model_description
+        self.fmi_version = fmi_version(model_description)
         variables = model_description.modelVariables
         self.parameters = {v.name: v for v in variables if v.causality == "parameter"}
         self.inputs = [v.name for v in variables if v.causality == "input"]
-        self.outputs = [v.name for v in variables if v.causality == "output"]
+        # The scalar outputs: the FMI 3.0 FMU's arrays (the deflection line) are read on request.
+        self.outputs = [v.name for v in variables if v.causality == "output" and not v.dimensions]
         self.defaults = {name: _typed_start(v) for name, v in self.parameters.items()}
+
+
+def fmi_version(model_description):
+    """2 or 3: which standard the FMU follows (the harness drives both)."""
+    version = str(model_description.fmiVersion)
+    if version == "2.0":
+        return 2
+    if version.startswith("3."):
+        return 3
+    raise HarnessError(f"FMI version {version} is not supported (FMI 2.0 and 3.0 are)")
+
+
+def message_logger(fmu, messages):
+    """An fmpy logger that keeps (status, text) in messages, in the callback
+    signature of the FMU's standard (FMI 3.0's has no instance name)."""
+    def keep(status, message):
+        messages.append((status, message.decode("utf-8", "replace")))
+
+    if fmu.fmi_version == 3:
+        return lambda environment, status, category, message: keep(status, message)
+    return lambda component, instance, status, category, message: keep(status, message)
 
 
 def _typed_start(variable):
@@ -57,7 +80,7 @@ def parse_value(variable, text):
             if lowered in ("false", "0"):
                 return False
             raise ValueError(text)
-        if variable.type in ("Integer", "Enumeration"):
+        if variable.type in ("Integer", "Enumeration", "Int32", "UInt64"):
             return int(text)
         value = float(text)
     except ValueError:
@@ -129,10 +152,7 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP):
     table = drive_table(motion)
     times = communication_times(motion, step)
     messages = []
-
-    def logger(component, instance, status, category, message):
-        messages.append((status, message.decode("utf-8", "replace")))
-
+    logger = message_logger(fmu, messages)
     try:
         result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
                               start_time=0.0, stop_time=float(times[-1]), output_interval=step,

@@ -46,6 +46,10 @@ from harness.paper.table import plan_case, plan_table
 
 TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
 
+# The FMI 3.0 FMU wraps the same core with the same inputs at the same
+# communication points: its u_tip must be the FMI 2.0 FMU's to round-off.
+STANDARDS_TOLERANCE = 1e-12  # m
+
 # Extra runs: (name, v_P, v_B, start, dest, tip0, what it exercises)
 EXTRA_RUNS = (
     ("CROSS-OUT", 1.5, 0.5, 8.0, 13.0, 17.0, "mass crosses x = L1 outward while the beam extends"),
@@ -105,6 +109,19 @@ class Comparison:
 
 
 @dataclass
+class StandardsComparison:
+    """FMI 3.0 FMU minus FMI 2.0 FMU over one Table 1 run."""
+    name: str
+    max_du_tip: float    # m
+    t_max_du_tip: float  # s
+    samples: int
+
+    @property
+    def passed(self):
+        return bool(self.max_du_tip <= STANDARDS_TOLERANCE)
+
+
+@dataclass
 class Validation:
     fmu_path: str
     n_modes: int
@@ -116,6 +133,8 @@ class Validation:
     claims: dict = field(default_factory=dict)             # CLAIM_VARIANTS key -> [ClaimResult]
     convergence_modes: list = field(default_factory=list)  # (n_modes, max |du_tip|)
     convergence_steps: list = field(default_factory=list)  # (dt, max |du_tip|)
+    fmu3_path: str = None
+    standards: list = field(default_factory=list)          # StandardsComparison per Table 1 run
 
     def group(self, name):
         return [c for c in self.comparisons if c.group == name]
@@ -127,7 +146,7 @@ class Validation:
 
     @property
     def passed(self):
-        return all(c.passed for c in self.checked)
+        return all(c.passed for c in self.checked) and all(c.passed for c in self.standards)
 
 
 def _with_parameters(motion, **values):
@@ -178,6 +197,21 @@ def _job(args):
     return motion.name, formulation, group, metrics, comparison, ref_metrics
 
 
+def compare_standards(fmu2_path, fmu3_path, motion):
+    """The same run through both FMUs: the largest difference of u_tip."""
+    a = simulate_motion(load_fmu(fmu2_path), motion)
+    b = simulate_motion(load_fmu(fmu3_path), motion)
+    if a.shape != b.shape or np.max(np.abs(a["time"] - b["time"])) > 0.0:
+        raise ValueError(f"{motion.name}: the two FMUs were sampled at different times")
+    du = np.abs(np.asarray(a["u_tip"]) - np.asarray(b["u_tip"]))
+    k = int(np.argmax(du))
+    return StandardsComparison(motion.name, float(du[k]), float(a["time"][k]), int(len(du)))
+
+
+def _standards_job(args):
+    return compare_standards(*args)
+
+
 def extra_motions(fmu, ramp):
     parameters = run_parameters(fmu, {})
     return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE)
@@ -221,8 +255,10 @@ def convergence(fmu, ramp):
     return by_modes, by_steps
 
 
-def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=None, progress=True):
-    """All comparisons, the claims under both formulations and the convergence study."""
+def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=None, progress=True,
+                   fmu3_path=None):
+    """All comparisons, the claims under both formulations and the convergence study;
+    with fmu3_path, Table 1 through the FMI 3.0 FMU against the FMI 2.0 one too."""
     fmu = load_fmu(fmu_path)
     workers = workers or min(2, os.cpu_count() or 1)
     base = run_parameters(fmu, {})
@@ -234,7 +270,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     jobs += [(fmu_path, m, 2, "printed") for m in printed]
     jobs += [(fmu_path, m, 2, "printed-table") for m in table]
     jobs += [(fmu_path, m, 1, "from-rest") for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
-    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle)
+    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle, fmu3_path=fmu3_path)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         # the convergence study runs on one worker beside the others
@@ -247,6 +283,11 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
         diagnostics = [(fmu_path, restarted(by_name[c.name], base), c.formulation, "startup") for c in failing]
         if diagnostics:
             outcomes += _map(pool, diagnostics, progress, "start-up check")
+        if fmu3_path is not None:
+            from tqdm import tqdm
+            standards = [(fmu_path, fmu3_path, m) for m in table]
+            result.standards = list(tqdm(pool.imap(_standards_job, standards), total=len(standards),
+                                         desc="FMI 2.0 vs 3.0", unit="run", disable=not progress))
         result.convergence_modes, result.convergence_steps = study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
     for name, formulation, group, metrics, comparison, ref_metrics in sorted(outcomes, key=lambda o: order[o[:3]]):

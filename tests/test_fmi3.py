@@ -1,0 +1,427 @@
+"""The FMI 3.0 FMU (build/TelescopicBeam-fmi3.fmu) against the FMI 2.0 one.
+
+Both wrap the same core, so with the same inputs at the same communication
+points the FMI 3.0 FMU must give the FMI 2.0 FMU's numbers to round-off, the
+same messages for the same bad input, and its deflection line must match the
+finite-element reference along the whole boom as u_tip does at the tip."""
+
+import re
+import struct
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from conftest import BUILD, Slave, _build_fmu
+
+FMU3 = BUILD / "TelescopicBeam-fmi3.fmu"
+ERROR = 3
+SAME_HISTORY = 1e-12   # m: same core, same inputs
+U_TIP_TOLERANCE = 0.5e-3  # m: the FMU against the FE reference (harness validate)
+
+TYPE_OF = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+
+
+@pytest.fixture(scope="session")
+def fmu3_path():
+    _build_fmu()  # the target fmu builds both FMUs
+    return str(FMU3)
+
+
+@pytest.fixture(scope="session")
+def md3(fmu3_path):
+    from fmpy import read_model_description
+    return read_model_description(fmu3_path)
+
+
+@pytest.fixture(scope="session")
+def fmu3_dir(fmu3_path, tmp_path_factory):
+    from fmpy import extract
+    return extract(fmu3_path, unzipdir=str(tmp_path_factory.mktemp("fmu3")))
+
+
+class Slave3:
+    """An FMU3Slave with value references by name and every log message kept
+    in `messages` as (status, category, text)."""
+
+    def __init__(self, fmu_dir, md, name="test3", intermediate_update=None, logging_on=False):
+        from fmpy.fmi3 import FMU3Slave
+        self.md = md
+        self.var = {v.name: v for v in md.modelVariables}
+        self.messages = []
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmu_dir, modelIdentifier=md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(loggingOn=logging_on, logMessage=self._log, intermediateUpdate=intermediate_update)
+
+    def _log(self, env, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def vr(self, name):
+        return self.var[name].valueReference
+
+    def set(self, **values):
+        for name, value in values.items():
+            v = self.var[name]
+            setter = {"Float64": self.fmu.setFloat64, "Int32": self.fmu.setInt32, "Boolean": self.fmu.setBoolean,
+                      "UInt64": self.fmu.setUInt64}[v.type]
+            setter([v.valueReference], [value])
+
+    def initialize(self, start=0.0, stop=None, **values):
+        self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
+        self.set(**values)
+        self.fmu.exitInitializationMode()
+
+    def real(self, *names):
+        return self.fmu.getFloat64([self.vr(n) for n in names])
+
+    def line(self, name, n):
+        return np.array(self.fmu.getFloat64([self.vr(name)], nValues=n))
+
+    def step(self, t, h):
+        return self.fmu.doStep(t, h)
+
+    def errors(self):
+        return [m for _, c, m in self.messages if c == "logStatusError"]
+
+
+@pytest.fixture
+def new_slave3(fmu3_dir, md3):
+    made = []
+
+    def make(**kwargs):
+        s = Slave3(fmu3_dir, md3, **kwargs)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        s.fmu.freeInstance()
+
+
+def normalized(message):
+    """A message with the call and state names of its standard replaced, so
+    that the FMI 2.0 and FMI 3.0 texts of the same problem compare equal."""
+    text = re.sub(r"^fmi[23][A-Za-z0-9]+: ", "", message)
+    text = re.sub(r"\bfmi[23][A-Za-z0-9]+", "<call>", text)
+    return text.replace("stepComplete", "<step>").replace("stepMode", "<step>")
+
+
+# ---------------------------------------------------------------- the model description
+
+def test_fmpy_validate_finds_no_problems(fmu3_path):
+    from fmpy.validation import validate_fmu
+    assert validate_fmu(fmu3_path) == []
+
+
+def _fmi3_xml(fmu3_path):
+    import xml.etree.ElementTree as ET
+    import zipfile
+    with zipfile.ZipFile(fmu3_path) as z:
+        return ET.fromstring(z.read("modelDescription.xml"))
+
+
+def test_variables_agree_with_the_fmi2_model_description(model_description, md3, fmu3_path):
+    """Names, value references, causalities, variabilities, units, starts,
+    ranges and descriptions come from the FMI 2.0 XML and cannot drift."""
+    by_name = {v.name: v for v in md3.modelVariables}
+    for v2 in model_description.modelVariables:
+        v3 = by_name.pop(v2.name)
+        assert v3.type == TYPE_OF[v2.type], v2.name
+        for attribute in ("valueReference", "causality", "variability", "initial", "description", "unit", "min",
+                          "max"):
+            assert getattr(v3, attribute) == getattr(v2, attribute), (v2.name, attribute)
+        assert str(v3.start) == str(v2.start), v2.name
+    # fmpy does not read intermediateUpdate: the XML itself
+    updatable = {e.get("name") for e in _fmi3_xml(fmu3_path).find("ModelVariables")
+                 if e.get("intermediateUpdate") == "true"}
+    assert updatable == {v.name for v in model_description.modelVariables if v.causality == "input"}
+    # What only FMI 3.0 can say
+    assert sorted(by_name) == ["n_stations", "time", "u_line", "x_line"]
+    assert by_name["n_stations"].causality == "structuralParameter" and by_name["n_stations"].start == "21"
+    for name in ("u_line", "x_line"):
+        assert by_name[name].dimensions[0].valueReference == by_name["n_stations"].valueReference
+        assert by_name[name].unit == "m"
+
+
+def test_model_description_states_the_input_ramp(model_description, md3):
+    assert md3.description.startswith(model_description.description)
+    assert "linear ramp over the first internal step" in md3.description
+    assert md3.coSimulation.providesIntermediateUpdate
+    assert md3.guid != model_description.guid  # states of the two FMUs differ in payload
+
+
+def test_log_categories_as_in_fmi2(model_description, md3):
+    assert [c.name for c in md3.logCategories] == [c.name for c in model_description.logCategories]
+
+
+# ---------------------------------------------------------------- the same numbers
+
+def test_every_table1_case_gives_the_fmi2_u_tip_history(fmu_path, fmu3_path):
+    """Table 1 through both FMUs with the harness's drive tables, as `harness
+    table` runs them (motion, ramp, 3 s settle)."""
+    from harness.master.simulate import load_fmu, simulate_motion
+    from harness.paper.table import plan_table
+    fmu2, fmu3 = load_fmu(fmu_path), load_fmu(fmu3_path)
+    assert (fmu2.fmi_version, fmu3.fmi_version) == (2, 3)
+    motions = plan_table(fmu2)
+    assert len(motions) == 14
+    for motion in motions:
+        a, b = simulate_motion(fmu2, motion), simulate_motion(fmu3, motion)
+        assert np.array_equal(a["time"], b["time"]), motion.name
+        assert np.max(np.abs(a["u_tip"] - b["u_tip"])) <= SAME_HISTORY, motion.name
+        assert np.max(np.abs(a["u_tip"])) > 0.05, motion.name  # a real history, not two empty ones
+
+
+def test_validate_reports_the_largest_difference_between_the_standards(fmu_path, fmu3_path):
+    from harness.paper.cases import case_by_name
+    from harness.paper.table import plan_case
+    from harness.paper.validate import STANDARDS_TOLERANCE, Validation, compare_standards
+    from harness.master.simulate import load_fmu, run_parameters
+    from harness.report import _standards_section
+    motion = plan_case(case_by_name("MOTB-PBM-3"), run_parameters(load_fmu(fmu_path), {}), settle=0.2)
+    c = compare_standards(fmu_path, fmu3_path, motion)
+    assert c.passed and c.max_du_tip <= STANDARDS_TOLERANCE and c.samples == round(motion.t_end / 1e-3) + 1
+    v = Validation(fmu_path, 6, 0.2, 0.2, fmu3_path=fmu3_path, standards=[c])
+    text = "\n".join(_standards_section(v))
+    assert "## FMI 2.0 and FMI 3.0 FMUs" in text and "MOTB-PBM-3" in text and f"{c.max_du_tip:.3e}" in text
+
+
+def test_state_round_trip_continues_bit_for_bit(new_slave3):
+    h = 1e-3
+    a = new_slave3()
+    a.initialize(v_P=0.8, v_B=0.3)
+    t = 0.0
+    for _ in range(150):
+        a.step(t, h)
+        t += h
+    state = a.fmu.getFMUState()
+    blob = a.fmu.serializeFMUState(state)
+    a.fmu.freeFMUState(state)
+    reference = []
+    for k in range(100):
+        a.set(v_P=0.8 - 0.004 * k)
+        a.step(t + k * h, h)
+        reference.append(a.real("u_tip", "u_P")[0:2] + list(a.line("u_line", 21)))
+    b = new_slave3(name="restored")
+    restored = b.fmu.deserializeFMUState(blob)
+    b.fmu.setFMUState(restored)
+    b.fmu.freeFMUState(restored)
+    for k in range(100):
+        b.set(v_P=0.8 - 0.004 * k)
+        b.step(t + k * h, h)
+        assert b.real("u_tip", "u_P")[0:2] + list(b.line("u_line", 21)) == reference[k]
+
+
+# ---------------------------------------------------------------- the same refusals
+
+def _fmi2_messages(slave, action):
+    with pytest.raises(FMICallException) as e:
+        action(slave)
+    assert e.value.status == ERROR
+    return [normalized(m) for _, c, m in slave.messages if c == "logStatusError"]
+
+
+def _fmi3_messages(slave, action):
+    with pytest.raises(FMICallException) as e:
+        action(slave)
+    assert e.value.status == ERROR
+    return [normalized(m) for m in slave.errors()]
+
+
+# (what, FMI 2.0 action, FMI 3.0 action) on fresh instances
+BAD_CALLS = [
+    ("non-finite parameter", lambda s: s.fmu.setReal([100], [float("nan")]),
+     lambda s: s.fmu.setFloat64([100], [float("nan")])),
+    ("integer out of range", lambda s: s.fmu.setInteger([120], [99]), lambda s: s.fmu.setInt32([120], [99])),
+    ("output set", lambda s: s.fmu.setReal([10], [1.0]), lambda s: s.fmu.setFloat64([10], [1.0])),
+    ("unknown value reference", lambda s: s.fmu.setReal([4242], [1.0]), lambda s: s.fmu.setFloat64([4242], [1.0])),
+    ("wrong type", lambda s: s.fmu.setInteger([100], [1]), lambda s: s.fmu.setInt32([100], [1])),
+    ("step before initialization", lambda s: s.fmu.doStep(0.0, 0.01), lambda s: s.fmu.doStep(0.0, 0.01)),
+    ("parameters out of range", lambda s: s.initialize(L1=-1.0, EI2=0.0, dt=0.0),
+     lambda s: s.initialize(L1=-1.0, EI2=0.0, dt=0.0)),
+    ("fixed parameter after initialization", lambda s: (s.initialize(), s.fmu.setReal([100], [5.0])),
+     lambda s: (s.initialize(), s.fmu.setFloat64([100], [5.0]))),
+    ("step from the wrong time", lambda s: (s.initialize(), s.fmu.doStep(0.5, 0.01)),
+     lambda s: (s.initialize(), s.fmu.doStep(0.5, 0.01))),
+    ("step past the stop time", lambda s: (s.initialize(stop=0.01), s.fmu.doStep(0.0, 0.02)),
+     lambda s: (s.initialize(stop=0.01), s.fmu.doStep(0.0, 0.02))),
+    ("negative step", lambda s: (s.initialize(), s.fmu.doStep(0.0, -0.01)),
+     lambda s: (s.initialize(), s.fmu.doStep(0.0, -0.01))),
+]
+
+
+@pytest.mark.parametrize("what, fmi2_call, fmi3_call", BAD_CALLS, ids=[b[0] for b in BAD_CALLS])
+def test_bad_input_gets_the_fmi2_messages(fmu_dir, model_description, new_slave3, what, fmi2_call, fmi3_call):
+    s2 = Slave(fmu_dir, model_description)
+    try:
+        expected = _fmi2_messages(s2, fmi2_call)
+    finally:
+        s2.fmu.freeInstance()
+    got = _fmi3_messages(new_slave3(), fmi3_call)
+    assert expected and got == expected
+
+
+def _corrupt(blob, offset):
+    data = bytearray(blob)
+    data[offset] ^= 0xFF
+    return bytes(data)
+
+
+def test_bad_state_bytes_get_the_fmi2_messages(fmu_dir, model_description, new_slave3):
+    s2 = Slave(fmu_dir, model_description)
+    s3 = new_slave3()
+    try:
+        s2.initialize()
+        s3.initialize()
+        blob2 = s2.fmu.serializeFMUState(s2.fmu.getFMUState())
+        blob3 = s3.fmu.serializeFMUState(s3.fmu.getFMUState())
+        # The envelope is the same: magic "TBFS", version, length, token, ..., CRC-32
+        assert blob3[:8] == blob2[:8]
+        assert struct.unpack_from("<Q", blob3, 8)[0] == len(blob3)
+        for offset in (0, 4, 8, len(blob2) - 1):  # magic, version, length, checksum
+            fresh2, fresh3 = Slave(fmu_dir, model_description), new_slave3()
+            try:
+                expected = _fmi2_messages(fresh2, lambda s: s.fmu.deserializeFMUState(_corrupt(blob2, offset)))
+            finally:
+                fresh2.fmu.freeInstance()
+            got = _fmi3_messages(fresh3, lambda s: s.fmu.deserializeFMUState(_corrupt(blob3, offset)))
+            hexes = re.compile(r"0x[0-9a-f]{8}|\d+ bytes|has \d+")
+            assert [hexes.sub("#", m) for m in got] == [hexes.sub("#", m) for m in expected], offset
+        # A state of the FMI 2.0 FMU is not one of the FMI 3.0 FMU (the token differs).
+        got = _fmi3_messages(new_slave3(), lambda s: s.fmu.deserializeFMUState(blob2))
+        assert got == [f"the serialized state is rejected: the state belongs to the FMU with GUID "
+                       f"{model_description.guid}, this FMU is {s3.md.guid}"]
+    finally:
+        s2.fmu.freeInstance()
+
+
+def test_states_cannot_be_taken_in_configuration_mode(new_slave3):
+    s = new_slave3()
+    s.fmu.enterConfigurationMode()
+    with pytest.raises(FMICallException):
+        s.fmu.getFMUState()
+    assert s.errors() == ["fmi3GetFMUState: not allowed in state configurationMode (allowed in: instantiated, "
+                          "initializationMode, stepMode, terminated, error)"]
+
+
+def test_event_mode_is_refused_at_instantiation(fmu3_dir, md3):
+    from fmpy.fmi3 import FMU3Slave
+    messages = []
+    fmu = FMU3Slave(guid=md3.guid, unzipDirectory=fmu3_dir, modelIdentifier="TelescopicBeam")
+    with pytest.raises(Exception):
+        fmu.instantiate(eventModeUsed=True, logMessage=lambda e, s, c, m: messages.append(m.decode()))
+    assert messages == ["fmi3InstantiateCoSimulation: eventModeUsed = true is not supported (hasEventMode = "
+                        "false: the FMU has no events)"]
+
+
+# ---------------------------------------------------------------- the deflection line
+
+def test_n_stations_is_a_structural_parameter(new_slave3):
+    s = new_slave3()
+    s.fmu.enterConfigurationMode()
+    s.set(n_stations=5)
+    s.fmu.exitConfigurationMode()
+    s.initialize(v_P=0.5, v_B=0.2)
+    s.step(0.0, 0.1)
+    x, u = s.line("x_line", 5), s.line("u_line", 5)
+    u_tip, L_tip = s.real("u_tip", "L_tip")
+    assert x[-1] == L_tip and u[-1] == u_tip  # exactly: the tip is evaluated as u_tip is
+    assert np.allclose(x, np.linspace(0.0, L_tip, 5), rtol=0, atol=1e-12)
+    assert abs(u[0]) < 1e-12  # clamped root
+    with pytest.raises(FMICallException):
+        s.set(n_stations=7)
+    assert s.errors()[-1] == ("fmi3SetUInt64: n_stations is a structural parameter: it can be set only before "
+                              "fmi3EnterInitializationMode")
+
+
+def test_n_stations_out_of_range_is_refused(new_slave3):
+    s = new_slave3()
+    with pytest.raises(FMICallException):
+        s.set(n_stations=1)
+    assert s.errors() == ["fmi3SetUInt64: n_stations = 1 is out of range [2, 1001]"]
+
+
+def test_wrong_number_of_values_is_refused(new_slave3):
+    s = new_slave3()
+    s.initialize()
+    with pytest.raises(FMICallException):
+        s.line("u_line", 20)
+    assert s.errors() == ["fmi3GetFloat64: nValues = 20 does not match the 21 values of the variables given"]
+
+
+def test_u_line_matches_the_reference_along_the_boom(fmu3_path):
+    """MOTB-PBM-3 (mass and telescopic beam both moving; the mass on the
+    telescopic beam) through the FMI 3.0 FMU and the FE reference with the same
+    drive values at the same communication points; u along the boom at the
+    FMU's stations at four times, against the tolerance the harness holds
+    u_tip to."""
+    from fmpy import simulate_fmu
+    from harness.master.simulate import COMMUNICATION_STEP, load_fmu, run_parameters
+    from harness.motion.profiles import communication_times, drive_table, sample_drives
+    from harness.paper.cases import case_by_name
+    from harness.paper.table import plan_case
+    from harness.reference.matrices import point_basis
+    from harness.reference.solver import advance, resolve_parameters, start_run
+
+    fmu = load_fmu(fmu3_path)
+    motion = plan_case(case_by_name("MOTB-PBM-3"), run_parameters(fmu, {}), settle=0.2)
+    table = drive_table(motion)
+    times = communication_times(motion, COMMUNICATION_STEP)
+    result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description, start_time=0.0,
+                          stop_time=float(times[-1]), output_interval=COMMUNICATION_STEP, input=table,
+                          start_values=dict(motion.parameters), output=["u_tip", "x_line", "u_line", "L2e"])
+    assert np.allclose(result["time"], times, rtol=0, atol=1e-9)
+    checks = sorted({int(f * (len(times) - 1)) for f in (0.2, 0.45, 0.7, 1.0)})
+    v_P, v_B = sample_drives(table, times)
+    p = resolve_parameters({**run_parameters(fmu, {}), **motion.parameters})
+    run = start_run(None, v_P[0], v_B[0], p=p)
+    worst = 0.0
+    for k in range(len(times)):
+        if k > 0:
+            advance(run, times[k] - times[k - 1], v_P[k - 1], v_B[k - 1])
+            run.time = times[k]
+        if k not in checks:
+            continue
+        assert run.drive.L2e == pytest.approx(result["L2e"][k], abs=1e-12)
+        u_ref = []
+        for x in result["x_line"][k]:
+            dofs, N = point_basis(run.ops.mesh, run.drive.L2e, min(x, p["L1"] + run.drive.L2e))[:2]
+            u_ref.append(float(N @ run.q[dofs]))
+        du = np.abs(result["u_line"][k] - np.array(u_ref))
+        assert du.max() <= U_TIP_TOLERANCE, (times[k], du.max())
+        assert result["u_line"][k][-1] == result["u_tip"][k]
+        worst = max(worst, du.max())
+    assert worst > 0.0  # two different discretisations: some difference is expected
+
+
+# ---------------------------------------------------------------- intermediate updates
+
+def test_intermediate_update_sets_the_inputs_between_internal_steps(new_slave3):
+    """v_P given at every internal step through intermediateUpdate inside
+    10 ms communication steps drives the boom exactly as the same v_P given at
+    every 1 ms communication point (both apply it over the next internal step)."""
+    dt = 1e-3
+    profile = lambda t: 0.5 + 0.4 * np.sin(8.0 * t)  # noqa: E731
+    updates = []
+    holder = {}
+
+    def intermediate(env, t, set_requested, get_allowed, step_finished, can_return_early, early, early_time):
+        updates.append(t)
+        holder["s"].set(v_P=profile(t))
+
+    a = new_slave3(intermediate_update=intermediate)
+    holder["s"] = a
+    a.initialize(v_P=profile(0.0), v_B=0.2)
+    b = new_slave3(name="fine")
+    b.initialize(v_P=profile(0.0), v_B=0.2)
+    for k in range(20):
+        t = 10 * k * dt
+        a.set(v_P=profile(t))
+        a.step(t, 10 * dt)
+        for j in range(10):
+            tj = t + j * dt
+            b.set(v_P=profile(round(tj / dt) * dt if j else t))
+            b.step(tj, dt)
+        assert a.real("u_tip")[0] == pytest.approx(b.real("u_tip")[0], abs=SAME_HISTORY)
+    assert len(updates) == 20 * 9  # after each internal step but the last of a communication step
+    assert a.errors() == []
