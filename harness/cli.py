@@ -5,6 +5,7 @@ stderr and exits with 2; a failed validation exits with 1 after writing its repo
 """
 
 import argparse
+import os
 import sys
 
 from harness.errors import HarnessError
@@ -108,6 +109,9 @@ def _validate(a):
     from harness.report import write_report
     from harness.paper.validate import STANDARDS_TOLERANCE, TOLERANCE, run_validation
     fmu3 = None if a.fmu3 == "none" else a.fmu3
+    if fmu3 == DEFAULT_FMU3 and not os.path.isfile(fmu3):
+        print(f"note: {fmu3} not built, Table 1 is not compared with the FMI 3.0 FMU", file=sys.stderr)
+        fmu3 = None
     result = run_validation(a.fmu, a.ramp, a.settle, a.workers, fmu3_path=fmu3)
     print(write_report(result, a.out))
     if result.standards:

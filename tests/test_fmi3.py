@@ -425,3 +425,33 @@ def test_intermediate_update_sets_the_inputs_between_internal_steps(new_slave3):
         assert a.real("u_tip")[0] == pytest.approx(b.real("u_tip")[0], abs=SAME_HISTORY)
     assert len(updates) == 20 * 9  # after each internal step but the last of a communication step
     assert a.errors() == []
+
+
+def test_only_fmi3_symbols_leave_the_library(fmu3_path):
+    import subprocess
+    library = BUILD / "fmi3" / "TelescopicBeam.so"
+    symbols = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True, text=True,
+                             check=True).stdout.split()
+    exported = {s for s in symbols if s.startswith("fmi")}
+    assert exported and all(s.startswith("fmi3") for s in exported)
+    needed = subprocess.run(["readelf", "-d", str(library)], capture_output=True, text=True, check=True).stdout
+    assert "libstdc++" not in needed  # the C++ runtime is linked in, as in the FMI 2.0 FMU
+
+
+def test_reading_an_output_inside_an_intermediate_update_is_refused(new_slave3):
+    holder = {}
+
+    def intermediate(env, t, set_requested, get_allowed, step_finished, can_return_early, early, early_time):
+        s = holder["s"]
+        if not s.errors():
+            try:
+                s.real("u_tip")
+            except FMICallException:
+                pass
+
+    s = new_slave3(intermediate_update=intermediate)
+    holder["s"] = s
+    s.initialize(v_P=0.5)
+    with pytest.raises(FMICallException):
+        s.step(0.0, 0.01)  # the refused call inside fails the step
+    assert s.errors() == ["fmi3GetFloat64: u_tip cannot be read in intermediate update mode (only the inputs can)"]

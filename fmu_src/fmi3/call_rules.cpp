@@ -30,7 +30,8 @@ constexpr CallRule kFmi3Rules[] = {
     {"fmi3EnterInitializationMode", kInstantiated},
     {"fmi3ExitInitializationMode", kInit},
     {"fmi3Terminate", kStep},
-    {"fmi3Reset", kAny},
+    // Not from inside an intermediate update: the step that called back is still running.
+    {"fmi3Reset", kSavable | kConfiguration},
     {"fmi3GetFloat64", kGet},
     {"fmi3GetInt32", kGet},
     {"fmi3GetBoolean", kGet},

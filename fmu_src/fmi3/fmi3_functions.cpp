@@ -225,6 +225,12 @@ void fmi3FreeInstance(fmi3Instance c) {
     Instance* inst = as_instance(c);
     if (inst == nullptr) return;
     trace(*inst, Call::FreeInstance, [] { return std::string(); });
+    if (inst->state == MachineState::intermediate_update) {
+        // The fmi3DoStep that called back still uses the instance: freeing it
+        // now would leave that step on freed memory.
+        fail(*inst, Call::FreeInstance, "not allowed inside intermediateUpdate (fmi3DoStep is still running)");
+        return;
+    }
     delete inst;
 }
 
