@@ -455,3 +455,12 @@ def test_reading_an_output_inside_an_intermediate_update_is_refused(new_slave3):
     with pytest.raises(FMICallException):
         s.step(0.0, 0.01)  # the refused call inside fails the step
     assert s.errors() == ["fmi3GetFloat64: u_tip cannot be read in intermediate update mode (only the inputs can)"]
+
+
+def test_harness_runs_either_fmu(fmu_path, fmu3_path, capsys):
+    from harness.cli import main
+    printed = []
+    for path in (fmu_path, fmu3_path):
+        assert main(["run", "MOTB-PBM-3", "--fmu", path, "--settle", "0.3"]) == 0
+        printed.append(capsys.readouterr().out)
+    assert printed[0] == printed[1] and "peak |u_dyn|" in printed[0]
