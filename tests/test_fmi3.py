@@ -143,6 +143,19 @@ def test_variables_agree_with_the_fmi2_model_description(model_description, md3,
         assert by_name[name].unit == "m"
 
 
+def test_model_structure_agrees_with_the_fmi2_model_description(model_description, md3):
+    """Outputs and initial unknowns with their dependencies, by name: FMI 2.0
+    counts by index, FMI 3.0 by value reference."""
+    def by_name(unknowns):
+        return [(u.variable.name, None if u.dependencies is None else [d.name for d in u.dependencies])
+                for u in unknowns]
+    arrays = [("x_line", []), ("u_line", [])]
+    assert by_name(md3.outputs) == by_name(model_description.outputs) + arrays
+    initial = by_name(md3.initialUnknowns)
+    assert initial[:-2] == by_name(model_description.initialUnknowns)
+    assert [name for name, _ in initial[-2:]] == ["x_line", "u_line"]
+
+
 def test_model_description_states_the_input_ramp(model_description, md3):
     assert md3.description.startswith(model_description.description)
     assert "linear ramp over the first internal step" in md3.description

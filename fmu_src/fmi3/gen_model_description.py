@@ -153,15 +153,13 @@ def convert(fmi2_root):
                                                                          "stepSize")])
 
     variables = sub(root, "ModelVariables")
-    outputs, names, refs = [], set(), set()
+    names, refs = set(), set()
     scalars = fmi2_root.findall("ModelVariables/ScalarVariable")
     for sv in scalars:
         tag, attributes = convert_variable(sv)
         sub(variables, tag, attributes)
         names.add(sv.get("name"))
         refs.add(sv.get("valueReference"))
-        if sv.get("causality") == "output":
-            outputs.append(sv.get("valueReference"))
     for name, vr, tag, attributes, description in FMI3_ONLY:
         if name in names or str(vr) in refs:
             raise XmlError(f"the FMI 3.0 variable {name} (valueReference {vr}) collides with one of the FMI 2.0 "
@@ -173,14 +171,27 @@ def convert(fmi2_root):
         element = sub(variables, tag, ordered)
         if attributes["causality"] == "output":
             sub(element, "Dimension", [("valueReference", str(N_STATIONS_VR))])
-            outputs.append(str(vr))
+
+    # FMI 2.0 names the unknowns and their dependencies by variable index,
+    # FMI 3.0 by value reference: the same structure, translated.
+    index_to_vr = {str(i): sv.get("valueReference") for i, sv in enumerate(scalars, start=1)}
+
+    def vrs(indices):
+        try:
+            return " ".join(index_to_vr[i] for i in indices.split())
+        except KeyError as e:
+            raise XmlError(f"ModelStructure names variable index {e}, which does not exist")
 
     structure = sub(root, "ModelStructure")
-    # Co-simulation outputs change only in fmi3DoStep: no direct feedthrough.
-    for vr in outputs:
-        sub(structure, "Output", [("valueReference", vr), ("dependencies", "")])
-    for vr in outputs:
-        sub(structure, "InitialUnknown", [("valueReference", vr)])
+    arrays = [str(vr) for name, vr, tag, attributes, _ in FMI3_ONLY if attributes["causality"] == "output"]
+    for kind, fmi3_tag in (("Outputs", "Output"), ("InitialUnknowns", "InitialUnknown")):
+        for unknown in fmi2_root.findall(f"ModelStructure/{kind}/Unknown"):
+            dependencies = unknown.get("dependencies")
+            sub(structure, fmi3_tag, [("valueReference", vrs(unknown.get("index", ""))),
+                                      ("dependencies", None if dependencies is None else vrs(dependencies))])
+        # The deflection line changes only in fmi3DoStep, from the modal state as u_tip.
+        for vr in arrays:
+            sub(structure, fmi3_tag, [("valueReference", vr)] + ([("dependencies", "")] if kind == "Outputs" else []))
     return root
 
 
