@@ -6,6 +6,7 @@ same messages for the same bad input, and its deflection line must match the
 finite-element reference along the whole boom as u_tip does at the tip."""
 
 import re
+from pathlib import Path
 import struct
 
 import numpy as np
@@ -477,3 +478,27 @@ def test_harness_runs_either_fmu(fmu_path, fmu3_path, capsys):
         assert main(["run", "MOTB-PBM-3", "--fmu", path, "--settle", "0.3"]) == 0
         printed.append(capsys.readouterr().out)
     assert printed[0] == printed[1] and "peak |u_dyn|" in printed[0]
+
+
+def test_archive_holds_both_binaries_the_sources_and_the_documentation(fmu3_path):
+    import zipfile
+    with zipfile.ZipFile(fmu3_path) as z:
+        names = set(z.namelist())
+        build = z.read("sources/buildDescription.xml").decode()
+    assert {"modelDescription.xml", "binaries/x86_64-linux/TelescopicBeam.so",
+            "binaries/x86_64-windows/TelescopicBeam.dll", "documentation/index.html",
+            "documentation/licenses/LICENSE.txt", "sources/value_refs.h"} <= names
+    listed = set(re.findall(r'SourceFile name="([^"]+)"', build))
+    assert {n[len("sources/"):] for n in names if n.startswith("sources/") and n.endswith(".cpp")} == listed
+    assert "fmi3_functions.cpp" in listed and "fmi2_functions.cpp" not in listed
+
+
+def test_win64_dll_exports_the_fmi3_functions_of_the_linux_library(fmu3_dir):
+    import subprocess
+    from test_fmu_win64 import SYSTEM_DLLS, exported_names, imported_dlls, objdump
+    dump = objdump(Path(fmu3_dir) / "binaries" / "x86_64-windows" / "TelescopicBeam.dll")
+    linux = subprocess.run(["nm", "-D", "--defined-only", str(Path(fmu3_dir) / "binaries" / "x86_64-linux" /
+                                                                "TelescopicBeam.so")],
+                           capture_output=True, text=True, check=True).stdout.split()
+    assert set(exported_names(dump)) == {s for s in linux if s.startswith("fmi3")}
+    assert {d.lower() for d in imported_dlls(dump)} <= SYSTEM_DLLS

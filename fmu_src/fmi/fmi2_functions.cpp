@@ -3,6 +3,16 @@
 // hands over to operations.h; no exception ever crosses into the master.
 // What only FMI 2.0 has lives here: its logger callback, fmi2Instantiate's
 // checks and the fmi2Get*Status queries.
+
+// The sources are C++17 (the adapter's structured bindings, for one). An
+// importer that builds them in its compiler's default mode gets this one
+// message instead of pages of errors where that default is older (GCC before
+// 11); this file comes first in <SourceFiles>. MSVC reports the standard in
+// _MSVC_LANG (__cplusplus only with /Zc:__cplusplus).
+#if defined(_MSVC_LANG) ? (_MSVC_LANG < 201703L) : (__cplusplus < 201703L)
+#error "TelescopicBeam needs C++17 or later: compile with -std=c++17 (MSVC: /std:c++17)"
+#endif
+
 #include <cctype>
 #include <cstring>
 #include <exception>
