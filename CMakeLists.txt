@@ -127,6 +127,7 @@ add_library(TelescopicBeam MODULE $<TARGET_OBJECTS:tb_fmi>)
 target_link_libraries(TelescopicBeam PRIVATE tb_core)
 set_target_properties(TelescopicBeam PROPERTIES PREFIX "" OUTPUT_NAME "TelescopicBeam")
 tb_strict(TelescopicBeam)
+include(cmake/fmi3.cmake)  # the FMI 3.0 FMU, in both trees
 if(TB_WIN64_TREE)
   # fmi2Functions.h marks the fmi2* functions __declspec(dllexport) on Windows:
   # they are the DLL's only exports (no automatic export of anything else).
@@ -177,7 +178,7 @@ if(TB_WIN64)
     # Its own make decides what is out of date, as for any source change here.
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS "${TB_WIN64_DLL}" "${TB_WIN64_HISTORY}")
+    BUILD_BYPRODUCTS "${TB_WIN64_DLL}" "${TB_WIN64_HISTORY}" ${TB3_WIN64_DLL})
   set(TB_FMU_WIN64 --binary "win64=${TB_WIN64_DLL}")
   set(TB_WIN64_DEPENDS "${TB_WIN64_DLL}")
   set(TB_PLATFORMS --platform linux64 --platform win64)

@@ -30,6 +30,12 @@ PLATFORMS = {
     "win64": "Windows x86-64 DLL, cross-compiled with MinGW-w64 (GCC); libstdc++, libgcc and winpthread are "
              "linked in, so it needs only KERNEL32 and the C runtime; only the fmi2* functions are exported. "
              "Tested under Wine against the linux64 binary.",
+    # The FMI 3.0 FMU's platform names
+    "x86_64-linux": "Linux x86-64 shared library, built natively with GCC; libstdc++ and libgcc are linked in, "
+                    "only the fmi3* functions are exported.",
+    "x86_64-windows": "Windows x86-64 DLL, cross-compiled with MinGW-w64 (GCC); libstdc++, libgcc and winpthread "
+                      "are linked in, so it needs only KERNEL32 and the C runtime; only the fmi3* functions are "
+                      "exported.",
 }
 
 CAUSALITY_ORDER = ("input", "output", "parameter", "calculatedParameter", "local", "independent")
@@ -45,16 +51,22 @@ def e(text):
     return html.escape(str(text), quote=True)
 
 
-def model_attributes(path):
+def model_attributes(path, build_description=None):
     """What read_model_description does not keep: the model's own
-    attributes, the default experiment and the source file list."""
+    attributes, the default experiment and the source file list (FMI 3.0:
+    from sources/buildDescription.xml)."""
     root = ET.parse(path).getroot()
     cs = root.find("CoSimulation")
     experiment = root.find("DefaultExperiment")
+    if build_description is not None:
+        sources = [f.get("name") for f in
+                   ET.parse(build_description).getroot().findall("BuildConfiguration/SourceFileSet/SourceFile")]
+    else:
+        sources = [f.get("name") for f in cs.findall("SourceFiles/File")] if cs is not None else []
     return {
         "root": dict(root.attrib),
         "experiment": dict(experiment.attrib) if experiment is not None else {},
-        "sources": [f.get("name") for f in cs.findall("SourceFiles/File")] if cs is not None else [],
+        "sources": sources,
         "categories": [(c.get("name"), c.get("description", "")) for c in root.findall("LogCategories/Category")],
     }
 
@@ -96,6 +108,8 @@ def render(md, extra, platforms, eigen_version):
     eigen = f"Eigen {eigen_version}" if eigen_version else "Eigen"
     categories = "\n".join(f"<li><code>{e(n)}</code>: {e(d)}</li>" for n, d in extra["categories"])
     sources = ", ".join(f"<code>{e(s)}</code>" for s in extra["sources"])
+    version = root.get("fmiVersion", "2.0")
+    fmi = "fmi" + version.split(".")[0]  # the functions' prefix: fmi2, fmi3
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -122,7 +136,7 @@ negative <code>u_tip</code>.</li>
 <li>v_B &gt; 0 extends the telescopic beam, v_B &lt; 0 retracts it; v_P is the mass's velocity relative to the beam
 it is on (ground speed v_P on the constant beam, v_P + v_B on the telescopic beam).</li>
 <li>A drive that reaches an end stop is held there: <code>at_end_stop</code> turns true and the event is logged
-under <code>logEvents</code>; <code>fmi2DoStep</code> still returns fmi2OK, since reaching a stop is normal
+under <code>logEvents</code>; <code>{fmi}DoStep</code> still returns {fmi}OK, since reaching a stop is normal
 operation.</li>
 </ul>
 
@@ -143,7 +157,7 @@ step {e(experiment.get('stepSize', ''))} s.</p>
 <p>GCC 11 and later and Clang 16 and later compile C++17 by default. With an older default (MSVC, older GCC or
 Clang: the build stops with an <code>#error</code> that says so) set the standard through the environment, which
 CMake reads: <code>CXXFLAGS=-std=c++17</code>, for MSVC <code>CXXFLAGS=/std:c++17</code>.</p>
-<p><code>sources/</code> holds everything the build needs besides the FMI 2.0 headers that every FMI tool brings:
+<p><code>sources/</code> holds everything the build needs besides the FMI {e(version)} headers that every FMI tool brings:
 the model and the FMI wrapper ({sources}), their headers, the value-reference header generated from
 <code>modelDescription.xml</code>, and the headers of {e(eigen)}. The only include path needed is
 <code>sources/</code> itself.</p>
@@ -187,10 +201,11 @@ def main(argv):
     p.add_argument("output")
     p.add_argument("--platform", action="append", default=[])
     p.add_argument("--eigen-version", default="")
+    p.add_argument("--build-description", help="FMI 3.0: sources/buildDescription.xml, which lists the sources")
     args = p.parse_args(argv)
     try:
         md = read_model_description(args.model_description)
-        extra = model_attributes(args.model_description)
+        extra = model_attributes(args.model_description, args.build_description)
     except (XmlError, ET.ParseError, OSError) as err:
         print(f"gen_documentation.py: error: {err}", file=sys.stderr)
         return 1

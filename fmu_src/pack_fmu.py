@@ -11,6 +11,7 @@ a longer one would name a file that is not there.
 
 Usage:
   pack_fmu.py --model-description XML --out FMU
+              [--build-description XML]            FMI 3.0: the source list, packed as sources/
               [--binary PLATFORM=FILE ...]         e.g. linux64=build/TelescopicBeam.so
               [--compiled FILE.cpp ...]            the binary's translation units
               [--header FILE ...]                  headers for sources/ (value_refs.h, ...)
@@ -35,7 +36,12 @@ class PackError(Exception):
     pass
 
 
-def listed_source_files(model_description):
+def listed_source_files(model_description, build_description=None):
+    """The .cpp files the FMU's sources list: FMI 2.0 in <SourceFiles> of the
+    model description, FMI 3.0 in sources/buildDescription.xml."""
+    if build_description is not None:
+        root = ET.parse(build_description).getroot()
+        return [f.get("name") for f in root.findall("BuildConfiguration/SourceFileSet/SourceFile")]
     root = ET.parse(model_description).getroot()
     co_simulation = root.find("CoSimulation")
     if co_simulation is None:
@@ -98,6 +104,7 @@ def write_zip_atomically(path, entries):
 def parse_arguments(argv):
     p = argparse.ArgumentParser(description="Pack TelescopicBeam.fmu")
     p.add_argument("--model-description", required=True)
+    p.add_argument("--build-description", help="FMI 3.0: sources/buildDescription.xml, which lists the sources")
     p.add_argument("--out", required=True)
     p.add_argument("--binary", action="append", default=[], metavar="PLATFORM=FILE")
     p.add_argument("--compiled", action="append", default=[])
@@ -114,8 +121,10 @@ def fmu_entries(args):
         if not sep:
             raise PackError(f"--binary {item!r} is not PLATFORM=FILE")
         entries[f"binaries/{platform}/{Path(file).name}"] = Path(file)
+    if args.build_description:
+        entries["sources/buildDescription.xml"] = Path(args.build_description)
     if args.compiled:
-        check_source_list(listed_source_files(args.model_description), args.compiled)
+        check_source_list(listed_source_files(args.model_description, args.build_description), args.compiled)
         entries.update(source_entries(args.compiled, args.header))
     if args.eigen:
         entries.update(tree_entries(Path(args.eigen) / "Eigen", "sources/Eigen/"))

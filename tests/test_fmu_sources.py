@@ -39,7 +39,8 @@ def test_source_files_are_listed_and_shipped(fmu_path, model_description):
                    and "/" not in n[len("sources/"):]}
     assert len(listed) == len(set(listed))
     assert set(listed) == shipped
-    compiled = {p.name for p in (ROOT / "fmu_src").rglob("*.cpp")}
+    # fmu_src/fmi3 is the FMI 3.0 FMU's own wrapper (its sources: tests/test_fmi3.py)
+    compiled = {p.name for p in (ROOT / "fmu_src").rglob("*.cpp") if "fmi3" not in p.parts}
     assert set(listed) == compiled
 
 

@@ -1,4 +1,4 @@
-"""Runs a motion through the FMU on the harness's own master (profile_master).
+"""Runs a motion through the FMU (FMI 2.0 or 3.0) on the harness's own master.
 
 The master sets each drive's value and slope at every communication point and
 steps to every corner of the drive table, so the FMU follows the table of
@@ -22,7 +22,7 @@ import numpy as np
 
 from harness.errors import HarnessError
 from harness.master.profile_master import instantiate, release, run_profile
-from harness.motion.profiles import drive_table, motion_profile, sample_drives
+from harness.motion.profiles import communication_times, drive_table, motion_profile, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
 MAX_STEP = 0.1  # s: a tenth of the first period (about 1 s); coarser samples say nothing of the vibration
@@ -30,17 +30,40 @@ BUILD_HINT = "build it with: cmake -B build && cmake --build build"
 
 
 class LoadedFmu:
-    """An extracted FMU with what the harness needs from its model description."""
+    """An extracted FMU (FMI 2.0 or 3.0) with what the harness needs from its model description."""
 
     def __init__(self, path, unzipdir, model_description):
         self.path = path
         self.unzipdir = unzipdir
         self.model_description = model_description
+        self.fmi_version = fmi_version(model_description)
         variables = model_description.modelVariables
         self.parameters = {v.name: v for v in variables if v.causality == "parameter"}
         self.inputs = [v.name for v in variables if v.causality == "input"]
-        self.outputs = [v.name for v in variables if v.causality == "output"]
+        # The scalar outputs: the FMI 3.0 FMU's arrays (the deflection line) are read on request.
+        self.outputs = [v.name for v in variables if v.causality == "output" and not v.dimensions]
         self.defaults = {name: _typed_start(v) for name, v in self.parameters.items()}
+
+
+def fmi_version(model_description):
+    """2 or 3: which standard the FMU follows (the harness drives both)."""
+    version = str(model_description.fmiVersion)
+    if version == "2.0":
+        return 2
+    if version.startswith("3."):
+        return 3
+    raise HarnessError(f"FMI version {version} is not supported (FMI 2.0 and 3.0 are)")
+
+
+def message_logger(fmu, messages):
+    """An fmpy logger that keeps (status, text) in messages, in the callback
+    signature of the FMU's standard (FMI 3.0's has no instance name)."""
+    def keep(status, message):
+        messages.append((status, message.decode("utf-8", "replace")))
+
+    if fmu.fmi_version == 3:
+        return lambda environment, status, category, message: keep(status, message)
+    return lambda component, instance, status, category, message: keep(status, message)
 
 
 def _typed_start(variable):
@@ -60,7 +83,7 @@ def parse_value(variable, text):
             if lowered in ("false", "0"):
                 return False
             raise ValueError(text)
-        if variable.type in ("Integer", "Enumeration"):
+        if variable.type in ("Integer", "Enumeration", "Int32", "UInt64"):
             return int(text)
         value = float(text)
     except ValueError:
@@ -142,7 +165,16 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     Instantiated state to run on (kept afterwards, terminated), logging to
     `messages`; by default a new instance is made and freed.
     `sample_and_hold`: feed the table as fmpy's input tables do (each change
-    seen one step late), to show what the exact profile changes."""
+    seen one step late), to show what the exact profile changes.
+
+    An FMI 3.0 FMU takes no input derivatives in co-simulation, so it runs
+    through fmpy's simulate_fmu, sample and hold; compare it with an FMI 2.0
+    run made with sample_and_hold=True, which gets the same inputs at the same
+    communication points."""
+    if fmu.fmi_version == 3:
+        if instance is not None:
+            raise HarnessError("an FMI 3.0 FMU runs on fresh instances only")
+        return _simulate_sample_and_hold(fmu, motion, step)
     profile = motion_profile(motion, step, sample_and_hold)
     own = instance is None
     if own:
@@ -166,6 +198,11 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
                 release(instance)
             except Exception:  # an instance in the Error state: freeing is all that is left
                 pass
+    return _with_drives(result, motion)
+
+
+def _with_drives(result, motion):
+    """The run's outputs behind time and the commanded drive velocities."""
     names = ["time", "v_P", "v_B"] + [n for n in result.dtype.names if n != "time"]
     dtype = [(n, result.dtype[n] if n in result.dtype.names else np.float64) for n in names]
     series = np.empty(len(result), dtype=dtype)
@@ -173,3 +210,20 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
         series[n] = result[n]
     series["v_P"], series["v_B"] = sample_drives(drive_table(motion), result["time"])
     return series
+
+
+def _simulate_sample_and_hold(fmu, motion, step):
+    """One run through fmpy.simulate_fmu with the drive table as its input table."""
+    from fmpy import simulate_fmu
+    times = communication_times(motion, step)
+    messages = []
+    try:
+        result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
+                              start_time=0.0, stop_time=float(times[-1]), output_interval=step,
+                              input=drive_table(motion), start_values=dict(motion.parameters),
+                              output=fmu.outputs, logger=message_logger(fmu, messages))
+    except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
+        errors = [m for s, m in messages if s >= 3]
+        detail = errors[-1] if errors else str(exc)
+        raise HarnessError(f"FMU failed in run {motion.name}: {detail}") from None
+    return _with_drives(result, motion)

@@ -54,6 +54,10 @@ TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
 # drives change and a master that feeds them late shows.
 RAMP_AFTER = 0.05  # s
 
+# The FMI 3.0 FMU wraps the same core with the same inputs at the same
+# communication points: its u_tip must be the FMI 2.0 FMU's to round-off.
+STANDARDS_TOLERANCE = 1e-12  # m
+
 # Extra runs: (name, v_P, v_B, start, dest, tip0, what it exercises)
 EXTRA_RUNS = (
     ("CROSS-OUT", 1.5, 0.5, 8.0, 13.0, 17.0, "mass crosses x = L1 outward while the beam extends"),
@@ -116,6 +120,19 @@ class Comparison:
 
 
 @dataclass
+class StandardsComparison:
+    """FMI 3.0 FMU minus FMI 2.0 FMU over one Table 1 run."""
+    name: str
+    max_du_tip: float    # m
+    t_max_du_tip: float  # s
+    samples: int
+
+    @property
+    def passed(self):
+        return bool(self.max_du_tip <= STANDARDS_TOLERANCE)
+
+
+@dataclass
 class Validation:
     fmu_path: str
     n_modes: int
@@ -128,6 +145,8 @@ class Validation:
     claims: dict = field(default_factory=dict)             # CLAIM_VARIANTS key -> [ClaimResult]
     convergence_modes: list = field(default_factory=list)  # (n_modes, max |du_tip|)
     convergence_steps: list = field(default_factory=list)  # (dt, max |du_tip|)
+    fmu3_path: str = None
+    standards: list = field(default_factory=list)          # StandardsComparison per Table 1 run
 
     def group(self, name):
         return [c for c in self.comparisons if c.group == name]
@@ -139,7 +158,7 @@ class Validation:
 
     @property
     def passed(self):
-        return all(c.passed for c in self.checked)
+        return all(c.passed for c in self.checked) and all(c.passed for c in self.standards)
 
 
 def _with_parameters(motion, **values):
@@ -212,6 +231,21 @@ def _job(args):
     return motion.name, formulation, group, metrics, comparison, ref_metrics
 
 
+def compare_standards(fmu2_path, fmu3_path, motion):
+    """The same run through both FMUs: the largest difference of u_tip."""
+    a = simulate_motion(load_fmu(fmu2_path), motion, sample_and_hold=True)
+    b = simulate_motion(load_fmu(fmu3_path), motion)
+    if a.shape != b.shape or np.max(np.abs(a["time"] - b["time"])) > 0.0:
+        raise ValueError(f"{motion.name}: the two FMUs were sampled at different times")
+    du = np.abs(np.asarray(a["u_tip"]) - np.asarray(b["u_tip"]))
+    k = int(np.argmax(du))
+    return StandardsComparison(motion.name, float(du[k]), float(a["time"][k]), int(len(du)))
+
+
+def _standards_job(args):
+    return compare_standards(*args)
+
+
 def extra_motions(fmu, ramp):
     parameters = run_parameters(fmu, {})
     return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE)
@@ -256,9 +290,10 @@ def convergence(fmu, ramp):
 
 
 def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=None, progress=True,
-                   step=COMMUNICATION_STEP):
+                   step=COMMUNICATION_STEP, fmu3_path=None):
     """All comparisons, the claims under both formulations and the convergence study,
-    outputs sampled every `step` seconds (the convergence study keeps its own steps)."""
+    outputs sampled every `step` seconds (the convergence study keeps its own steps);
+    with fmu3_path, Table 1 through the FMI 3.0 FMU against the FMI 2.0 one too."""
     step = check_step(step)
     fmu = load_fmu(fmu_path)
     workers = workers or min(2, os.cpu_count() or 1)
@@ -271,7 +306,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     jobs += [(fmu_path, m, 2, "printed", step) for m in printed]
     jobs += [(fmu_path, m, 2, "printed-table", step) for m in table]
     jobs += [(fmu_path, m, 1, "from-rest", step) for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
-    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle, step)
+    result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle, step, fmu3_path=fmu3_path)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         # the convergence study runs on one worker beside the others
@@ -285,6 +320,11 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
                        for c in failing]
         if diagnostics:
             outcomes += _map(pool, diagnostics, progress, "start-up check")
+        if fmu3_path is not None:
+            from tqdm import tqdm
+            standards = [(fmu_path, fmu3_path, m) for m in table]
+            result.standards = list(tqdm(pool.imap(_standards_job, standards), total=len(standards),
+                                         desc="FMI 2.0 vs 3.0", unit="run", disable=not progress))
         result.convergence_modes, result.convergence_steps = study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
     for name, formulation, group, metrics, comparison, ref_metrics in sorted(outcomes, key=lambda o: order[o[:3]]):
