@@ -473,12 +473,22 @@ def test_reading_an_output_inside_an_intermediate_update_is_refused(new_slave3):
 
 
 def test_harness_runs_either_fmu(fmu_path, fmu3_path, capsys):
+    """`harness run` through the FMI 3.0 FMU prints the figures of merit of the
+    FMI 2.0 FMU fed the same way, sample and hold (FMI 3.0 takes no input
+    derivatives, so the exact-profile master is FMI 2.0's)."""
     from harness.cli import main
-    printed = []
-    for path in (fmu_path, fmu3_path):
-        assert main(["run", "MOTB-PBM-3", "--fmu", path, "--settle", "0.3"]) == 0
-        printed.append(capsys.readouterr().out)
-    assert printed[0] == printed[1] and "peak |u_dyn|" in printed[0]
+    from harness.master.simulate import load_fmu, run_parameters, simulate_motion
+    from harness.motion.metrics import figures_of_merit, format_metrics
+    from harness.paper.cases import case_by_name
+    from harness.paper.table import plan_case
+    assert main(["run", "MOTB-PBM-3", "--fmu", fmu3_path, "--settle", "0.3"]) == 0
+    printed = capsys.readouterr().out
+    assert "sample and hold" in printed.splitlines()[0]
+    fmu2 = load_fmu(fmu_path)
+    motion = plan_case(case_by_name("MOTB-PBM-3"), run_parameters(fmu2, {}), 0.2, 0.3)
+    held = simulate_motion(fmu2, motion, sample_and_hold=True)
+    expected = format_metrics(figures_of_merit(held, motion))
+    assert printed.splitlines()[1:] == expected.splitlines() and "peak |u_dyn|" in expected
 
 
 def test_archive_holds_both_binaries_the_sources_and_the_documentation(fmu3_path):

@@ -212,6 +212,19 @@ def _with_drives(result, motion):
     return series
 
 
+def _input_table(fmu, table):
+    """The drive table with every other input of the FMU at its start value
+    (fmpy warns of, and leaves unset, an input its table lacks)."""
+    others = [v for v in fmu.model_description.modelVariables
+              if v.causality == "input" and v.name not in table.dtype.names]
+    full = np.zeros(len(table), dtype=table.dtype.descr + [(v.name, np.float64) for v in others])
+    for name in table.dtype.names:
+        full[name] = table[name]
+    for v in others:
+        full[v.name] = float(v.start or 0.0)
+    return full
+
+
 def _simulate_sample_and_hold(fmu, motion, step):
     """One run through fmpy.simulate_fmu with the drive table as its input table."""
     from fmpy import simulate_fmu
@@ -220,7 +233,7 @@ def _simulate_sample_and_hold(fmu, motion, step):
     try:
         result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
                               start_time=0.0, stop_time=float(times[-1]), output_interval=step,
-                              input=drive_table(motion), start_values=dict(motion.parameters),
+                              input=_input_table(fmu, drive_table(motion)), start_values=dict(motion.parameters),
                               output=fmu.outputs, logger=message_logger(fmu, messages))
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]
