@@ -88,7 +88,9 @@ def test_quasi_static_start_follows_the_moving_configuration():
 @pytest.mark.parametrize("params, message", [
     ({"L3": 1.0}, "unknown parameter 'L3'"),
     ({"EI1": -1.0}, "EI1"),
-    ({"zeta": 0.02}, "zeta"),
+    ({"zeta": -0.02}, "zeta"),
+    ({"zeta": 1.5}, "zeta"),
+    ({"n_modes": 2.5}, "n_modes"),
     ({"formulation": 3}, "formulation"),
     ({"xP0": 25.0}, "xP0"),
     ({"L2e0": 9.9}, "L2e0"),

@@ -59,6 +59,7 @@ class Operators:
     M_const: np.ndarray     # int_0^L1 rhoA1 U U^T
     K_const: np.ndarray     # int_0^L1 EI1 U'' U''^T
     F_const: np.ndarray     # int_0^L1 rhoA1 U
+    F_const_x: np.ndarray   # int_0^L1 rhoA1 x U (the base's pitch acceleration, MODEL.md section 9)
     length_power: np.ndarray  # 1 for slope DOFs of the telescopic part's nodes (joint included)
     # Telescopic part at L2e = 1 with slope DOFs unscaled; multiply by
     # outer(d, d), d = L2e**length_power, and the power of L2e noted.
@@ -70,6 +71,7 @@ class Operators:
     B_xx: np.ndarray        # int rhoA2 U U''^T          / L2e
     K_tele: np.ndarray      # int EI2 U'' U''^T          / L2e^3
     F_tele: np.ndarray      # int rhoA2 U                * L2e (times d)
+    F_tele_s: np.ndarray    # int rhoA2 s U              * L2e (times d); x = L1 + L2e s
 
 
 def _scatter(target, dofs, local):
@@ -88,8 +90,9 @@ def build_operators(p, mesh):
     xi, w = 0.5 * (xi + 1.0), 0.5 * w
     dofs = mesh.dofs
     zeros = lambda: np.zeros((n, n))
-    M1, K1, F1 = zeros(), zeros(), np.zeros(n)
+    M1, K1, F1, F1x = zeros(), zeros(), np.zeros(n), np.zeros(n)
     A, BL, BLL, Bx, BxL, Bxx, K2, F2 = zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), np.zeros(n)
+    F2s = np.zeros(n)
     kcol = LENGTH_POWER[:, None]
     for e in range(mesh.n_const):
         h = mesh.x_const[e + 1] - mesh.x_const[e]
@@ -98,6 +101,7 @@ def build_operators(p, mesh):
         _scatter(M1, dofs[e], p["rhoA1"] * (N[0] * wq) @ N[0].T)
         _scatter(K1, dofs[e], p["EI1"] * (N[2] * wq) @ N[2].T)
         _scatter(F1, dofs[e], p["rhoA1"] * N[0] @ wq)
+        _scatter(F1x, dofs[e], p["rhoA1"] * N[0] @ (wq * (mesh.x_const[e] + h * xi)))
     for k in range(mesh.n_tele):
         e = mesh.n_const + k
         sa, ds = mesh.s_tele[k], mesh.s_tele[k + 1] - mesh.s_tele[k]
@@ -115,10 +119,11 @@ def build_operators(p, mesh):
         _scatter(Bxx, dofs[e], r2 * Nw @ N[2].T)
         _scatter(K2, dofs[e], p["EI2"] * (N[2] * wq) @ N[2].T)
         _scatter(F2, dofs[e], r2 * N[0] @ wq)
+        _scatter(F2s, dofs[e], r2 * N[0] @ (wq * s))
     power = np.zeros(n)
     for node in range(mesh.joint_node, mesh.tip_node + 1):
         power[displacement_dof(node) + 1] = 1.0
-    return Operators(mesh, M1, K1, F1, power, A, BL, BLL, Bx, BxL, Bxx, K2, F2)
+    return Operators(mesh, M1, K1, F1, F1x, power, A, BL, BLL, Bx, BxL, Bxx, K2, F2, F2s)
 
 
 def point_basis(mesh, L2e, x):
@@ -190,16 +195,19 @@ def gravity_load(ops, p, L2e, x_P=None):
     return -p["g"] * F
 
 
-def static_deflection_rate(ops, p, L2e, x_P, v_B, v):
+def static_deflection_rate(ops, p, L2e, x_P, v_B, v, base=None):
     """q_s = K_bend^-1 F of the configuration (L2e, x_P) and its time derivative
     when L2e and x_P move at v_B and v: dq_s/dt = K_bend^-1 (dF/dt - dK_bend/dt q_s).
 
     u = U q_s with this rate is the static deflection field following the
     configuration, a physical velocity field independent of the basis (unlike
-    q' = 0 when v_B != 0, see start_run)."""
+    q' = 0 when v_B != 0, see start_run). With a base motion (held) F includes its load."""
     Kb = bending_stiffness(ops, L2e)
     factor = cholesky_banded(Kb)
-    qs = cholesky_solve(factor, gravity_load(ops, p, L2e, x_P))
+    F = gravity_load(ops, p, L2e, x_P)
+    if base is not None:
+        F = F + base_load(ops, p, L2e, x_P, v_B, v, base)
+    qs = cholesky_solve(factor, F)
     d, S = _scale(ops, L2e)
     k = ops.length_power
     # entries scale as L2e^(k_i + k_j - 3)
@@ -211,14 +219,18 @@ def static_deflection_rate(ops, p, L2e, x_P, v_B, v):
     dF_dL[dofs] += p["m_P"] * N_L
     dF_dt = -p["g"] * v_B * dF_dL
     dF_dt[dofs] -= p["g"] * p["m_P"] * v * N1
+    if base is not None:
+        dF_dt += base_load_rate(ops, p, L2e, x_P, v_B, v, base)
     return qs, cholesky_solve(factor, dF_dt - v_B * (dK_dL @ qs))
 
 
-def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1):
+def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
     """M, C, K, F of MODEL.md section 4 at one time level.
 
     v, a: ground speed and acceleration of the mass; v_B, a_B: of the
-    extension. formulation 1 = consistent, 2 = as printed in the paper."""
+    extension. formulation 1 = consistent, 2 = as printed in the paper.
+    base: the base's motion (a BaseState; None = at rest), which adds to F
+    only (MODEL.md section 9), with the mass's real speed v in either formulation."""
     f = FACTORS[int(formulation)]
     d, S = _scale(ops, L2e)
     joint = displacement_dof(ops.mesh.joint_node)
@@ -244,7 +256,65 @@ def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1):
     C[ix] += 2.0 * m_P * np.outer(N, v_B * N_L + w * N1)
     K[ix] += m_P * np.outer(N, v_B * v_B * N_LL + a_B * N_L + 2.0 * w * v_B * N1_L + w * w * N2 + a * N1)
     F[dofs] += m_P * N
-    return M, C, K, -g * F
+    F = -g * F
+    if base is not None:
+        F += base_load(ops, p, L2e, x_P, v_B, v, base)
+    return M, C, K, F
+
+
+def _telescopic_loads(ops, p, L2e):
+    """int_seg2 rhoA2 U and int_seg2 rhoA2 x U on the exposed part (x = L1 + L2e s)."""
+    d, _ = _scale(ops, L2e)
+    tele = L2e * d * ops.F_tele
+    return tele, p["L1"] * tele + L2e * L2e * d * ops.F_tele_s
+
+
+def base_load(ops, p, L2e, x_P, v_B, v, base):
+    """The base's motion in F (MODEL.md section 9), the extra transverse
+    acceleration A(x, w) = a_base + alpha_base x + 2 omega_base w of each
+    material point, w its speed along the boom relative to the base:
+
+        -(int_seg1 rhoA1 U A(x,0) + int_seg2 rhoA2 U A(x,v_B) + m_e U|L1 A(L1,0) + m_P U|xP A(x_P,v))"""
+    tele, tele_x = _telescopic_loads(ops, p, L2e)
+    F = (base.a * (ops.F_const + tele) + base.alpha * (ops.F_const_x + tele_x)
+         + 2.0 * base.omega * v_B * tele)
+    F[displacement_dof(ops.mesh.joint_node)] += overlap_mass(p, L2e) * (base.a + base.alpha * p["L1"])
+    dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
+    F[dofs] += p["m_P"] * N * (base.a + base.alpha * x_P + 2.0 * base.omega * v)
+    return -F
+
+
+def base_load_rate(ops, p, L2e, x_P, v_B, v, base):
+    """d/dt of base_load along the drives' motion (L2e' = v_B, x_P' = v) with the
+    base inputs and the drive speeds held: the start follows the drives only
+    (MODEL.md section 9, Start)."""
+    d, _ = _scale(ops, L2e)
+    k = ops.length_power
+    L1, m_P = p["L1"], p["m_P"]
+    tele_L = (1.0 + k) * d * ops.F_tele                                      # d/dL2e int_seg2 rhoA2 U
+    tele_x_L = L1 * tele_L + (2.0 + k) * L2e * d * ops.F_tele_s              # d/dL2e int_seg2 rhoA2 x U
+    dF = v_B * (base.a * tele_L + base.alpha * tele_x_L + 2.0 * base.omega * v_B * tele_L)
+    dF[displacement_dof(ops.mesh.joint_node)] += v_B * overlap_mass_rate(p, L2e) * (base.a + base.alpha * L1)
+    dofs, N, N1, _, N_L = point_basis(ops.mesh, L2e, x_P)[:5]
+    A_P = base.a + base.alpha * x_P + 2.0 * base.omega * v
+    dF[dofs] += m_P * ((v_B * N_L + v * N1) * A_P + N * base.alpha * v)
+    return -dF
+
+
+def modal_damping(ops, p, L2e, zeta, n_modes):
+    """The damping of MODEL.md section 4, 2 zeta omega_i on the n_modes lowest
+    modes of the bare stepped beam (no m_e, no m_P), as a matrix on the FE DOFs:
+    C_d = M_b Phi diag(2 zeta omega) Phi^T M_b with Phi mass-normalised (Phi^T M_b Phi = I),
+    so that it damps exactly those modes and leaves the rest of the FE space undamped.
+
+    This equals the FMU's modal damping while L2e is constant; with v_B != 0 the
+    FMU damps q' of its moving eigenfunctions and this damps q' of the stretching
+    mesh, which are not the same velocity field (see start_run)."""
+    _, S = _scale(ops, L2e)
+    Mb = ops.M_const + S * ops.A_tele * L2e
+    lam, phi = scipy.linalg.eigh(bending_stiffness(ops, L2e), Mb, subset_by_index=[0, int(n_modes) - 1])
+    MP = Mb @ phi
+    return (MP * (2.0 * zeta * np.sqrt(lam))) @ MP.T
 
 
 def project_load(ops, L2e, distributed=None, point_loads=(), n_gauss=8):

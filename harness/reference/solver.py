@@ -8,6 +8,12 @@ eigenfunctions or matrices cannot hide in both.
 
 Public entry points: simulate_reference, natural_frequencies, static_tip_sag.
 
+The base's motion (MODEL.md section 9: a_base, omega_base, alpha_base) enters
+F only, and the loads on the base (F_root, M_root by force summation, and the
+rigid inertia m_boom, S_root, J_root) come from harness.reference.loads. The
+modal damping zeta acts on the n_modes lowest modes of the bare stepped beam,
+as in the FMU (matrices.modal_damping says where the two readings part).
+
 The start with the drives at speed: q'0 = 0 (kinematics rule 6 as first
 written) means a different initial velocity field in every basis when v_B != 0
 at t0 (start_run), which put the two solvers 1-2 mm apart; so both start on
@@ -24,9 +30,12 @@ import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
-from harness.reference.matrices import (bending_stiffness, build_operators, cholesky_banded, cholesky_solve,
-                                 gravity_load, lowest_eigenpair, mass_matrix, point_basis,
-                                 project_load, solve_banded, static_deflection_rate, system_matrices)
+from harness.reference.loads import LOAD_KEYS, load_rows, rigid_inertia, root_loads
+from harness.reference.matrices import (base_load, bending_stiffness, build_operators, cholesky_banded,
+                                 cholesky_solve, gravity_load, lowest_eigenpair, mass_matrix, modal_damping,
+                                 point_basis, project_load, solve_banded, static_deflection_rate,
+                                 system_matrices)
+from harness.motion.base import AT_REST, BaseState
 from harness.reference.mesh import displacement_dof, uniform_mesh
 from harness.motion.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
                                 on_telescopic, overlap_start)
@@ -41,12 +50,14 @@ DEFAULTS = {
     "L1": 10.7, "L2": 10.7, "rhoA1": 85.0, "rhoA2": 46.0, "EI1": 3.5e7, "EI2": 3.5e7,
     "m_P": 400.0, "g": 9.81, "L_max": 20.0, "L2e_min": 0.5, "L2e0": 8.3, "xP0": 2.0,
     "dt": 1e-3, "zeta": 0.0, "formulation": 1, "initial_state": 1,
+    # with zeta > 0: how many of the bare beam's lowest modes are damped (the FMU's basis size)
+    "n_modes": 6,
 }
 # FMU parameters that only concern its own basis; the reference accepts and ignores them.
-FMU_ONLY = {"n_modes", "tabulate"}
+FMU_ONLY = {"tabulate"}
 
 OUTPUT_KEYS = ("time", "u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e",
-               "L_tip", "f1", "on_telescopic", "at_end_stop")
+               "L_tip", "f1", "on_telescopic", "at_end_stop") + LOAD_KEYS
 
 
 def resolve_parameters(params=None):
@@ -69,8 +80,11 @@ def resolve_parameters(params=None):
     for name in ("m_P", "g"):
         if p[name] < 0:
             raise ValueError(f"parameter {name} = {p[name]:g} must be >= 0")
-    if p["zeta"] != 0:
-        raise ValueError(f"parameter zeta = {p['zeta']:g}: the reference solver has no modal damping (use 0)")
+    if not 0 <= p["zeta"] < 1:
+        raise ValueError(f"parameter zeta = {p['zeta']:g} must be in [0, 1)")
+    if p["n_modes"] != int(p["n_modes"]) or p["n_modes"] < 1:
+        raise ValueError(f"parameter n_modes = {p['n_modes']:g} must be a whole number >= 1")
+    p["n_modes"] = int(p["n_modes"])
     for name in ("formulation", "initial_state"):
         if p[name] not in (1.0, 2.0):
             raise ValueError(f"parameter {name} = {p[name]:g} must be 1 or 2")
@@ -148,6 +162,9 @@ class Run:
     qdd: np.ndarray
     extra_load: object = None     # callable(t, L2e, x_P) -> (q(x) or None, [(x, P), ...])
     cache: dict = field(default_factory=dict)
+    base: BaseState = AT_REST     # the base inputs applied at the current time
+    a_B: float = 0.0              # the drives' accelerations of the last step (the loads' D u)
+    a: float = 0.0
 
 
 def _total_load(run, F):
@@ -161,8 +178,24 @@ def _total_load(run, F):
 INITIAL_VELOCITIES = ("zero", "quasi_static")
 
 
+def _damped(run, M, C):
+    """C with the modal damping of MODEL.md section 4 (cached per L2e)."""
+    zeta = run.p["zeta"]
+    if zeta == 0:
+        return C
+    L2e = run.drive.L2e
+    if run.cache.get("damping_L2e") != L2e:
+        run.cache.update(damping_L2e=L2e, damping=modal_damping(run.ops, run.p, L2e, zeta, run.p["n_modes"]))
+    return C + run.cache["damping"]
+
+
+def _solve(run, A, b):
+    """The FE matrices are banded; the modal damping is not."""
+    return solve_banded(A, b) if run.p["zeta"] == 0 else np.linalg.solve(A, b)
+
+
 def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, qd0=None,
-              a_B0=0.0, a0=0.0, extra_load=None, p=None, initial_velocity="quasi_static"):
+              a_B0=0.0, a0=0.0, extra_load=None, p=None, initial_velocity="quasi_static", base0=AT_REST):
     """The initial state of MODEL.md section 5 / kinematics rule 6.
 
     q0 solves K_bend q0 = F (initial_state 1) or is 0 (initial_state 2);
@@ -175,55 +208,63 @@ def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, 
     here is the sag stretching with the mesh and in the FMU the sag following
     its eigenfunctions (and their normalisation). "quasi_static" instead starts
     on the static deflection that follows the moving configuration, q'0 =
-    d/dt (K_bend^-1 F) (initial_state 1 only), the same physical field in any basis."""
+    d/dt (K_bend^-1 F) (initial_state 1 only), the same physical field in any basis.
+
+    base0: the base inputs at t0; the static equilibrium includes their load
+    and the start velocity follows the drives only (MODEL.md section 9)."""
     p = p if p is not None else resolve_parameters(params)
     ops = make_operators(p, n_elements)
     drive = initial_drive_state(p, v_P0, v_B0)
-    run = Run(p, ops, float(t0), drive, None, None, None, extra_load)
+    run = Run(p, ops, float(t0), drive, None, None, None, extra_load, base=base0, a_B=a_B0, a=a0)
     L2e, x = drive.L2e, drive.x_P
-    M, C, K, F = system_matrices(ops, p, L2e, x, drive.v_B, a_B0, drive.v, a0, p["formulation"])
+    M, C, K, F = system_matrices(ops, p, L2e, x, drive.v_B, a_B0, drive.v, a0, p["formulation"], base0)
     F = _total_load(run, F)
+    C = _damped(run, M, C)
     if q0 is None:
-        q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), gravity_load(ops, p, L2e, x))
+        static_load = gravity_load(ops, p, L2e, x) + base_load(ops, p, L2e, x, drive.v_B, drive.v, base0)
+        q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), static_load)
               if p["initial_state"] == 1 else np.zeros(ops.mesh.n_dof))
     if initial_velocity not in INITIAL_VELOCITIES:
         raise ValueError(f"initial_velocity = {initial_velocity!r}: use one of {INITIAL_VELOCITIES}")
     if qd0 is None:
         qd0 = np.zeros(ops.mesh.n_dof)
         if initial_velocity == "quasi_static" and p["initial_state"] == 1:
-            qd0 = static_deflection_rate(ops, p, L2e, x, drive.v_B, drive.v)[1]
+            qd0 = static_deflection_rate(ops, p, L2e, x, drive.v_B, drive.v, base0)[1]
     qd0 = np.asarray(qd0, float)
     run.q, run.qd = np.asarray(q0, float).copy(), qd0.copy()
-    run.qdd = solve_banded(M, F - C @ run.qd - K @ run.q)
+    run.qdd = _solve(run, M, F - C @ run.qd - K @ run.q)
     return run
 
 
-def newmark_step(run, h, v_P_in, v_B_in):
+def newmark_step(run, h, v_P_in, v_B_in, base_in=AT_REST):
     """One internal step: kinematics, then average-acceleration Newmark with the
-    matrices at t_{n+1} (MODEL.md section 5)."""
+    matrices at t_{n+1} (MODEL.md section 5). base_in: the base inputs, which
+    like the drives' apply at t_{n+1}."""
     drive, a_B, a, _ = kinematic_step(run.p, run.drive, h, v_P_in, v_B_in)
     run.drive = drive
     run.time += h
+    run.base, run.a_B, run.a = base_in, a_B, a
     M, C, K, F = system_matrices(run.ops, run.p, drive.L2e, drive.x_P, drive.v_B, a_B, drive.v, a,
-                                 run.p["formulation"])
+                                 run.p["formulation"], base_in)
     F = _total_load(run, F)
+    C = _damped(run, M, C)
     q, qd, qdd = run.q, run.qd, run.qdd
     q_pred = q + h * qd + 0.25 * h * h * qdd
     qd_pred = qd + 0.5 * h * qdd
-    qdd1 = solve_banded(M + 0.5 * h * C + 0.25 * h * h * K, F - C @ qd_pred - K @ q_pred)
+    qdd1 = _solve(run, M + 0.5 * h * C + 0.25 * h * h * K, F - C @ qd_pred - K @ q_pred)
     run.q = q_pred + 0.25 * h * h * qdd1
     run.qd = qd_pred + 0.5 * h * qdd1
     run.qdd = qdd1
 
 
-def advance(run, H, v_P_in, v_B_in):
+def advance(run, H, v_P_in, v_B_in, base_in=AT_REST):
     """Cover a communication step H with internal steps of dt, the last shortened."""
     dt = run.p["dt"]
     n = max(1, math.ceil(H / dt - 1e-9))
     t_start = run.time
     for i in range(n):
         h = dt if i < n - 1 else (t_start + H) - run.time
-        newmark_step(run, h, v_P_in, v_B_in)
+        newmark_step(run, h, v_P_in, v_B_in, base_in)
     run.time = t_start + H
 
 
@@ -253,7 +294,13 @@ def outputs(run):
     dofs, N = point_basis(run.ops.mesh, d.L2e, d.x_P)[:2]
     u_static, f1 = _static_and_f1(run)
     u_tip = run.q[tip]
-    return {"time": run.time, "u_tip": u_tip, "v_tip": run.qd[tip], "a_tip": run.qdd[tip],
+    if run.cache.get("rows_L2e") != d.L2e:
+        run.cache.update(rows_L2e=d.L2e, rows=load_rows(run.ops, run.p, d.L2e))
+    F_root, M_root = root_loads(run.ops, run.p, run.cache["rows"], d, run.a_B, run.a, run.base,
+                               run.q, run.qd, run.qdd)
+    m_boom, S_root, J_root = rigid_inertia(run.p, d.L2e, d.x_P)
+    return {"F_root": F_root, "M_root": M_root, "m_boom": m_boom, "S_root": S_root, "J_root": J_root,
+            "time": run.time, "u_tip": u_tip, "v_tip": run.qd[tip], "a_tip": run.qdd[tip],
             "u_static": u_static, "u_dyn": u_tip - u_static, "u_P": float(N @ run.q[dofs]),
             "x_P": d.x_P, "L2e": d.L2e, "L_tip": run.p["L1"] + d.L2e, "f1": f1,
             "on_telescopic": on_telescopic(run.p, d.x_P),
@@ -268,7 +315,7 @@ def energy(run):
 
 
 def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None, *,
-                       initial_velocity="quasi_static"):
+                       initial_velocity="quasi_static", a_base=0.0, omega_base=0.0, alpha_base=0.0):
     """Run the reference through the master's communication grid.
 
     params: FMU parameter names (missing ones take the defaults);
@@ -276,8 +323,9 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
     also the inputs before initialization ends: drives at speed at t_0).
     dt overrides params['dt']. n_elements: elements on EACH beam.
     initial_velocity: "quasi_static" (default, as the FMU: q'0 = d/dt K_bend^-1 F)
-    or "zero" (q'0 = 0, the literal rule 6; see start_run). Returns one array per output (OUTPUT_KEYS), one value per
-    entry of times."""
+    or "zero" (q'0 = 0, the literal rule 6; see start_run). a_base, omega_base,
+    alpha_base: the base inputs set at each t_k (MODEL.md section 9), like v_P and
+    v_B. Returns one array per output (OUTPUT_KEYS), one value per entry of times."""
     params = dict(params or {})
     if dt is not None:
         params["dt"] = dt
@@ -287,15 +335,17 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
     v_B = np.broadcast_to(np.asarray(v_B, dtype=float), times.shape)
     if times.ndim != 1 or times.size < 1:
         raise ValueError("times must be a non-empty 1-D array")
-    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(v_P)) and np.all(np.isfinite(v_B))):
+    base = [np.broadcast_to(np.asarray(b, dtype=float), times.shape) for b in (a_base, omega_base, alpha_base)]
+    if not all(np.all(np.isfinite(x)) for x in [times, v_P, v_B] + base):
         raise ValueError("times and inputs must be finite")
     if np.any(np.diff(times) <= 0):
         raise ValueError("times must be strictly increasing")
+    states = [BaseState(float(a), float(w), float(al)) for a, w, al in zip(*base)]
     run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p,
-                    initial_velocity=initial_velocity)
+                    initial_velocity=initial_velocity, base0=states[0])
     rows = [outputs(run)]
     for k in range(times.size - 1):
-        advance(run, times[k + 1] - times[k], v_P[k], v_B[k])
+        advance(run, times[k + 1] - times[k], v_P[k], v_B[k], states[k])
         run.time = times[k + 1]
         rows.append(outputs(run))
     out = {key: np.array([r[key] for r in rows]) for key in OUTPUT_KEYS}

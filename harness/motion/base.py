@@ -1,0 +1,86 @@
+"""The motion of the boom's base (the turret) as the three inputs of MODEL.md section 9.
+
+a_base [m/s2] is the root's acceleration along +u; omega_base [rad/s] and
+alpha_base [rad/s2] are the pitch rate of the base and its derivative, positive
+when the tip rises. Both solvers get the same samples at the same
+communication points, like the drive velocities.
+
+A signal here is the base's pitch angle theta(t) or heave acceleration given in
+closed form, so that omega = theta' and alpha = theta'' are exactly consistent.
+Every signal starts from rest (all three inputs 0 at t = 0): the initial state
+of both solvers is then the static equilibrium under gravity alone, whatever
+either of them does with a base already moving at t0.
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+
+BASE_INPUTS = ("a_base", "omega_base", "alpha_base")
+
+
+@dataclass(frozen=True)
+class BaseState:
+    """The three base inputs at one time level."""
+    a: float = 0.0       # a_base [m/s2]
+    omega: float = 0.0   # omega_base [rad/s]
+    alpha: float = 0.0   # alpha_base [rad/s2]
+
+
+AT_REST = BaseState()
+
+
+def _smoothstep(s):
+    """3 s^2 - 2 s^3 on [0, 1] and its first two derivatives in s (0 and 1 outside)."""
+    s = np.clip(s, 0.0, 1.0)
+    inside = (s > 0) & (s < 1)
+    return 3 * s ** 2 - 2 * s ** 3, np.where(inside, 6 * s - 6 * s ** 2, 0.0), np.where(inside, 6 - 12 * s, 0.0)
+
+
+@dataclass(frozen=True)
+class PitchOscillation:
+    """theta(t) = amplitude * E(t) * sin(2 pi f t), E a smoothstep from 0 to 1 over `rise` seconds
+    (so theta, omega and alpha all start at 0)."""
+    amplitude: float    # rad
+    frequency: float    # Hz
+    rise: float = 1.0   # s
+
+    def sample(self, t):
+        t = np.asarray(t, float)
+        w = 2 * math.pi * self.frequency
+        E, dE, ddE = _smoothstep(t / self.rise)
+        dE, ddE = dE / self.rise, ddE / self.rise ** 2
+        s, c = np.sin(w * t), np.cos(w * t)
+        A = self.amplitude
+        omega = A * (dE * s + E * w * c)
+        alpha = A * (ddE * s + 2 * dE * w * c - E * w * w * s)
+        return np.zeros_like(t), omega, alpha
+
+    def describe(self):
+        return (f"base pitch {math.degrees(self.amplitude):g} deg at {self.frequency:g} Hz "
+                f"(amplitude rising over {self.rise:g} s)")
+
+
+@dataclass(frozen=True)
+class HeaveStep:
+    """a_base jumps from 0 to `acceleration` at t = `at` and stays."""
+    acceleration: float  # m/s2
+    at: float            # s
+
+    def sample(self, t):
+        t = np.asarray(t, float)
+        a = np.where(t >= self.at - 1e-12, self.acceleration, 0.0)
+        return a, np.zeros_like(t), np.zeros_like(t)
+
+    def describe(self):
+        return f"base heave acceleration step to {self.acceleration:g} m/s2 at t = {self.at:g} s"
+
+
+def sample_base(signal, times):
+    """(a_base, omega_base, alpha_base) arrays at `times`; zeros without a signal."""
+    times = np.asarray(times, float)
+    if signal is None:
+        zero = np.zeros_like(times)
+        return zero, zero.copy(), zero.copy()
+    return tuple(np.asarray(v, float) * np.ones_like(times) for v in signal.sample(times))
