@@ -62,7 +62,36 @@ def build_parser():
                    help="an FMU parameter (repeatable)")
     p.add_argument("--csv", help="also write the run's series to this CSV")
     _sweep_parser(sub)
+    _vehicle_parser(sub)
     return parser
+
+
+def _vehicle_parser(sub):
+    from harness.vehicle.chassis import Chassis
+    from harness.vehicle.cosim import COUPLINGS
+    from harness.vehicle.study import DEFAULT_STEP
+    p = sub.add_parser("vehicle", help="the FMU on a truck that rolls on its suspension (Table 1 and a sweep "
+                                       "strategy), wheel loads and the explicit exchange's stability")
+    _common(p)
+    p.set_defaults(out=f"{DEFAULT_OUT}/vehicle")
+    p.add_argument("--step", type=float, default=DEFAULT_STEP, help=f"communication step [s] (default {DEFAULT_STEP:g})")
+    p.add_argument("--coupling", choices=COUPLINGS, default=COUPLINGS[0],
+                   help=f"how the boom's loads reach the chassis (default {COUPLINGS[0]}; see docs/vehicle.md)")
+    chassis = Chassis()
+    for name, unit, text in (("mass", "kg", "chassis mass, everything but the boom"),
+                             ("roll_inertia", "kg m2", "roll inertia about the centre of mass"),
+                             ("half_track", "m", "lateral position of the suspension either side"),
+                             ("spring", "N/m", "suspension stiffness, each side"),
+                             ("damper", "N s/m", "suspension damping, each side"),
+                             ("turret_height", "m", "the boom's root above the centre of mass"),
+                             ("turret_offset", "m", "the root from the centre of mass towards the boom side")):
+        option = "--" + ("chassis-mass" if name == "mass" else name.replace("_", "-"))
+        p.add_argument(option, dest=f"chassis_{name}", type=float, default=getattr(chassis, name),
+                       help=f"{text} [{unit}] (default {getattr(chassis, name):g})")
+    p.add_argument("--strategy", action="append", default=None, metavar="NAME,vP,vB,START,DEST,TIP0",
+                   help="a strategy to run besides Table 1 (repeatable; default the fastest corner of the "
+                        "demo's sweep grid, SWEEP-FASTEST,-2,-0.5,18.5,15.5,18.5)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
 
 
 def _sweep_parser(sub):
@@ -102,13 +131,15 @@ def _figures(a):
 
 def _validate(a):
     from harness.report import write_report
-    from harness.paper.validate import TOLERANCE, run_validation
+    from harness.paper.validate import LOAD_TOLERANCE, TOLERANCE, run_validation
     result = run_validation(a.fmu, a.ramp, a.settle, a.workers)
     print(write_report(result, a.out))
     if not result.passed:
         worst = max(result.checked, key=lambda c: c.max_du_tip)
-        print(f"validation FAILED: {worst.name} differs from the reference by "
-              f"{worst.max_du_tip * 1e3:.3f} mm on u_tip (tolerance {TOLERANCE * 1e3:g} mm)", file=sys.stderr)
+        failed = [c for c in result.checked if not c.passed]
+        print(f"validation FAILED: {len(failed)} runs ({', '.join(c.name for c in failed[:4])}); worst u_tip "
+              f"{worst.name}, {worst.max_du_tip * 1e3:.3f} mm (tolerance {TOLERANCE * 1e3:g} mm; loads "
+              f"{LOAD_TOLERANCE['F_root']:g} N, {LOAD_TOLERANCE['M_root']:g} N m)", file=sys.stderr)
         return 1
     return 0
 
@@ -130,7 +161,13 @@ def _sweep(a):
     return sweep_command(a)
 
 
-COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep}
+def _vehicle(a):
+    from harness.vehicle.study import vehicle_command
+    return vehicle_command(a)
+
+
+COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep,
+            "vehicle": _vehicle}
 
 
 def main(argv=None):

@@ -6,12 +6,14 @@ from harness.motion.geometry import JOINT_OFFSET
 from harness.paper.cases import CASES
 from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.sweep.report import sweep_section
+from harness.vehicle.report import vehicle_section
 from harness.io import write_text
 from harness.motion.metrics import METRICS
 from harness.master.simulate import COMMUNICATION_STEP
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
-                              CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
-                              STARTUP_SETTLE, TOLERANCE)
+                              CONVERGENCE_SETTLE, EXTRA_SETTLE, LOAD_CONVERGENCE_DEFAULT, LOAD_CONVERGENCE_SETTLE,
+                              LOAD_TOLERANCE,
+                              LOAD_WINDOW, PRINTED_SETTLE, STARTUP, STARTUP_RUNS, STARTUP_SETTLE, TOLERANCE)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
@@ -96,12 +98,17 @@ def _comparison_rows(comparisons):
         rows.append([c.name, c.formulation, f"{c.max_du_tip * 1e3:.4f}", f"{c.t_max_du_tip:.3f}",
                      f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
                      f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
+                     f"{c.max_dF_root:.2f} / {c.raw_dF_root:.1f} / {c.range_F_root:.0f}",
+                     f"{c.max_dM_root:.1f} / {c.raw_dM_root:.0f} / {c.range_M_root:.0f}"
+                     + (" (end stop: not judged)" if c.end_stop else ""),
                      "pass" if c.passed else "**FAIL**"])
     return rows
 
 
 COMPARISON_HEADER = ["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_static [mm]",
-                     "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]", "within tolerance"]
+                     "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]",
+                     "max abs dF_root averaged / raw / ref range [N]",
+                     "max abs dM_root averaged / raw / ref range [N m]", "within tolerance"]
 
 
 def _comparison_table(comparisons):
@@ -145,11 +152,18 @@ def _validation_section(validation):
     verdict = "PASS" if all(c.passed for c in checked) else "FAIL"
     failed = [c for c in checked if not c.passed]
     worst = max(checked, key=lambda c: c.max_du_tip)
+    judged = [c for c in checked if not c.end_stop] or checked
+    worst_F = max(judged, key=lambda c: c.max_dF_root)
+    worst_M = max(judged, key=lambda c: c.max_dM_root)
     lines = ["## Validation: FMU against the finite-element reference", "",
              f"**{verdict}**: {len(checked) - len(failed)} of {len(checked)} "
-             f"runs (Table 1, the extra runs and formulation 2) agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole "
-             f"history at the FMU's default n_modes = {validation.n_modes}; the largest difference is "
-             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
+             f"runs (Table 1, the extra runs, formulation 2 and the runs on a moving base) agree within "
+             f"{TOLERANCE * 1e3:g} mm on u_tip and {_load_tolerance_text()} over the whole "
+             f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without an end "
+             f"stop) at the FMU's default n_modes = {validation.n_modes}; the largest u_tip difference is "
+             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s), the largest load "
+             f"differences {worst_F.max_dF_root:.2f} N ({worst_F.name}) and {worst_M.max_dM_root:.1f} N m "
+             f"({worst_M.name}).", "",
              "The reference (harness/reference/) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
              "no eigenfunction, root or modal integral with the FMU. Both get the same drive values "
@@ -163,6 +177,7 @@ def _validation_section(validation):
     lines += ["", _comparison_table(validation.group("extra")), "",
               f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
               _comparison_table(validation.group("printed")), ""]
+    lines += _base_section(validation)
     if validation.group("startup"):
         lines += [f"### Start-up check of the failing runs: drives accelerating from rest over {STARTUP:g} s "
                   f"(settle {STARTUP_SETTLE:g} s)", "",
@@ -186,6 +201,45 @@ def _validation_section(validation):
     return lines
 
 
+def _load_tolerance_text():
+    return (f"{LOAD_TOLERANCE['F_root']:g} N on F_root and {LOAD_TOLERANCE['M_root']:g} N m on M_root")
+
+
+def _base_section(validation):
+    """The base-motion runs and the reference's own convergence of the loads."""
+    lines = [f"### On a moving base (settle {validation.settle:g} s)", "",
+             "Table 1 drives with the base's motion as inputs (MODEL.md section 9), sampled at the "
+             "communication points and given to both solvers alike:", ""]
+    lines += [f"- {name}: {text}" for name, text in validation.base_descriptions.items()]
+    lines += ["", _comparison_table(validation.group("base")), ""]
+    if validation.load_convergence:
+        n, dt = LOAD_CONVERGENCE_DEFAULT
+        lines += ["### The reference's own convergence of the loads", "",
+                  f"The default reference ({n} + {n} elements, dt = {dt * 1e3:g} ms) against finer meshes at "
+                  "the same dt and shorter steps on the same mesh (each at communication step = dt, so "
+                  "that it sees the same drive accelerations), compared at the default's 1 ms points "
+                  f"(settle {LOAD_CONVERGENCE_SETTLE:g} s). The change to the finest of each kind "
+                  "estimates the default's own error:", "",
+                  _table(["run", "elements per beam", "dt [ms]", "dF_root averaged [N]", "dM_root averaged [N m]",
+                          "dF_root raw [N]", "dM_root raw [N m]", "du_tip [mm]"],
+                         [[r[0], r[1], f"{r[2] * 1e3:g}", f"{r[3]:.2f}", f"{r[4]:.1f}", f"{r[5]:.1f}",
+                           f"{r[6]:.0f}", f"{r[7] * 1e3:.4f}"] for r in validation.load_convergence]), "",
+                  f"The verdict on the loads compares them averaged over {LOAD_WINDOW * 1e3:g} ms (a centred "
+                  f"moving average, the band below about {1 / LOAD_WINDOW:g} Hz, which holds the chassis's "
+                  "modes and the boom's first two or three). Unaveraged, the loads after an abrupt change "
+                  "of an input (the drives' deceleration ramp, an end stop) ring at frequencies that each "
+                  "solver carries only as far as its modes and dt reach: the raw columns above grow, not "
+                  "shrink, as the reference's dt shrinks, so a raw tolerance would measure truncation, not "
+                  "the boom. The raw differences are shown beside the averaged ones in the tables. "
+                  "Runs that reach an end stop show their loads but are not judged on them: the stop takes "
+                  "the drive's velocity to 0 within one internal step, so a_B = v_B / dt and the loads' "
+                  "spike there grow as dt shrinks, in both solvers alike. "
+                  f"The tolerance, {_load_tolerance_text()} averaged, is several times the default "
+                  "reference's own averaged error in this table, so a failure is the FMU's and not the "
+                  "reference's, and small against the loads' ranges in the runs.", ""]
+    return lines
+
+
 def _figures_section(out):
     lines = ["## Figures", ""]
     for number in FIGURES:
@@ -206,11 +260,14 @@ def _summary(validation):
     if failed:
         groups = sorted({c.group for c in failed})
         verdict = (f"**FAIL**: {len(failed)} of {len(checked)} runs differ from the reference by more than "
-                   f"{TOLERANCE * 1e3:g} mm on u_tip (worst {worst.max_du_tip * 1e3:.3f} mm, {worst.name}; "
-                   f"groups: {', '.join(groups)}). See the diagnosis in the validation section.")
+                   f"{TOLERANCE * 1e3:g} mm on u_tip or {_load_tolerance_text()} (worst u_tip "
+                   f"{worst.max_du_tip * 1e3:.3f} mm, {worst.name}; failing: "
+                   f"{', '.join(c.name for c in failed[:6])}; groups: {', '.join(groups)}). "
+                   "See the validation section.")
     else:
         verdict = (f"**PASS**: all {len(checked)} runs agree with the reference within {TOLERANCE * 1e3:g} mm "
-                   f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}).")
+                   f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}) and within "
+                   f"{_load_tolerance_text()}.")
     lines = ["## Summary", "", f"- Validation of the FMU: {verdict}"]
     for variant, name in CLAIM_VARIANTS.items():
         claims = validation.claims[variant]
@@ -264,6 +321,7 @@ def render_report(validation, out):
               "comparison in the settle window after the stop (formulation 1):", "",
               _formulation_table(validation), ""]
     lines += sweep_section(out)
+    lines += vehicle_section(out)
     lines += _validation_section(validation)
     return "\n".join(lines) + "\n"
 

@@ -3,7 +3,7 @@
 Layers, lowest first: the foundation (errors, io); motion (geometry, kinematics,
 profiles, metrics); the two solvers' sides, reference and master, which never
 import each other; the jobs built on them, sweep and paper, which never import
-each other; the run job and the report that assemble them (run, report); and
+each other, and the vehicle example, which runs the paper's cases; the run job and the report that assemble them (run, report); and
 the command line above all (cli, then __main__).
 A module may import its own package and any lower layer, nothing else.
 """
@@ -20,6 +20,7 @@ LAYER = {
     "motion": 1,
     "reference": 2, "master": 2,
     "sweep": 3, "paper": 3,
+    "vehicle": 3.5,   # runs the paper's Table 1 on a truck: above paper, below the report that shows it
     "run": 4, "report": 4,
     "cli": 5,
     "__main__": 6,

@@ -17,16 +17,19 @@ def _metrics():
     return values
 
 
-def _comparison(name, group, du, v0_fmu=0.0):
-    return Comparison(name, group, 1, du, 1.0, 1e-5, 0.0, 0.0, v0_fmu, 0.0)
+def _comparison(name, group, du, v0_fmu=0.0, dF=1.0, dM=10.0):
+    return Comparison(name, group, 1, du, 1.0, 1e-5, 0.0, 0.0, v0_fmu, 0.0, max_dF_root=dF, max_dM_root=dM,
+                      raw_dF_root=3 * dF, raw_dM_root=3 * dM, range_F_root=2000.0, range_M_root=30000.0)
 
 
-def _validation(table_du, startup_du=None):
+def _validation(table_du, startup_du=None, load_dF=2.0):
     v = Validation("build/TelescopicBeam.fmu", 6, 0.2, 3.0)
     v.extra_descriptions = {"CROSS-OUT": "crosses"}
     v.comparisons = [_comparison(c.name, "table", table_du if c.v_B else 1e-5, 2e-3 if c.v_B else 0.0)
                      for c in CASES]
     v.comparisons += [_comparison("CROSS-OUT", "extra", 2e-5), _comparison("MOTB-PBM-3", "printed", 3e-5)]
+    v.base_descriptions = {"HEAVE-STEP": "a heave step"}
+    v.comparisons += [_comparison("HEAVE-STEP", "base", 1e-5, dF=load_dF)]
     if startup_du is not None:
         v.comparisons += [_comparison("MOTB-PBM-2", "startup", startup_du)]
     for variant in CLAIM_VARIANTS:
@@ -40,7 +43,7 @@ def _validation(table_du, startup_du=None):
 def test_passing_validation_says_pass(tmp_path):
     from harness.report import render_report
     text = render_report(_validation(1e-4), str(tmp_path))
-    assert "**PASS**: 16 of 16 runs" in text
+    assert "**PASS**: 17 of 17 runs" in text
     assert "Diagnosis" not in text
     assert "| MOTB-PBM-3 | 1 | 0.1000 |" in text
     assert "(Fig. 3: fig3.png not found" in text  # figures not drawn yet: said, not linked
@@ -49,7 +52,7 @@ def test_passing_validation_says_pass(tmp_path):
 def test_failing_validation_is_diagnosed(tmp_path):
     from harness.report import render_report
     text = render_report(_validation(1.5e-3, startup_du=6e-5), str(tmp_path))
-    assert "**FAIL**: 6 of 16 runs" in text
+    assert "**FAIL**: 7 of 17 runs" in text
     assert f"within {TOLERANCE * 1e3:g} mm" in text
     assert "### Diagnosis of the disagreement" in text and "agree within 0.0600 mm" in text
 
@@ -67,3 +70,12 @@ def test_validate_exits_0_when_it_passes(tmp_path, monkeypatch):
     import harness.paper.validate
     monkeypatch.setattr(harness.paper.validate, "run_validation", lambda *a, **k: _validation(1e-4))
     assert cli.main(["validate", "--out", str(tmp_path)]) == 0
+
+
+def test_a_load_beyond_its_tolerance_fails_the_validation(tmp_path):
+    from harness.paper.validate import LOAD_TOLERANCE
+    from harness.report import render_report
+    v = _validation(1e-4, load_dF=1.5 * LOAD_TOLERANCE["F_root"])
+    assert not v.passed
+    text = render_report(v, str(tmp_path))
+    assert "**FAIL**: 16 of 17 runs" in text and "failing: HEAVE-STEP" in text

@@ -20,7 +20,8 @@ import shutil
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.motion.profiles import communication_times, drive_table, sample_drives
+from harness.motion.base import BASE_INPUTS
+from harness.motion.profiles import communication_times, input_table, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
 BUILD_HINT = "build it with: cmake -B build && cmake --build build"
@@ -126,8 +127,11 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP):
     """One run through fmpy: structured array with time, the commanded drive
     velocities v_P, v_B at each time, then the FMU's outputs."""
     from fmpy import simulate_fmu
-    table = drive_table(motion)
     times = communication_times(motion, step)
+    table = input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs))
+    if motion.base is not None and not set(BASE_INPUTS) <= set(fmu.inputs):
+        raise HarnessError(f"run {motion.name} moves the base, but FMU {fmu.path} has no inputs "
+                           f"{', '.join(BASE_INPUTS)}")
     messages = []
 
     def logger(component, instance, status, category, message):

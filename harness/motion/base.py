@@ -32,16 +32,22 @@ AT_REST = BaseState()
 
 
 def _smoothstep(s):
-    """3 s^2 - 2 s^3 on [0, 1] and its first two derivatives in s (0 and 1 outside)."""
+    """10 s^3 - 15 s^4 + 6 s^5 on [0, 1] (0 and 1 outside) and its first two derivatives in s.
+
+    Its first and second derivatives vanish at both ends, so an amplitude or a
+    heave acceleration rising with it keeps alpha_base and a_base continuous:
+    a jump in either would ring every mode, and the loads' first instants after
+    it would depend on how many modes a solver carries and on dt, not on the
+    boom (the root's shear force itself cannot jump)."""
     s = np.clip(s, 0.0, 1.0)
-    inside = (s > 0) & (s < 1)
-    return 3 * s ** 2 - 2 * s ** 3, np.where(inside, 6 * s - 6 * s ** 2, 0.0), np.where(inside, 6 - 12 * s, 0.0)
+    return (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, 30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4,
+            60 * s - 180 * s ** 2 + 120 * s ** 3)
 
 
 @dataclass(frozen=True)
 class PitchOscillation:
-    """theta(t) = amplitude * E(t) * sin(2 pi f t), E a smoothstep from 0 to 1 over `rise` seconds
-    (so theta, omega and alpha all start at 0)."""
+    """theta(t) = amplitude * E(t) * sin(2 pi f t), E rising from 0 to 1 over `rise` seconds
+    (so theta, omega and alpha all start at 0, and alpha stays continuous)."""
     amplitude: float    # rad
     frequency: float    # Hz
     rise: float = 1.0   # s
@@ -64,17 +70,20 @@ class PitchOscillation:
 
 @dataclass(frozen=True)
 class HeaveStep:
-    """a_base jumps from 0 to `acceleration` at t = `at` and stays."""
+    """a_base steps from 0 to `acceleration` at t = `at`, rising over `rise` seconds (short
+    against the boom's first period, long against the period of the highest mode a
+    solver is asked to resolve: a step as a suspension delivers it) and then stays."""
     acceleration: float  # m/s2
     at: float            # s
+    rise: float = 0.05   # s
 
     def sample(self, t):
         t = np.asarray(t, float)
-        a = np.where(t >= self.at - 1e-12, self.acceleration, 0.0)
-        return a, np.zeros_like(t), np.zeros_like(t)
+        return self.acceleration * _smoothstep((t - self.at) / self.rise)[0], np.zeros_like(t), np.zeros_like(t)
 
     def describe(self):
-        return f"base heave acceleration step to {self.acceleration:g} m/s2 at t = {self.at:g} s"
+        return (f"base heave acceleration step to {self.acceleration:g} m/s2 at t = {self.at:g} s "
+                f"(rising over {self.rise * 1e3:g} ms)")
 
 
 def sample_base(signal, times):

@@ -27,6 +27,7 @@ import math
 
 import numpy as np
 
+from harness.motion.base import BASE_INPUTS, sample_base
 from harness.motion.geometry import check_geometry, motion_duration, start_position
 from harness.errors import HarnessError
 
@@ -48,6 +49,7 @@ class Motion:
     settle: float       # rest window after the ramp [s]
     startup: float = 0.0  # acceleration from rest at the start [s]; 0: at speed from t = 0
     parameters: dict = field(default_factory=dict)  # FMU start values of this run (L2e0, xP0, --set)
+    base: object = None   # the base's motion (a signal of harness.motion.base); None: at rest
 
     @property
     def t_end(self):
@@ -109,6 +111,28 @@ def drive_table(motion):
         rows.append((motion.t_end, 0.0, 0.0))
     dtype = [("time", np.float64), ("v_P", np.float64), ("v_B", np.float64)]
     return np.array(rows, dtype=dtype)
+
+
+def input_table(motion, times, base_inputs=False):
+    """The fmpy input table of a run: the drive table with the base at rest (with
+    zero columns for the base inputs when the FMU has them, base_inputs); with a
+    base motion, every input sampled at the communication points (fmpy then sets
+    exactly these values there)."""
+    table = drive_table(motion)
+    if motion.base is None:
+        if not base_inputs:
+            return table
+        padded = np.zeros(len(table), dtype=table.dtype.descr + [(n, np.float64) for n in BASE_INPUTS])
+        for name in table.dtype.names:
+            padded[name] = table[name]
+        return padded
+    v_P, v_B = sample_drives(table, times)
+    a, omega, alpha = sample_base(motion.base, times)
+    names = ("time", "v_P", "v_B") + BASE_INPUTS
+    dense = np.empty(len(times), dtype=[(n, np.float64) for n in names])
+    for name, column in zip(names, (times, v_P, v_B, a, omega, alpha)):
+        dense[name] = column
+    return dense
 
 
 def communication_times(motion, step):

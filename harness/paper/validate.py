@@ -21,6 +21,14 @@ different field in each basis. From rest the initial state is the same in
 both, so the check separates a difference of initial condition from one of the
 equations of motion.
 
+The loads on the base, F_root and M_root (MODEL.md section 9), are held
+against the reference too, on every run, to LOAD_TOLERANCE. Base-motion runs
+(group "base") put Table 1 drives on a moving base: a pitch oscillation near
+the boom's first frequency (undamped and with zeta), a heave step, and a Table 1
+case on a rocking base. The reference's own convergence of the loads in
+elements and dt on them is part of the study, and it is what LOAD_TOLERANCE is
+chosen from.
+
 A convergence study on one case shows how the difference falls as n_modes
 grows (same dt in both, so only the spatial discretisations differ) and as dt
 shrinks (FMU at communication step = dt against a reference at a finer dt).
@@ -38,13 +46,26 @@ import numpy as np
 
 from harness.paper.cases import case_by_name
 from harness.paper.claims import evaluate_claims
+import math
+
+from harness.motion.base import HeaveStep, PitchOscillation, sample_base
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, communication_times, drive_table, sample_drives
 from harness.motion.profiles import plan_motion
 from harness.motion.metrics import figures_of_merit
 from harness.master.simulate import COMMUNICATION_STEP, load_fmu, run_parameters, simulate_motion
 from harness.paper.table import plan_case, plan_table
 
-TOLERANCE = 0.5e-3  # m, on u_tip over the whole history (issue 3)
+TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
+# On the loads over the whole history, averaged over LOAD_WINDOW (a centred moving
+# average: the band below about 1 / LOAD_WINDOW, which holds the chassis's and the
+# boom's first modes). Unaveraged, the loads after an abrupt change of an input (the
+# drives' deceleration ramps, an end stop) ring at frequencies that both solvers
+# carry only as far as their modes and dt reach, so their raw maximum difference
+# measures the truncation, not the boom; it is reported beside. The tolerance is
+# chosen from the reference's own convergence of the averaged loads in elements
+# and dt (see the report's load convergence).
+LOAD_WINDOW = 0.02                                   # s
+LOAD_TOLERANCE = {"F_root": 50.0, "M_root": 500.0}   # N, N m
 
 # Extra runs: (name, v_P, v_B, start, dest, tip0, what it exercises)
 EXTRA_RUNS = (
@@ -54,6 +75,27 @@ EXTRA_RUNS = (
     ("STOP-RETRACT", -1.5, -0.5, 8.0, 2.0, 12.0, "retraction reaches L2e_min = 0.5 m mid-motion"),
 )
 EXTRA_SETTLE = 1.0  # s
+
+# Base-motion runs: (name, Table 1 case whose drives run, base signal, zeta, what it exercises).
+# "f1" stands for the first frequency of the case's start configuration (with the mass).
+PITCH_AMPLITUDE = math.radians(0.05)  # rad
+PITCH_FREQUENCY_RATIO = 0.9           # of f1
+PITCH_RISE = 0.5                      # s
+BASE_ZETA = 0.02
+BASE_RUNS = (
+    ("PITCH-F1", "MOCB-PFM-1", "f1", 0.0, "base pitching near the first frequency while the mass moves"),
+    ("PITCH-F1-ZETA", "MOCB-PFM-1", "f1", BASE_ZETA, f"the same with zeta = {BASE_ZETA:g}"),
+    ("HEAVE-STEP", "MOCB-PFM-3", HeaveStep(2.0, 0.5), 0.0,
+     "a heave acceleration step of 2 m/s2 at 0.5 s while mass and beam move"),
+    ("ROCKING-MOTB-PBM-3", "MOTB-PBM-3", PitchOscillation(math.radians(0.5), 0.8, 0.3), 0.0,
+     "Table 1 MOTB-PBM-3 on a base rocking 0.5 deg at 0.8 Hz"),
+)
+# The reference's convergence of the loads: its default (10 + 10 elements, dt = 1 ms) against
+# a mesh twice and four times as fine and a dt half and a quarter as long, over a shorter settle
+LOAD_CONVERGENCE_RUNS = ("PITCH-F1", "HEAVE-STEP")
+LOAD_CONVERGENCE_DEFAULT = (10, 1e-3)
+LOAD_CONVERGENCE_GRID = ((20, 1e-3), (40, 1e-3), (10, 5e-4), (10, 2.5e-4))
+LOAD_CONVERGENCE_SETTLE = 1.0   # s
 
 # Formulation 2 against the reference
 PRINTED_CASES = ("MOCB-PFM-2", "MOCB-PBM-3", "MOTB-PFM-2", "MOTB-PBM-3")
@@ -72,7 +114,7 @@ CONVERGENCE_STEPS = (4e-3, 2e-3, 1e-3, 5e-4)
 CONVERGENCE_REFERENCE_DT = 2.5e-4
 CONVERGENCE_DT_MODES = 12
 
-GROUPS = ("table", "extra", "printed", "startup")  # the last diagnoses failures of the others
+GROUPS = ("table", "extra", "printed", "base", "startup")  # the last diagnoses failures of the others
 
 # The claims are judged on the Table 1 runs of each variant: the FMU's, and the
 # reference's own runs of the Table 1 comparisons (whether a verdict survives a
@@ -98,10 +140,26 @@ class Comparison:
     max_dL2e: float         # m
     v_tip0_fmu: float       # m/s, tip velocity at t = 0
     v_tip0_ref: float       # m/s
+    max_dF_root: float = math.nan   # N, loads averaged over LOAD_WINDOW
+    max_dM_root: float = math.nan   # N m
+    raw_dF_root: float = math.nan   # N, unaveraged
+    raw_dM_root: float = math.nan   # N m
+    range_F_root: float = math.nan  # N, the reference's F_root range over the run: what the loads do
+    range_M_root: float = math.nan  # N m
+    end_stop: bool = False          # the run reaches an end stop: its loads are shown, not judged
+
+    @property
+    def loads_passed(self):
+        """Within LOAD_TOLERANCE, or not judged: at an end stop the drive's velocity drops to 0
+        within one internal step, so a_B = v_B / dt and the loads' spike there scale with 1/dt in
+        both solvers (MODEL.md section 2's idealised stop); only its impulse would converge."""
+        if self.end_stop:
+            return True
+        return bool(self.max_dF_root <= LOAD_TOLERANCE["F_root"] and self.max_dM_root <= LOAD_TOLERANCE["M_root"])
 
     @property
     def passed(self):
-        return bool(self.max_du_tip <= TOLERANCE)
+        return bool(self.max_du_tip <= TOLERANCE) and self.loads_passed
 
 
 @dataclass
@@ -116,6 +174,9 @@ class Validation:
     claims: dict = field(default_factory=dict)             # CLAIM_VARIANTS key -> [ClaimResult]
     convergence_modes: list = field(default_factory=list)  # (n_modes, max |du_tip|)
     convergence_steps: list = field(default_factory=list)  # (dt, max |du_tip|)
+    base_descriptions: dict = field(default_factory=dict)
+    # (run, elements, dt, max |dF|, max |dM| averaged, the same raw, max |du_tip|)
+    load_convergence: list = field(default_factory=list)
 
     def group(self, name):
         return [c for c in self.comparisons if c.group == name]
@@ -144,21 +205,42 @@ def compare(name, formulation, fmu_series, ref_series, group="table"):
     du = np.abs(np.asarray(fmu_series["u_tip"]) - np.asarray(ref_series["u_tip"]))
     k = int(np.argmax(du))
 
-    def worst(key):
-        return float(np.max(np.abs(np.asarray(fmu_series[key]) - np.asarray(ref_series[key]))))
+    def worst(key, smooth=lambda x: x):
+        return float(np.max(np.abs(smooth(np.asarray(fmu_series[key])) - smooth(np.asarray(ref_series[key])))))
+
+    def averaged(x):
+        return band_average(t, x)
 
     return Comparison(name, group, formulation, float(du[k]), float(t[k]), worst("u_static"),
-                      worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]))
+                      worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]),
+                      max_dF_root=worst("F_root", averaged), max_dM_root=worst("M_root", averaged),
+                      raw_dF_root=worst("F_root"), raw_dM_root=worst("M_root"),
+                      range_F_root=float(np.ptp(ref_series["F_root"])),
+                      range_M_root=float(np.ptp(ref_series["M_root"])),
+                      end_stop=bool(np.any(np.asarray(ref_series["at_end_stop"]))))
 
 
-def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None):
-    """The reference solver on the drive values fmpy would set at each communication point."""
-    from harness.reference.solver import simulate_reference
+def band_average(t, x, window=LOAD_WINDOW):
+    """Centred moving average of x over `window` seconds on the uniform grid t, where the
+    whole window fits (its ends dropped)."""
+    step = float(t[1] - t[0]) if len(t) > 1 else window
+    n = max(1, int(round(window / step)))
+    n += 1 - n % 2          # odd, so that it is centred
+    if len(x) < n:
+        return np.asarray(x, float)
+    return np.convolve(np.asarray(x, float), np.ones(n) / n, mode="valid")
+
+
+def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None):
+    """The reference solver on the drive and base values fmpy would set at each communication point."""
+    from harness.reference.solver import DEFAULT_ELEMENTS, simulate_reference
     times = communication_times(motion, step)
     v_P, v_B = sample_drives(drive_table(motion), times)
+    a_base, omega_base, alpha_base = sample_base(motion.base, times)
     params = dict(parameters)
     params.update(motion.parameters)
-    return simulate_reference(params, times, v_P, v_B, dt=dt)
+    return simulate_reference(params, times, v_P, v_B, n_elements or DEFAULT_ELEMENTS, dt=dt,
+                              a_base=a_base, omega_base=omega_base, alpha_base=alpha_base)
 
 
 def _job(args):
@@ -176,6 +258,53 @@ def _job(args):
         if group == "table":
             ref_metrics = figures_of_merit(ref, motion)
     return motion.name, formulation, group, metrics, comparison, ref_metrics
+
+
+def base_motions(fmu, ramp, settle):
+    """The base-motion runs of BASE_RUNS, each a Table 1 case's drives with its base signal."""
+    from harness.reference.solver import natural_frequencies
+    base = run_parameters(fmu, {})
+    motions = []
+    for name, case_name, signal, zeta, _ in BASE_RUNS:
+        motion = plan_case(case_by_name(case_name), base, ramp, settle)
+        if signal == "f1":
+            params = {**base, **motion.parameters}
+            f1 = natural_frequencies(params, params["L2e0"], params["xP0"], n=1)[0]
+            signal = PitchOscillation(PITCH_AMPLITUDE, PITCH_FREQUENCY_RATIO * f1, PITCH_RISE)
+        motions.append(dataclasses.replace(_with_parameters(motion, zeta=zeta), name=name, base=signal))
+    return motions
+
+
+def load_convergence(fmu, ramp):
+    """The reference's own convergence of F_root and M_root (and u_tip) on LOAD_CONVERGENCE_RUNS:
+    the default discretisation against each finer one of LOAD_CONVERGENCE_GRID (a finer mesh at
+    the same dt, or a shorter dt on the same mesh), compared at the default's 1 ms points. A
+    shorter dt runs at communication step = dt on the drive and base values sampled at that step,
+    so that it sees the same drive accelerations (with a longer communication step an input's
+    change would all be applied in its first internal step, MODEL.md section 2). The change to the
+    finest of each kind estimates the default's own error."""
+    parameters = run_parameters(fmu, {})
+    by_name = {m.name: m for m in base_motions(fmu, ramp, LOAD_CONVERGENCE_SETTLE)}
+    rows = []
+    for name in LOAD_CONVERGENCE_RUNS:
+        motion = by_name[name]
+        n, dt = LOAD_CONVERGENCE_DEFAULT
+        default = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n)
+        t = np.asarray(default["time"])
+        for n, dt in LOAD_CONVERGENCE_GRID:
+            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n)
+            idx = np.rint(t / dt).astype(int)
+            if np.max(np.abs(np.asarray(r["time"])[idx] - t)) > 1e-9:
+                raise ValueError("load convergence grids do not nest")
+
+            def on_default(key):
+                return np.asarray(r[key])[idx]
+
+            rows.append((name, n, dt)
+                        + tuple(float(np.max(np.abs(band_average(t, on_default(k)) - band_average(t, default[k]))))
+                                for k in ("F_root", "M_root"))
+                        + tuple(float(np.max(np.abs(on_default(k) - default[k]))) for k in ("F_root", "M_root", "u_tip")))
+    return rows
 
 
 def extra_motions(fmu, ramp):
@@ -197,6 +326,10 @@ def _map(pool, jobs, progress, desc):
 
 def _convergence_job(fmu_path, ramp):
     return convergence(load_fmu(fmu_path), ramp)
+
+
+def _load_convergence_job(fmu_path, ramp):
+    return load_convergence(load_fmu(fmu_path), ramp)
 
 
 def convergence(fmu, ramp):
@@ -229,16 +362,21 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     table = plan_table(fmu, ramp, settle)
     extras = extra_motions(fmu, ramp)
     printed = [plan_case(case_by_name(n), base, ramp, PRINTED_SETTLE) for n in PRINTED_CASES]
+    bases = base_motions(fmu, ramp, settle)
     jobs = [(fmu_path, m, 1, "table") for m in table]
     jobs += [(fmu_path, m, 1, "extra") for m in extras]
+    jobs += [(fmu_path, m, 1, "base") for m in bases]
     jobs += [(fmu_path, m, 2, "printed") for m in printed]
     jobs += [(fmu_path, m, 2, "printed-table") for m in table]
     jobs += [(fmu_path, m, 1, "from-rest") for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
     result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle)
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
+    result.base_descriptions = {m.name: f"{r[4]}: drives of {r[1]}, {m.base.describe()}"
+                                + (f", zeta = {r[3]:g}" if r[3] else "") for r, m in zip(BASE_RUNS, bases)}
     with multiprocessing.get_context("fork").Pool(workers) as pool:
-        # the convergence study runs on one worker beside the others
+        # the convergence studies run on workers beside the others
         study = pool.apply_async(_convergence_job, (fmu_path, ramp))
+        load_study = pool.apply_async(_load_convergence_job, (fmu_path, ramp))
         outcomes = _map(pool, jobs, progress, "validate")
         # the start-up check of the worst failing Table 1 runs, same drives and formulation, from rest
         by_name = {m.name: m for m in table}
@@ -248,6 +386,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
         if diagnostics:
             outcomes += _map(pool, diagnostics, progress, "start-up check")
         result.convergence_modes, result.convergence_steps = study.get()
+        result.load_convergence = load_study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
     for name, formulation, group, metrics, comparison, ref_metrics in sorted(outcomes, key=lambda o: order[o[:3]]):
         if group in CLAIM_VARIANTS:

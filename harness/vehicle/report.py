@@ -1,0 +1,105 @@
+"""The vehicle section of results/report.md, from the vehicle job's summary.json."""
+
+import json
+import os
+
+from harness.vehicle.figures import STEP_FIGURE
+from harness.vehicle.study import SUMMARY
+
+VEHICLE_DIR = "vehicle"
+
+
+def _row(cells):
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def _table(header, rows):
+    return "\n".join([_row(header), _row(["---"] * len(header))] + [_row(r) for r in rows])
+
+
+def _stability_text(summary):
+    study = summary["step_study"]
+    lines = []
+    for coupling in sorted({r["coupling"] for r in study}):
+        rows = sorted((r for r in study if r["coupling"] == coupling), key=lambda r: r["step"])
+        stable = [r["step"] for r in rows if not r["unstable"]]
+        unstable = [r["step"] for r in rows if r["unstable"]]
+        largest = max((s for s in stable if not unstable or s < min(unstable)), default=None)
+        if unstable:
+            lines.append(f"- {coupling}: stable up to H = {largest * 1e3:g} ms, unstable from "
+                         f"{min(unstable) * 1e3:g} ms on." if largest else
+                         f"- {coupling}: unstable already at H = {min(unstable) * 1e3:g} ms.")
+        else:
+            lines.append(f"- {coupling}: stable at every step tried (up to {max(stable) * 1e3:g} ms).")
+    return lines
+
+
+def vehicle_section(out):
+    """Markdown lines of the coupled vehicle example, or a pointer when it has not run."""
+    folder = os.path.join(out, VEHICLE_DIR)
+    path = os.path.join(folder, SUMMARY)
+    if not os.path.isfile(path):
+        return ["## The boom on a rolling truck", "",
+                f"(not run: `python -m harness vehicle --out {folder}` writes it)", ""]
+    with open(path, encoding="utf-8") as f:
+        s = json.load(f)
+    ch = s["chassis"]
+    lines = ["## The boom on a rolling truck (`python -m harness vehicle`)", "",
+             "The FMU co-simulated through fmpy with a rigid chassis in heave and roll on a spring and a "
+             "damper each side, the boom pointing sideways (docs/vehicle.md derives the frame and the "
+             f"signs). Chassis: {ch['mass'] / 1e3:g} t, roll inertia {ch['roll_inertia'] / 1e3:g} t m2, "
+             f"track {2 * ch['half_track']:g} m, {ch['spring'] / 1e6:g} MN/m and {ch['damper'] / 1e3:g} kN s/m "
+             f"each side, turret {ch['turret_height']:g} m above the centre of mass and {ch['turret_offset']:g} m "
+             f"towards the boom side. Communication step {s['step'] * 1e3:g} ms, coupling `{s['coupling']}`, "
+             "explicit exchange: the chassis gives a_base, omega_base, alpha_base, the FMU gives F_root and "
+             "M_root back one step later.", "",
+             "The smallest far-side wheel load of each run is its overturning margin (the wheels lift at 0). "
+             "The rigid-boom estimate is the far-side load of a rigid truck under the boom's static weight "
+             "g m_boom and moment g S_root, the smallest over the run's configurations: the statics a vehicle "
+             "engineer does without the boom's dynamics.", ""]
+    rows = []
+    for r in s["rows"]:
+        dyn, rigid = r["min_wheel_far"], r["min_static_far"]
+        rows.append([r["name"], f"{r['v_P']:g}, {r['v_B']:g}", f"{dyn / 1e3:.2f}", f"{r['t_min_wheel_far']:.2f}",
+                     f"{rigid / 1e3:.2f}", f"{(dyn - rigid) / 1e3:+.2f}", f"{100 * (dyn - rigid) / rigid:+.1f} %",
+                     f"{r['max_wheel_boom'] / 1e3:.1f}", f"{r['phi0'] * 57.29578:.3f}",
+                     f"{r['max_roll_swing'] * 57.29578:.3f}", f"{r['max_F_dyn'] / 1e3:.2f}",
+                     f"{r['max_M_dyn'] / 1e3:.1f}", "yes" if r["diverged"] else "no"])
+    lines += [_table(["run", "v_P, v_B", "min far-side wheel load [kN]", "at t [s]", "rigid-boom estimate [kN]",
+                      "dynamic - rigid [kN]", "relative", "max boom-side load [kN]", "static roll [deg]",
+                      "max roll swing [deg]", "max abs F_root change [kN]", "max abs M_root change [kN m]",
+                      "diverged"], rows), ""]
+    for name in s["figures"]:
+        if name != STEP_FIGURE:
+            lines += [f"![{name}]({VEHICLE_DIR}/{name})", ""]
+    study = s["step_study"]
+    lines += ["### The explicit exchange as the communication step grows", "",
+              f"{s['step_study_case']} on the truck for {s['step_study_end']:g} s at growing communication steps H, "
+              "with both couplings: `direct` applies F_root and M_root as the FMU gives them; "
+              "`rigid-on-chassis` carries the boom's rigid inertia (m_boom, S_root, J_root) in the chassis's "
+              "own mass matrix and takes from the FMU only the rest. Deviation: the largest roll difference "
+              "from the direct run at the smallest step, in units of that run's roll swing; a run counts as "
+              "unstable when it exceeds 1 or the roll leaves 0.2 rad.", "",
+              _table(["coupling", "H [ms]", "roll deviation", "unstable", "reached t [s]",
+                      "min far-side wheel load [kN]"],
+                     [[r["coupling"], f"{r['step'] * 1e3:g}", f"{r['deviation']:.3g}",
+                       "**yes**" if r["unstable"] else "no", f"{r['t_reached']:.2f}",
+                       f"{r['min_wheel_far'] / 1e3:.1f}"] for r in sorted(study, key=lambda r: (r["coupling"],
+                                                                                               r["step"]))]), ""]
+    lines += _stability_text(s)
+    lines += ["", f"The rigid boom's inertia is {s['added_mass_ratio']:.2f} times the chassis's on (z, phi) "
+              f"(spectral radius of M_chassis^-1 M_boom at the start of {s['added_mass_ratio_case']}). "
+              "An exchange that fed that inertia back one step late would be unstable at any step. "
+              "The FMU's loads do not carry it that way: a change of a_base or alpha_base over one step "
+              "reaches the root's shear only through the boom's modes, which cannot change their absolute "
+              "acceleration within the step. So F_root and M_root answer it at once only with the small "
+              "inertia that no mode carries. `direct` is therefore stable while H is short against the "
+              "coupled boom-chassis modes. It fails once H stops being short against them, as the one-step "
+              "lag turns into negative damping. `rigid-on-chassis` subtracts the whole rigid inertia at the "
+              "previous step's acceleration. That puts back, one step late, the modal part the boom would "
+              "not have transmitted, so the lagged term is nearly the full inertia, and it fails at smaller "
+              "steps. Moving inertia to the master pays only for the part that does answer at once, the "
+              "residual inertia beyond the FMU's modes. m_boom, S_root and J_root alone do not give that "
+              "part. docs/vehicle.md has the derivation.", "",
+              f"![step study]({VEHICLE_DIR}/{STEP_FIGURE})", ""]
+    return lines

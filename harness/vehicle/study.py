@@ -1,0 +1,147 @@
+"""The `vehicle` job: Table 1 and a sweep strategy on the truck, and the communication-step study.
+
+Every run goes through harness.vehicle.cosim at the chosen communication step
+and coupling. The step study repeats one case at growing steps with both
+couplings and compares the chassis roll with the finest coupled run, so that
+where the explicit exchange goes unstable is measured, not guessed; the
+added-mass ratio it is explained by is computed from the chassis and the boom's
+rigid inertia (docs/vehicle.md).
+"""
+
+from dataclasses import asdict
+import json
+import multiprocessing
+import os
+
+import numpy as np
+
+from harness.errors import HarnessError
+from harness.io import write_text
+from harness.master.simulate import load_fmu, run_parameters
+from harness.motion.profiles import plan_motion
+from harness.paper.cases import CASES
+from harness.vehicle.chassis import Chassis, RigidBoom, mass_matrix, rigid_boom_inertia
+from harness.vehicle.cosim import COUPLINGS, cosimulate
+
+SUMMARY = "summary.json"
+DEFAULT_STEP = 1e-3       # s, the FMU's internal step
+# The fastest corner of the demo's MOTB-PBM sweep grid (both drives backward at full speed)
+DEFAULT_STRATEGIES = (("SWEEP-FASTEST", -2.0, -0.5, 18.5, 15.5, 18.5),)
+STEP_STUDY_CASE = "MOCB-PFM-2"
+STEP_STUDY_STEPS = (1e-3, 5e-3, 1e-2, 2e-2, 3e-2, 4e-2, 5e-2)
+STEP_STUDY_END = 4.0      # s
+UNSTABLE_DEVIATION = 1.0  # roll deviation from the finest run, in units of that run's roll swing
+
+
+def plan_runs(fmu, ramp, settle, strategies):
+    parameters = run_parameters(fmu, {})
+    motions = [plan_motion(c.name, c.v_P, c.v_B, c.z_P0, c.z_a, c.tip0, parameters, ramp, settle) for c in CASES]
+    for name, v_P, v_B, start, dest, tip0 in strategies:
+        motions.append(plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, settle))
+    return motions
+
+
+def added_mass_ratio(chassis, boom):
+    """Spectral radius of M_chassis^-1 M_boom,rigid on (z, phi): how many times its own inertia
+    the chassis meets, one step late, when the FMU's loads are applied as they are."""
+    M = mass_matrix(chassis, boom, False)
+    return float(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(M, rigid_boom_inertia(chassis, boom))))))
+
+
+def _summary_row(run, motion):
+    s = run.series
+    k = int(np.argmin(s["wheel_far"]))
+    j = int(np.argmax(np.abs(s["phi"] - s["phi"][0])))
+    return {"name": run.name, "v_P": motion.v_P, "v_B": motion.v_B, "diverged": run.diverged,
+            "min_wheel_far": run.min_wheel, "t_min_wheel_far": float(s["time"][k]),
+            "min_static_far": run.min_static, "max_wheel_boom": float(np.max(s["wheel_boom"])),
+            "phi0": float(s["phi"][0]), "max_roll_swing": float(abs(s["phi"][j] - s["phi"][0])),
+            "t_max_roll_swing": float(s["time"][j]),
+            "max_F_dyn": float(np.max(np.abs(s["F_root"] - s["F_root"][0]))),
+            "max_M_dyn": float(np.max(np.abs(s["M_root"] - s["M_root"][0])))}
+
+
+def _job(args):
+    fmu_path, motion, chassis, step, coupling, t_end = args
+    return cosimulate(load_fmu(fmu_path), motion, chassis, step, coupling, t_end)
+
+
+def step_study(runs_by_step):
+    """Rows (coupling, step, deviation, diverged, min wheel) against the finest rigid-on-chassis run."""
+    finest = runs_by_step[(COUPLINGS[0], min(s for _, s in runs_by_step))]   # direct at the finest step
+    t_ref, phi_ref = finest.series["time"], finest.series["phi"]
+    swing = float(np.max(np.abs(phi_ref - phi_ref[0])))
+    rows = []
+    for (coupling, step), run in sorted(runs_by_step.items()):
+        t, phi = run.series["time"], run.series["phi"]
+        deviation = float(np.max(np.abs(phi - np.interp(t, t_ref, phi_ref)))) / swing
+        unstable = run.diverged or deviation > UNSTABLE_DEVIATION
+        rows.append({"coupling": coupling, "step": step, "deviation": deviation, "diverged": run.diverged,
+                     "unstable": unstable, "t_reached": float(t[-1]), "min_wheel_far": run.min_wheel})
+    return rows
+
+
+def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=COUPLINGS[0],
+                strategies=DEFAULT_STRATEGIES, ramp=0.2, settle=3.0, steps=STEP_STUDY_STEPS,
+                workers=None, progress=True):
+    """All runs, the step study, figures and out/summary.json; returns the summary."""
+    from tqdm import tqdm
+    from harness.vehicle.figures import draw_runs, draw_step_study
+    chassis.check()
+    fmu = load_fmu(fmu_path)
+    motions = plan_runs(fmu, ramp, settle, strategies)
+    by_name = {m.name: m for m in motions}
+    if STEP_STUDY_CASE not in by_name:
+        raise HarnessError(f"step study case {STEP_STUDY_CASE} missing")
+    jobs = [(fmu_path, m, chassis, step, coupling, None) for m in motions]
+    study_jobs = [(fmu_path, by_name[STEP_STUDY_CASE], chassis, H, c, STEP_STUDY_END)
+                  for c in COUPLINGS for H in steps]
+    workers = workers or min(2, os.cpu_count() or 1)
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        results = list(tqdm(pool.imap(_job, jobs + study_jobs), total=len(jobs) + len(study_jobs),
+                            desc="vehicle", unit="run", disable=not progress))
+    runs, study = results[:len(jobs)], results[len(jobs):]
+    start = runs[0].series
+    boom0 = RigidBoom(start["m_boom"][0], start["S_root"][0], start["J_root"][0])
+    os.makedirs(out, exist_ok=True)
+    summary = {"chassis": asdict(chassis), "step": step, "coupling": coupling,
+               "strategies": [list(s) for s in strategies],
+               "added_mass_ratio": added_mass_ratio(chassis, boom0),
+               "added_mass_ratio_case": runs[0].name,
+               "rows": [_summary_row(r, by_name[r.name]) for r in runs],
+               "step_study_case": STEP_STUDY_CASE, "step_study_end": STEP_STUDY_END,
+               "step_study": step_study({(r.coupling, r.step): r for r in study}),
+               "figures": draw_runs(runs, out) + [draw_step_study(study, out)]}
+    write_text(os.path.join(out, SUMMARY), json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def parse_strategy(text):
+    """NAME,vP,vB,START,DEST,TIP0 -> a strategy tuple; HarnessError naming what is wrong."""
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 6 or not parts[0]:
+        raise HarnessError(f"--strategy expects NAME,vP,vB,START,DEST,TIP0, got '{text}'")
+    try:
+        return (parts[0],) + tuple(float(p) for p in parts[1:])
+    except ValueError:
+        raise HarnessError(f"--strategy '{text}': vP, vB, START, DEST and TIP0 must be numbers") from None
+
+
+def vehicle_command(a):
+    """The CLI's vehicle job: parse the chassis and strategies, run, print the summary's path."""
+    from dataclasses import fields
+    values = {f.name: getattr(a, f"chassis_{f.name}") for f in fields(Chassis) if hasattr(a, f"chassis_{f.name}")}
+    try:
+        chassis = Chassis(**values).check()
+    except ValueError as exc:
+        raise HarnessError(str(exc)) from None
+    if not (np.isfinite(a.step) and a.step > 0):
+        raise HarnessError(f"--step must be a positive number of seconds, got {a.step:g}")
+    strategies = tuple(parse_strategy(t) for t in a.strategy) if a.strategy else DEFAULT_STRATEGIES
+    summary = run_vehicle(a.fmu, a.out, chassis, a.step, a.coupling, strategies, a.ramp, a.settle,
+                          workers=a.workers)
+    worst = min(summary["rows"], key=lambda r: r["min_wheel_far"])
+    print(os.path.join(a.out, SUMMARY))
+    print(f"smallest far-side wheel load {worst['min_wheel_far'] / 1e3:.2f} kN ({worst['name']}), "
+          f"rigid-boom estimate {worst['min_static_far'] / 1e3:.2f} kN")
+    return 0
