@@ -57,11 +57,12 @@ fmu: venv $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
-# The sweep runs before validate so that report.md includes its map (issue 6).
+# The sweep and the vehicle example run before validate so that report.md includes them.
 demo: fmu
 	$(VENV_PYTHON) -m harness table
 	$(VENV_PYTHON) -m harness figures
 	$(VENV_PYTHON) -m harness sweep --start 18.5 --dest 15.5 --tip0 18.5 --vP=-2:0:9 --vB=-0.5:0.5:9 --out results/sweep
+	$(VENV_PYTHON) -m harness vehicle --out results/vehicle
 	$(VENV_PYTHON) -m harness validate
 
 test: test-unit test-python test-sanitize

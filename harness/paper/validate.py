@@ -65,7 +65,7 @@ TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
 # chosen from the reference's own convergence of the averaged loads in elements
 # and dt (see the report's load convergence).
 LOAD_WINDOW = 0.02                                   # s
-LOAD_TOLERANCE = {"F_root": 50.0, "M_root": 500.0}   # N, N m
+LOAD_TOLERANCE = {"F_root": 25.0, "M_root": 250.0}   # N, N m
 
 # Extra runs: (name, v_P, v_B, start, dest, tip0, what it exercises)
 EXTRA_RUNS = (
