@@ -73,9 +73,10 @@ class _Worker:
         """Output series of one run, as harness.master.simulate.simulate_motion gives
         them (same fmpy master loop, same drive table), on the reused instance."""
         from fmpy import simulate_fmu
-        from harness.motion.profiles import communication_times, drive_table
-        table = drive_table(motion)
+        from harness.motion.base import BASE_INPUTS
+        from harness.motion.profiles import communication_times, input_table
         times = communication_times(motion, COMMUNICATION_STEP)
+        table = input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(self.fmu.inputs))
         self.messages.clear()
         try:
             instance = self._ready_instance()

@@ -123,14 +123,29 @@ def zoh_step(M, C, K, H):
     """The exact transition over H of M x'' + C x' + K x = Q with Q held:
     (A_d, B_d) with [x; v]_{n+1} = A_d [x; v]_n + B_d Q (zero-order hold), so that the chassis
     itself adds no integration error: whatever goes wrong is the exchange's."""
-    import scipy.linalg
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
     B = np.vstack([np.zeros((2, 2)), Minv])
     big = np.zeros((6, 6))
     big[:4, :4], big[:4, 4:] = A * H, B * H
-    E = scipy.linalg.expm(big)
+    E = _expm(big)
     return E[:4, :4], E[:4, 4:]
+
+
+def _expm(X, order=16):
+    """exp(X) of a small matrix: scaling to norm < 1/2, a Taylor series to `order` (its
+    truncation below 1e-20 there), then squaring back (cheaper and steadier on a busy machine
+    than a threaded library call for a 6 x 6)."""
+    norm = np.max(np.sum(np.abs(X), axis=1))
+    s = max(0, int(np.ceil(np.log2(norm))) + 1) if norm > 0 else 0
+    Y = X / 2.0 ** s
+    E, term = np.eye(len(X)), np.eye(len(X))
+    for k in range(1, order + 1):
+        term = term @ Y / k
+        E = E + term
+    for _ in range(s):
+        E = E @ E
+    return E
 
 
 def acceleration(M, C, K, x, v, Q):

@@ -166,7 +166,7 @@ def cosimulate(fmu, motion, chassis, step=1e-3, coupling="direct", t_end=None):
             # the chassis over [t_k, t_k+1] with Q_k held, exactly; its matrices change only with the
             # boom's rigid inertia (x_P, L2e), so the transition is renewed when they have moved by
             # INERTIA_RENEWAL (relative), not every step
-            if not transition or transition["H"] != H or np.max(np.abs(M - transition["M"])) > \
+            if not transition or abs(transition["H"] - H) > 1e-9 * H or np.max(np.abs(M - transition["M"])) > \
                     INERTIA_RENEWAL * np.max(np.abs(M)):
                 transition = {"H": H, "M": M, "step": zoh_step(M, C, K, H)}
             A_d, B_d = transition["step"]
@@ -176,3 +176,46 @@ def cosimulate(fmu, motion, chassis, step=1e-3, coupling="direct", t_end=None):
         boom.close()
     series = {k: np.asarray(v_, float) for k, v_ in rows.items()}
     return CoupledRun(motion.name, coupling, step, series, diverged)
+
+
+def one_step_response(fmu, motion, step):
+    """How much of the boom's inertia the loads answer with within one communication step:
+    R with (dF_root, dM_root) = R (a_base, alpha_base) one step after a unit base input is set
+    on the boom at rest in its start configuration (drives at rest). For a rigid boom R would be
+    [[m_boom, S_root], [S_root, J_root]]; the FMU's is far smaller at short steps, since the
+    boom's modes cannot change their absolute acceleration within a step."""
+    from dataclasses import replace
+    at_rest = replace(motion, v_P=0.0, v_B=0.0)
+    R = np.zeros((2, 2))
+    for j, u in enumerate(((1.0, 0.0, 0.0), (0.0, 0.0, 1.0))):
+        boom = _Boom(fmu, at_rest, step)
+        try:
+            boom.set_inputs(0.0, 0.0, (0.0, 0.0, 0.0))
+            boom.start()
+            y0 = boom.read()
+            boom.set_inputs(0.0, 0.0, u)
+            boom.step(0.0, step)
+            y1 = boom.read()
+        finally:
+            boom.close()
+        R[:, j] = (y1["F_root"] - y0["F_root"], y1["M_root"] - y0["M_root"])
+    return R, RigidBoom(y0["m_boom"], y0["S_root"], y0["J_root"])
+
+
+def lag_ratios(chassis, R, rigid):
+    """The spectral radius of the one-step-late inertia against the inertia the chassis carries
+    at once, for each coupling: a value near or above 1 makes the explicit exchange unstable.
+
+    In (z, phi), (a_base, alpha_base) = T (z'', phi'') with T = [[1, e], [0, 1]] and the loads act
+    through T^T, so the boom answers within the step with D = T^T R T. direct: the chassis carries
+    M_c and meets D one step late; rigid-on-chassis: it carries M_c + M_rigid and meets
+    M_rigid - D one step late (what it subtracted but the boom had not yet transmitted)."""
+    T = np.array([[1.0, chassis.turret_offset], [0.0, 1.0]])
+    D = T.T @ R @ T
+    M_c = mass_matrix(chassis, rigid, False)
+    M_r = mass_matrix(chassis, rigid, True) - M_c
+
+    def radius(M, lagged):
+        return float(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(M, lagged)))))
+
+    return {"direct": radius(M_c, D), "rigid-on-chassis": radius(M_c + M_r, M_r - D)}

@@ -80,17 +80,24 @@ def vehicle_section(out):
               "own mass matrix and takes from the FMU only the rest. Deviation: the largest roll difference "
               "from the direct run at the smallest step, in units of that run's roll swing; a run counts as "
               "unstable when it exceeds 1 or the roll leaves 0.2 rad.", "",
-              _table(["coupling", "H [ms]", "roll deviation", "unstable", "reached t [s]",
+              _table(["coupling", "H [ms]", "one-step lag ratio", "roll deviation", "unstable", "reached t [s]",
                       "min far-side wheel load [kN]"],
-                     [[r["coupling"], f"{r['step'] * 1e3:g}", f"{r['deviation']:.3g}",
+                     [[r["coupling"], f"{r['step'] * 1e3:g}", f"{r['lag_ratio']:.3f}", f"{r['deviation']:.3g}",
                        "**yes**" if r["unstable"] else "no", f"{r['t_reached']:.2f}",
                        f"{r['min_wheel_far'] / 1e3:.1f}"] for r in sorted(study, key=lambda r: (r["coupling"],
-                                                                                               r["step"]))]), ""]
+                                                                                               r["step"]))]), "",
+              "One-step lag ratio: the FMU is probed at rest in the case's start configuration with a unit "
+              "a_base and a unit alpha_base for one step H. Its load response R, mapped to (z, phi), is the "
+              "inertia the boom answers with within the step. The ratio is the spectral radius of that "
+              "inertia (direct), or of the rigid inertia minus it (rigid-on-chassis), against the inertia "
+              "the chassis carries at once: the factor by which a step-to-step alternating error is fed "
+              "back.", ""]
     lines += _stability_text(s)
     lines += ["", f"The rigid boom's inertia is {s['added_mass_ratio']:.2f} times the chassis's on (z, phi) "
               f"(spectral radius of M_chassis^-1 M_boom at the start of {s['added_mass_ratio_case']}). "
               "An exchange that fed that inertia back one step late would be unstable at any step. "
-              "The FMU's loads do not carry it that way: a change of a_base or alpha_base over one step "
+              "The FMU's loads do not carry it that way (the lag-ratio column): a change of a_base or "
+              "alpha_base over one step "
               "reaches the root's shear only through the boom's modes, which cannot change their absolute "
               "acceleration within the step. So F_root and M_root answer it at once only with the small "
               "inertia that no mode carries. `direct` is therefore stable while H is short against the "

@@ -21,7 +21,7 @@ from harness.master.simulate import load_fmu, run_parameters
 from harness.motion.profiles import plan_motion
 from harness.paper.cases import CASES
 from harness.vehicle.chassis import Chassis, RigidBoom, mass_matrix, rigid_boom_inertia
-from harness.vehicle.cosim import COUPLINGS, cosimulate
+from harness.vehicle.cosim import COUPLINGS, cosimulate, lag_ratios, one_step_response
 
 SUMMARY = "summary.json"
 DEFAULT_STEP = 1e-3       # s, the FMU's internal step
@@ -66,7 +66,7 @@ def _job(args):
     return cosimulate(load_fmu(fmu_path), motion, chassis, step, coupling, t_end)
 
 
-def step_study(runs_by_step):
+def step_study(runs_by_step, ratios=None):
     """Rows (coupling, step, deviation, diverged, min wheel) against the finest rigid-on-chassis run."""
     finest = runs_by_step[(COUPLINGS[0], min(s for _, s in runs_by_step))]   # direct at the finest step
     t_ref, phi_ref = finest.series["time"], finest.series["phi"]
@@ -77,7 +77,8 @@ def step_study(runs_by_step):
         deviation = float(np.max(np.abs(phi - np.interp(t, t_ref, phi_ref)))) / swing
         unstable = run.diverged or deviation > UNSTABLE_DEVIATION
         rows.append({"coupling": coupling, "step": step, "deviation": deviation, "diverged": run.diverged,
-                     "unstable": unstable, "t_reached": float(t[-1]), "min_wheel_far": run.min_wheel})
+                     "unstable": unstable, "t_reached": float(t[-1]), "min_wheel_far": run.min_wheel,
+                     "lag_ratio": (ratios or {}).get(step, {}).get(coupling, float("nan"))})
     return rows
 
 
@@ -101,6 +102,10 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
         results = list(tqdm(pool.imap(_job, jobs + study_jobs), total=len(jobs) + len(study_jobs),
                             desc="vehicle", unit="run", disable=not progress))
     runs, study = results[:len(jobs)], results[len(jobs):]
+    ratios = {}
+    for H in steps:
+        R, rigid = one_step_response(fmu, by_name[STEP_STUDY_CASE], H)
+        ratios[H] = lag_ratios(chassis, R, rigid)
     start = runs[0].series
     boom0 = RigidBoom(start["m_boom"][0], start["S_root"][0], start["J_root"][0])
     os.makedirs(out, exist_ok=True)
@@ -110,7 +115,7 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
                "added_mass_ratio_case": runs[0].name,
                "rows": [_summary_row(r, by_name[r.name]) for r in runs],
                "step_study_case": STEP_STUDY_CASE, "step_study_end": STEP_STUDY_END,
-               "step_study": step_study({(r.coupling, r.step): r for r in study}),
+               "step_study": step_study({(r.coupling, r.step): r for r in study}, ratios),
                "figures": draw_runs(runs, out) + [draw_step_study(study, out)]}
     write_text(os.path.join(out, SUMMARY), json.dumps(summary, indent=2) + "\n")
     return summary
