@@ -69,7 +69,7 @@ def build_parser():
 def _vehicle_parser(sub):
     from harness.vehicle.chassis import Chassis
     from harness.vehicle.cosim import COUPLINGS
-    from harness.vehicle.study import DEFAULT_STEP
+    from harness.vehicle.study import DEFAULT_STEP, DEFAULT_ZETA
     p = sub.add_parser("vehicle", help="the FMU on a truck that rolls on its suspension (Table 1 and a sweep "
                                        "strategy), wheel loads and the explicit exchange's stability")
     _common(p)
@@ -91,6 +91,8 @@ def _vehicle_parser(sub):
     p.add_argument("--strategy", action="append", default=None, metavar="NAME,vP,vB,START,DEST,TIP0",
                    help="a strategy to run besides Table 1 (repeatable; default the fastest corner of the "
                         "demo's sweep grid, SWEEP-FASTEST,-2,-0.5,18.5,15.5,18.5)")
+    p.add_argument("--zeta", type=float, default=DEFAULT_ZETA,
+                   help=f"the boom's modal damping ratio in these runs (default {DEFAULT_ZETA:g}; see docs/vehicle.md)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
 
 

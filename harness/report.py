@@ -11,7 +11,7 @@ from harness.io import write_text
 from harness.motion.metrics import METRICS
 from harness.master.simulate import COMMUNICATION_STEP
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
-                              CONVERGENCE_SETTLE, EXTRA_SETTLE, LOAD_CONVERGENCE_DEFAULT, LOAD_CONVERGENCE_SETTLE,
+                              CONVERGENCE_SETTLE, BASE_N_MODES, EXTRA_SETTLE, LOAD_CONVERGENCE_DEFAULT, LOAD_CONVERGENCE_SETTLE, LOAD_MODES_RUN,
                               LOAD_TOLERANCE,
                               LOAD_WINDOW, PRINTED_SETTLE, STARTUP, STARTUP_RUNS, STARTUP_SETTLE, TOLERANCE)
 
@@ -209,7 +209,8 @@ def _base_section(validation):
     """The base-motion runs and the reference's own convergence of the loads."""
     lines = [f"### On a moving base (settle {validation.settle:g} s)", "",
              "Table 1 drives with the base's motion as inputs (MODEL.md section 9), sampled at the "
-             "communication points and given to both solvers alike:", ""]
+             "communication points and given to both solvers alike, the FMU at "
+             f"n_modes = {BASE_N_MODES} (its default below: see the n_modes table after the load convergence):", ""]
     lines += [f"- {name}: {text}" for name, text in validation.base_descriptions.items()]
     lines += ["", _comparison_table(validation.group("base")), ""]
     if validation.load_convergence:
@@ -237,6 +238,18 @@ def _base_section(validation):
                   f"The tolerance, {_load_tolerance_text()} averaged, is several times the default "
                   "reference's own averaged error in this table, so a failure is the FMU's and not the "
                   "reference's, and small against the loads' ranges in the runs.", ""]
+    if validation.load_modes:
+        lines += [f"### The FMU's loads on a moving base against n_modes ({LOAD_MODES_RUN})", "",
+                  _table(["n_modes", "max abs du_tip [mm]", "dF_root averaged [N]", "dM_root averaged [N m]",
+                          "dF_root raw [N]"],
+                         [[n, f"{du * 1e3:.4f}", f"{dF:.2f}", f"{dM:.1f}", f"{raw:.1f}"]
+                          for n, du, dF, dM, raw in validation.load_modes]), "",
+                  "After the heave step the boom rings for seconds without damping. The loads weigh modes "
+                  "2 to 4 by their accelerations, so the small errors of those modes' frequencies (the "
+                  "modal basis converges from above) drift the loads apart over the settle window. This "
+                  "is the FMU's modal convergence, not the reference's: the difference falls to a few N "
+                  f"at 16 modes. The base-motion runs are therefore judged at n_modes = {BASE_N_MODES}; "
+                  "the Table 1 and extra runs, with far weaker vibration, at the default.", ""]
     return lines
 
 

@@ -15,6 +15,7 @@ from harness.motion.profiles import plan_motion
 from harness.vehicle.chassis import (Chassis, RigidBoom, base_inputs, boom_forces, rigid_boom_inertia,
                                      static_wheel_loads)
 from harness.vehicle.cosim import cosimulate
+from harness.vehicle.study import DEFAULT_ZETA
 
 F_REST, M_REST, S_REST = 17674.677, 121490.523, 12384.355   # MODEL.md section 9, tip 19 m, x_P = 2 m
 
@@ -38,7 +39,8 @@ def fmu(fmu_path):
 
 
 def _motion(fmu):
-    return plan_motion("MOCB-PFM-1", 1.5, 0.0, 2.0, 5.0, 19.0, run_parameters(fmu, {}), 0.2, 3.0)
+    damped = {"zeta": DEFAULT_ZETA}
+    return plan_motion("MOCB-PFM-1", 1.5, 0.0, 2.0, 5.0, 19.0, run_parameters(fmu, damped), 0.2, 3.0, damped)
 
 
 def test_the_run_starts_in_the_static_equilibrium_of_two_springs(fmu):

@@ -82,6 +82,13 @@ PITCH_AMPLITUDE = math.radians(0.05)  # rad
 PITCH_FREQUENCY_RATIO = 0.9           # of f1
 PITCH_RISE = 0.5                      # s
 BASE_ZETA = 0.02
+# The base-motion runs hold the FMU at this n_modes: after the heave step the undamped free
+# vibration of modes 2-4 runs for seconds, and at the default 6 modes their frequencies (converging
+# from above) drift the loads by up to about 130 N over the settle window; the report shows that
+# convergence in n_modes (LOAD_MODES) beside the verdict.
+BASE_N_MODES = 12
+LOAD_MODES = (6, 8, 12, 16)
+LOAD_MODES_RUN = "HEAVE-STEP"
 BASE_RUNS = (
     ("PITCH-F1", "MOCB-PFM-1", "f1", 0.0, "base pitching near the first frequency while the mass moves"),
     ("PITCH-F1-ZETA", "MOCB-PFM-1", "f1", BASE_ZETA, f"the same with zeta = {BASE_ZETA:g}"),
@@ -177,6 +184,7 @@ class Validation:
     base_descriptions: dict = field(default_factory=dict)
     # (run, elements, dt, max |dF|, max |dM| averaged, the same raw, max |du_tip|)
     load_convergence: list = field(default_factory=list)
+    load_modes: list = field(default_factory=list)        # (n_modes, du_tip, dF, dM averaged, dF raw)
 
     def group(self, name):
         return [c for c in self.comparisons if c.group == name]
@@ -271,7 +279,8 @@ def base_motions(fmu, ramp, settle):
             params = {**base, **motion.parameters}
             f1 = natural_frequencies(params, params["L2e0"], params["xP0"], n=1)[0]
             signal = PitchOscillation(PITCH_AMPLITUDE, PITCH_FREQUENCY_RATIO * f1, PITCH_RISE)
-        motions.append(dataclasses.replace(_with_parameters(motion, zeta=zeta), name=name, base=signal))
+        motions.append(dataclasses.replace(_with_parameters(motion, zeta=zeta, n_modes=BASE_N_MODES), name=name,
+                                           base=signal))
     return motions
 
 
@@ -328,8 +337,21 @@ def _convergence_job(fmu_path, ramp):
     return convergence(load_fmu(fmu_path), ramp)
 
 
-def _load_convergence_job(fmu_path, ramp):
-    return load_convergence(load_fmu(fmu_path), ramp)
+def _load_convergence_job(fmu_path, ramp, settle):
+    fmu = load_fmu(fmu_path)
+    return load_convergence(fmu, ramp), load_modes_convergence(fmu, ramp, settle)
+
+
+def load_modes_convergence(fmu, ramp, settle):
+    """LOAD_MODES_RUN through the FMU at each n_modes of LOAD_MODES against one reference run:
+    rows (n_modes, max |du_tip|, averaged max |dF_root|, |dM_root|, raw max |dF_root|)."""
+    motion = next(m for m in base_motions(fmu, ramp, settle) if m.name == LOAD_MODES_RUN)
+    ref = reference_run(run_parameters(fmu, {}), motion)
+    rows = []
+    for n in LOAD_MODES:
+        c = compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n)), ref, "base")
+        rows.append((n, c.max_du_tip, c.max_dF_root, c.max_dM_root, c.raw_dF_root))
+    return rows
 
 
 def convergence(fmu, ramp):
@@ -376,7 +398,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         # the convergence studies run on workers beside the others
         study = pool.apply_async(_convergence_job, (fmu_path, ramp))
-        load_study = pool.apply_async(_load_convergence_job, (fmu_path, ramp))
+        load_study = pool.apply_async(_load_convergence_job, (fmu_path, ramp, settle))
         outcomes = _map(pool, jobs, progress, "validate")
         # the start-up check of the worst failing Table 1 runs, same drives and formulation, from rest
         by_name = {m.name: m for m in table}
@@ -386,7 +408,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
         if diagnostics:
             outcomes += _map(pool, diagnostics, progress, "start-up check")
         result.convergence_modes, result.convergence_steps = study.get()
-        result.load_convergence = load_study.get()
+        result.load_convergence, result.load_modes = load_study.get()
     order = {(j[1].name, j[2], j[3]): i for i, j in enumerate(jobs + diagnostics)}
     for name, formulation, group, metrics, comparison, ref_metrics in sorted(outcomes, key=lambda o: order[o[:3]]):
         if group in CLAIM_VARIANTS:

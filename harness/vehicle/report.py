@@ -50,7 +50,9 @@ def vehicle_section(out):
              f"signs). Chassis: {ch['mass'] / 1e3:g} t, roll inertia {ch['roll_inertia'] / 1e3:g} t m2, "
              f"track {2 * ch['half_track']:g} m, {ch['spring'] / 1e6:g} MN/m and {ch['damper'] / 1e3:g} kN s/m "
              f"each side, turret {ch['turret_height']:g} m above the centre of mass and {ch['turret_offset']:g} m "
-             f"towards the boom side. Communication step {s['step'] * 1e3:g} ms, coupling `{s['coupling']}`, "
+             f"towards the boom side. Boom modal damping zeta = {s['zeta']:g} (undamped, the boom's highest "
+             "modes pick up a little negative damping from the exchange's lag: docs/vehicle.md). "
+             f"Communication step {s['step'] * 1e3:g} ms, coupling `{s['coupling']}`, "
              "explicit exchange: the chassis gives a_base, omega_base, alpha_base, the FMU gives F_root and "
              "M_root back one step later.", "",
              "The smallest far-side wheel load of each run is its overturning margin (the wheels lift at 0). "

@@ -31,13 +31,20 @@ STEP_STUDY_CASE = "MOCB-PFM-2"
 STEP_STUDY_STEPS = (1e-3, 5e-3, 1e-2, 2e-2, 3e-2, 4e-2, 5e-2)
 STEP_STUDY_END = 4.0      # s
 UNSTABLE_DEVIATION = 1.0  # roll deviation from the finest run, in units of that run's roll swing
+# The boom's modal damping in the vehicle runs. Undamped (the paper's zeta = 0) the one-step lag
+# of the explicit exchange gives the boom's highest modes a little negative damping (docs/vehicle.md:
+# MOTB-PBM-4 at 1 ms grows at about 3 /s at 109 Hz); 2 % of critical, a steel boom's order,
+# outweighs it many times.
+DEFAULT_ZETA = 0.02
 
 
-def plan_runs(fmu, ramp, settle, strategies):
-    parameters = run_parameters(fmu, {})
-    motions = [plan_motion(c.name, c.v_P, c.v_B, c.z_P0, c.z_a, c.tip0, parameters, ramp, settle) for c in CASES]
+def plan_runs(fmu, ramp, settle, strategies, zeta=DEFAULT_ZETA):
+    overrides = {"zeta": zeta}
+    parameters = run_parameters(fmu, overrides)
+    motions = [plan_motion(c.name, c.v_P, c.v_B, c.z_P0, c.z_a, c.tip0, parameters, ramp, settle, overrides)
+               for c in CASES]
     for name, v_P, v_B, start, dest, tip0 in strategies:
-        motions.append(plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, settle))
+        motions.append(plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, settle, overrides))
     return motions
 
 
@@ -84,13 +91,13 @@ def step_study(runs_by_step, ratios=None):
 
 def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=COUPLINGS[0],
                 strategies=DEFAULT_STRATEGIES, ramp=0.2, settle=3.0, steps=STEP_STUDY_STEPS,
-                workers=None, progress=True):
+                workers=None, progress=True, zeta=DEFAULT_ZETA):
     """All runs, the step study, figures and out/summary.json; returns the summary."""
     from tqdm import tqdm
     from harness.vehicle.figures import draw_runs, draw_step_study
     chassis.check()
     fmu = load_fmu(fmu_path)
-    motions = plan_runs(fmu, ramp, settle, strategies)
+    motions = plan_runs(fmu, ramp, settle, strategies, zeta)
     by_name = {m.name: m for m in motions}
     if STEP_STUDY_CASE not in by_name:
         raise HarnessError(f"step study case {STEP_STUDY_CASE} missing")
@@ -109,7 +116,7 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
     start = runs[0].series
     boom0 = RigidBoom(start["m_boom"][0], start["S_root"][0], start["J_root"][0])
     os.makedirs(out, exist_ok=True)
-    summary = {"chassis": asdict(chassis), "step": step, "coupling": coupling,
+    summary = {"chassis": asdict(chassis), "step": step, "coupling": coupling, "zeta": zeta,
                "strategies": [list(s) for s in strategies],
                "added_mass_ratio": added_mass_ratio(chassis, boom0),
                "added_mass_ratio_case": runs[0].name,
@@ -143,8 +150,10 @@ def vehicle_command(a):
     if not (np.isfinite(a.step) and a.step > 0):
         raise HarnessError(f"--step must be a positive number of seconds, got {a.step:g}")
     strategies = tuple(parse_strategy(t) for t in a.strategy) if a.strategy else DEFAULT_STRATEGIES
+    if not (np.isfinite(a.zeta) and 0 <= a.zeta < 1):
+        raise HarnessError(f"--zeta must be in [0, 1), got {a.zeta:g}")
     summary = run_vehicle(a.fmu, a.out, chassis, a.step, a.coupling, strategies, a.ramp, a.settle,
-                          workers=a.workers)
+                          workers=a.workers, zeta=a.zeta)
     worst = min(summary["rows"], key=lambda r: r["min_wheel_far"])
     print(os.path.join(a.out, SUMMARY))
     print(f"smallest far-side wheel load {worst['min_wheel_far'] / 1e3:.2f} kN ({worst['name']}), "
