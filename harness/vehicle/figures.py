@@ -21,23 +21,23 @@ def _draw(runs, title, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (roll, wheels) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    fig, (roll, near, far) = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
     for i, run in enumerate(runs):
         s = run.series
         colour = f"C{i}"
         roll.plot(s["time"], np.degrees(s["phi"]), color=colour, label=run.name)
-        wheels.plot(s["time"], s["wheel_far"] / 1e3, color=colour, label=f"{run.name} far side")
-        wheels.plot(s["time"], s["wheel_boom"] / 1e3, color=colour, ls="--")
-        wheels.plot(s["time"], s["static_far"] / 1e3, color=colour, ls=":", lw=1)
-    roll.set_ylabel("chassis roll phi [deg] (> 0: boom side up)")
+        near.plot(s["time"], s["wheel_boom"] / 1e3, color=colour)
+        far.plot(s["time"], s["wheel_far"] / 1e3, color=colour)
+        far.plot(s["time"], s["static_far"] / 1e3, color=colour, ls=":", lw=1)
+    roll.set_ylabel("chassis roll [deg]\n(> 0: boom side up)")
     roll.set_title(title, fontsize=10)
     roll.legend(fontsize=8)
-    roll.grid(alpha=0.3)
-    wheels.set_ylabel("wheel load [kN]")
-    wheels.set_xlabel("time [s]")
-    wheels.set_title("solid: far side, dashed: boom side, dotted: far side of a rigid boom from its static moment",
-                     fontsize=9)
-    wheels.grid(alpha=0.3)
+    near.set_ylabel("boom-side wheel\nload [kN]")
+    far.set_ylabel("far-side wheel\nload [kN]")
+    far.set_title("dotted: far side of a rigid boom from its static moment (the rigid-boom estimate)", fontsize=9)
+    far.set_xlabel("time [s]")
+    for ax in (roll, near, far):
+        ax.grid(alpha=0.3)
     fig.tight_layout()
     _save(fig, path)
     plt.close(fig)
