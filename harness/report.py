@@ -160,7 +160,8 @@ def _validation_section(validation):
              f"runs (Table 1, the extra runs, formulation 2 and the runs on a moving base) agree within "
              f"{TOLERANCE * 1e3:g} mm on u_tip and {_load_tolerance_text()} over the whole "
              f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without an end "
-             f"stop) at the FMU's default n_modes = {validation.n_modes}; the largest u_tip difference is "
+             f"stop) at the FMU's default n_modes = {validation.n_modes} (the runs on a moving base at "
+             f"{BASE_N_MODES}); the largest u_tip difference is "
              f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s), the largest load "
              f"differences {worst_F.max_dF_root:.2f} N ({worst_F.name}) and {worst_M.max_dM_root:.1f} N m "
              f"({worst_M.name}).", "",

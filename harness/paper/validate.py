@@ -25,9 +25,11 @@ The loads on the base, F_root and M_root (MODEL.md section 9), are held
 against the reference too, on every run, to LOAD_TOLERANCE. Base-motion runs
 (group "base") put Table 1 drives on a moving base: a pitch oscillation near
 the boom's first frequency (undamped and with zeta), a heave step, and a Table 1
-case on a rocking base. The reference's own convergence of the loads in
-elements and dt on them is part of the study, and it is what LOAD_TOLERANCE is
-chosen from.
+case on a rocking base, the FMU at BASE_N_MODES (the heave step's long free
+vibration needs more than the default modes for its loads; the study shows the
+loads' convergence in n_modes beside). The reference's own convergence of the
+loads in elements and dt on them is part of the study, and it is what
+LOAD_TOLERANCE is chosen from.
 
 A convergence study on one case shows how the difference falls as n_modes
 grows (same dt in both, so only the spatial discretisations differ) and as dt
