@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.reference.hermite import LENGTH_POWER, hermite_element
+from harness.reference.hermite import LENGTH_POWER, hermite_reference
 from harness.reference.matrices import N_GAUSS, point_basis, stretch_derivatives
 from harness.motion.kinematics import overlap_start
 
@@ -52,50 +52,97 @@ class LoadRows:
     conv2: np.ndarray   # (2, n_dof): times v_B^2 on q
 
 
-def _gauss(xa, xb):
+def _hermite_on(mesh_x0, h, x):
+    """Shape functions and x-derivatives 0..2 at points x (n_el, n_q) of elements starting at
+    mesh_x0 with lengths h (n_el,): array (3, 4, n_el, n_q)."""
+    ref = hermite_reference((x - mesh_x0[:, None]) / h[:, None])[:3]          # (3, 4, ne, nq)
+    power = LENGTH_POWER[None, :, None] - np.arange(3)[:, None, None]          # (3, 4, 1)
+    return ref * h[None, None, :, None] ** power[..., None]
+
+
+def _gauss(lo, hi):
+    """Gauss points and weights on the intervals [lo_e, hi_e]: (n_el, N_GAUSS) each."""
     xi, w = np.polynomial.legendre.leggauss(N_GAUSS)
-    return xa + (xb - xa) * 0.5 * (xi + 1.0), 0.5 * w * (xb - xa)
+    xi, w = 0.5 * (xi + 1.0), 0.5 * w
+    length = (hi - lo)[:, None]
+    return lo[:, None] + length * xi[None, :], length * w[None, :]
 
 
-def _add(target, dofs, values):
+def _integrate(target, dofs, values, weights):
+    """target[dofs] += sum over points of values (4, ne, nq) * weights (ne, nq)."""
+    local = np.einsum("fen,en->ef", values, weights)          # (ne, 4)
     keep = dofs >= 0
-    np.add.at(target, dofs[keep], values[keep])
+    np.add.at(target, dofs[keep], local[keep])
+
+
+@dataclass(frozen=True)
+class _FixedRows:
+    """The parts of the rows that do not move with L2e: the constant beam's own material and
+    the exposed telescopic part at L2e = 1 (in s), scaled per L2e as the operators are."""
+    const: np.ndarray       # (2, n): int rhoA1 N (1, x) over [0, L1]
+    tele: np.ndarray        # (3 kinds, 2 moments s^0, s^1, n) at L2e = 1: N, N_L + N', N_LL + 2 N'_L + N''
+
+
+def _fixed_rows(ops, p):
+    memo = ops.mesh.point_memo
+    key = ("load_rows", p["rhoA1"], p["rhoA2"])
+    if memo.get("fixed_rows_key") == key:
+        return memo["fixed_rows"]
+    mesh = ops.mesh
+    n = mesh.n_dof
+    x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
+    x, w = _gauss(x0, x1)
+    N = _hermite_on(x0, x1 - x0, x)
+    const = np.zeros((2, n))
+    dofs = mesh.dofs[:mesh.n_const]
+    for j, moment in enumerate((w, w * x)):
+        _integrate(const[j], dofs, p["rhoA1"] * N[0], moment)
+    s0, s1 = mesh.s_tele[:-1], mesh.s_tele[1:]
+    s, ws = _gauss(s0, s1)
+    H = _hermite_on(s0, s1 - s0, s)
+    k = LENGTH_POWER[:, None, None]
+    N_L, N1_L, N_LL = stretch_derivatives(H[0], H[1], H[2], k, s, 1.0)
+    kinds = (H[0], N_L + H[1], N_LL + 2.0 * N1_L + H[2])
+    tele = np.zeros((3, 2, n))
+    dofs = mesh.dofs[mesh.n_const:]
+    for i, values in enumerate(kinds):
+        for j, moment in enumerate((ws, ws * s)):
+            _integrate(tele[i, j], dofs, p["rhoA2"] * values, moment)
+    rows = _FixedRows(const, tele)
+    memo["fixed_rows_key"], memo["fixed_rows"] = key, rows
+    return rows
 
 
 def load_rows(ops, p, L2e):
-    """The LoadRows of the real mass distribution at L2e."""
+    """The LoadRows of the real mass distribution at L2e.
+
+    The exposed part is the L2e = 1 integral scaled: at fixed s = (x - L1) / L2e the slope
+    DOFs' shape functions carry L2e^k, and N, N_L + N', N_LL + 2 N'_L + N'' scale as L2e^k,
+    L2e^(k-1), L2e^(k-2) (matrices.stretch_derivatives), times dx = L2e ds; x = L1 + L2e s.
+    The overlap [a, L1] cuts the constant beam's elements where a falls and is integrated there."""
     mesh = ops.mesh
-    n = mesh.n_dof
-    acc, conv1, conv2 = np.zeros((2, n)), np.zeros((2, n)), np.zeros((2, n))
-    r1, r2, L1 = p["rhoA1"], p["rhoA2"], mesh.L1
+    fixed = _fixed_rows(ops, p)
+    d = L2e ** ops.length_power
+    L1 = mesh.L1
+    acc, conv1, conv2 = fixed.const.copy(), np.zeros_like(fixed.const), np.zeros_like(fixed.const)
+    for row, kind, power in ((acc, 0, 1), (conv1, 1, 0), (conv2, 2, -1)):
+        scale = d * L2e ** power
+        base, first = fixed.tele[kind]
+        row[0] += scale * base
+        row[1] += scale * (L1 * base + L2e * first)
     a = overlap_start(p, L2e)
-    for e in range(mesh.n_const):
-        x0, x1 = mesh.x_const[e], mesh.x_const[e + 1]
-        h = x1 - x0
-        x, w = _gauss(x0, x1)
-        N = hermite_element((x - x0) / h, h)
+    x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
+    cut = x1 > a
+    if np.any(cut):
+        lo = np.maximum(x0[cut], a)
+        x, w = _gauss(lo, x1[cut])
+        N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
+        dofs = mesh.dofs[:mesh.n_const][cut]
+        r2 = p["rhoA2"]
         for j, moment in enumerate((w, w * x)):
-            _add(acc[j], mesh.dofs[e], r1 * N[0] @ moment)
-        lo = max(x0, a)
-        if lo < x1:   # the overlap of the telescopic beam inside this element
-            x, w = _gauss(lo, x1)
-            N = hermite_element((x - x0) / h, h)
-            for j, moment in enumerate((w, w * x)):
-                _add(acc[j], mesh.dofs[e], r2 * N[0] @ moment)
-                _add(conv1[j], mesh.dofs[e], r2 * N[1] @ moment)
-                _add(conv2[j], mesh.dofs[e], r2 * N[2] @ moment)
-    kcol = LENGTH_POWER[:, None]
-    for k in range(mesh.n_tele):
-        e = mesh.n_const + k
-        x0, x1 = L1 + L2e * mesh.s_tele[k], L1 + L2e * mesh.s_tele[k + 1]
-        h = x1 - x0
-        x, w = _gauss(x0, x1)
-        N = hermite_element((x - x0) / h, h)
-        N_L, N1_L, N_LL = stretch_derivatives(N[0], N[1], N[2], kcol, x - L1, L2e)
-        for j, moment in enumerate((w, w * x)):
-            _add(acc[j], mesh.dofs[e], r2 * N[0] @ moment)
-            _add(conv1[j], mesh.dofs[e], r2 * (N_L + N[1]) @ moment)
-            _add(conv2[j], mesh.dofs[e], r2 * (N_LL + 2.0 * N1_L + N[2]) @ moment)
+            _integrate(acc[j], dofs, r2 * N[0], moment)
+            _integrate(conv1[j], dofs, r2 * N[1], moment)
+            _integrate(conv2[j], dofs, r2 * N[2], moment)
     return LoadRows(acc, conv1, conv2)
 
 
