@@ -100,7 +100,7 @@ def _comparison_rows(comparisons):
                      f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
                      f"{c.max_dF_root:.2f} / {c.raw_dF_root:.1f} / {c.range_F_root:.0f}",
                      f"{c.max_dM_root:.1f} / {c.raw_dM_root:.0f} / {c.range_M_root:.0f}"
-                     + (" (end stop: not judged)" if c.end_stop else ""),
+                     + (" (velocity jump: not judged)" if c.velocity_jump else ""),
                      "pass" if c.passed else "**FAIL**"])
     return rows
 
@@ -152,15 +152,15 @@ def _validation_section(validation):
     verdict = "PASS" if all(c.passed for c in checked) else "FAIL"
     failed = [c for c in checked if not c.passed]
     worst = max(checked, key=lambda c: c.max_du_tip)
-    judged = [c for c in checked if not c.end_stop] or checked
+    judged = [c for c in checked if not c.velocity_jump] or checked
     worst_F = max(judged, key=lambda c: c.max_dF_root)
     worst_M = max(judged, key=lambda c: c.max_dM_root)
     lines = ["## Validation: FMU against the finite-element reference", "",
              f"**{verdict}**: {len(checked) - len(failed)} of {len(checked)} "
              f"runs (Table 1, the extra runs, formulation 2 and the runs on a moving base) agree within "
              f"{TOLERANCE * 1e3:g} mm on u_tip and {_load_tolerance_text()} over the whole "
-             f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without an end "
-             f"stop) at the FMU's default n_modes = {validation.n_modes} (the runs on a moving base at "
+             f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without a "
+             f"velocity jump) at the FMU's default n_modes = {validation.n_modes} (the runs on a moving base at "
              f"{BASE_N_MODES}); the largest u_tip difference is "
              f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s), the largest load "
              f"differences {worst_F.max_dF_root:.2f} N ({worst_F.name}) and {worst_M.max_dM_root:.1f} N m "
@@ -218,8 +218,9 @@ def _base_section(validation):
         n, dt = LOAD_CONVERGENCE_DEFAULT
         lines += ["### The reference's own convergence of the loads", "",
                   f"The default reference ({n} + {n} elements, dt = {dt * 1e3:g} ms) against finer meshes at "
-                  "the same dt and shorter steps on the same mesh (each at communication step = dt, so "
-                  "that it sees the same drive accelerations), compared at the default's 1 ms points "
+                  "the same dt and shorter steps on the same mesh (each at communication step = dt on the "
+                  "same drive table, the base inputs held at their 1 ms samples: the same input history), "
+                  "compared at the default's 1 ms points "
                   f"(settle {LOAD_CONVERGENCE_SETTLE:g} s). The change to the finest of each kind "
                   "estimates the default's own error:", "",
                   _table(["run", "elements per beam", "dt [ms]", "dF_root averaged [N]", "dM_root averaged [N m]",
@@ -233,9 +234,11 @@ def _base_section(validation):
                   "solver carries only as far as its modes and dt reach: the raw columns above grow, not "
                   "shrink, as the reference's dt shrinks, so a raw tolerance would measure truncation, not "
                   "the boom. The raw differences are shown beside the averaged ones in the tables. "
-                  "Runs that reach an end stop show their loads but are not judged on them: the stop takes "
-                  "the drive's velocity to 0 within one internal step, so a_B = v_B / dt and the loads' "
-                  "spike there grow as dt shrinks, in both solvers alike. "
+                  "Runs with a velocity jump within one internal step show their loads but are not judged "
+                  "on them: an end stop takes a drive's velocity to 0, and the mass crossing x = L1 while "
+                  "the beam moves changes its ground speed by v_B, within one internal step (MODEL.md "
+                  "section 2), so a_B or a = jump / dt and the loads' spike there grows as dt shrinks, in "
+                  "both solvers alike. "
                   f"The tolerance, {_load_tolerance_text()} averaged, is several times the default "
                   "reference's own averaged error in this table, so a failure is the FMU's and not the "
                   "reference's, and small against the loads' ranges in the runs.", ""]

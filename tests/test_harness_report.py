@@ -79,3 +79,16 @@ def test_a_load_beyond_its_tolerance_fails_the_validation(tmp_path):
     assert not v.passed
     text = render_report(v, str(tmp_path))
     assert "**FAIL**: 16 of 17 runs" in text and "failing: HEAVE-STEP" in text
+
+
+def test_velocity_jumps_are_found_in_the_series():
+    """An end stop, or the mass crossing x = L1 while the beam moves, counts; a crossing with the
+    beam at rest does not (its ground speed is then continuous, MODEL.md section 2)."""
+    import numpy as np
+    from harness.paper.validate import _has_velocity_jump
+    side = np.array([0, 0, 1, 1], dtype=float)
+    ref = {"at_end_stop": np.zeros(4), "on_telescopic": side}
+    assert _has_velocity_jump({"v_B": np.full(4, 0.5)}, ref)
+    assert not _has_velocity_jump({"v_B": np.zeros(4)}, ref)
+    assert _has_velocity_jump({"v_B": np.zeros(4)}, {"at_end_stop": np.array([0, 0, 0, 1.0]),
+                                                     "on_telescopic": np.zeros(4)})

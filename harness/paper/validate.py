@@ -155,14 +155,15 @@ class Comparison:
     raw_dM_root: float = math.nan   # N m
     range_F_root: float = math.nan  # N, the reference's F_root range over the run: what the loads do
     range_M_root: float = math.nan  # N m
-    end_stop: bool = False          # the run reaches an end stop: its loads are shown, not judged
+    velocity_jump: bool = False     # a velocity jump within one internal step: loads shown, not judged
 
     @property
     def loads_passed(self):
-        """Within LOAD_TOLERANCE, or not judged: at an end stop the drive's velocity drops to 0
-        within one internal step, so a_B = v_B / dt and the loads' spike there scale with 1/dt in
-        both solvers (MODEL.md section 2's idealised stop); only its impulse would converge."""
-        if self.end_stop:
+        """Within LOAD_TOLERANCE, or not judged: at an end stop a drive's velocity drops to 0
+        within one internal step, and where the mass crosses x = L1 with v_B != 0 its ground speed
+        jumps by v_B within one (MODEL.md section 2). There a_B or a = jump / dt, and the loads'
+        spike (a u_x terms) scales with 1/dt in both solvers; only its impulse would converge."""
+        if self.velocity_jump:
             return True
         return bool(self.max_dF_root <= LOAD_TOLERANCE["F_root"] and self.max_dM_root <= LOAD_TOLERANCE["M_root"])
 
@@ -227,7 +228,16 @@ def compare(name, formulation, fmu_series, ref_series, group="table"):
                       raw_dF_root=worst("F_root"), raw_dM_root=worst("M_root"),
                       range_F_root=float(np.ptp(ref_series["F_root"])),
                       range_M_root=float(np.ptp(ref_series["M_root"])),
-                      end_stop=bool(np.any(np.asarray(ref_series["at_end_stop"]))))
+                      velocity_jump=_has_velocity_jump(fmu_series, ref_series))
+
+
+def _has_velocity_jump(fmu_series, ref_series):
+    """An end stop reached, or the mass crossing x = L1 while the telescopic beam moves."""
+    if np.any(np.asarray(ref_series["at_end_stop"])):
+        return True
+    side = np.asarray(ref_series["on_telescopic"], dtype=bool)
+    crossing = np.nonzero(side[1:] != side[:-1])[0]
+    return bool(np.any(np.abs(np.asarray(fmu_series["v_B"])[crossing]) > 0))
 
 
 def band_average(t, x, window=LOAD_WINDOW):
@@ -241,12 +251,16 @@ def band_average(t, x, window=LOAD_WINDOW):
     return np.convolve(np.asarray(x, float), np.ones(n) / n, mode="valid")
 
 
-def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None):
-    """The reference solver on the drive and base values fmpy would set at each communication point."""
+def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None, base_hold=None):
+    """The reference solver on the drive and base values fmpy would set at each communication point.
+
+    base_hold: sample the base inputs only every base_hold seconds and hold them in between
+    (a finer step then sees the same base input history as the master's 1 ms grid)."""
     from harness.reference.solver import DEFAULT_ELEMENTS, simulate_reference
     times = communication_times(motion, step)
     v_P, v_B = sample_drives(drive_table(motion), times)
-    a_base, omega_base, alpha_base = sample_base(motion.base, times)
+    held = times if base_hold is None else np.floor(times / base_hold + 1e-9) * base_hold
+    a_base, omega_base, alpha_base = sample_base(motion.base, held)
     params = dict(parameters)
     params.update(motion.parameters)
     return simulate_reference(params, times, v_P, v_B, n_elements or DEFAULT_ELEMENTS, dt=dt,
@@ -290,10 +304,11 @@ def load_convergence(fmu, ramp):
     """The reference's own convergence of F_root and M_root (and u_tip) on LOAD_CONVERGENCE_RUNS:
     the default discretisation against each finer one of LOAD_CONVERGENCE_GRID (a finer mesh at
     the same dt, or a shorter dt on the same mesh), compared at the default's 1 ms points. A
-    shorter dt runs at communication step = dt on the drive and base values sampled at that step,
-    so that it sees the same drive accelerations (with a longer communication step an input's
-    change would all be applied in its first internal step, MODEL.md section 2). The change to the
-    finest of each kind estimates the default's own error."""
+    shorter dt runs at communication step = dt, so that it follows the drives' piecewise-linear
+    velocities as the default does (with a longer communication step an input's change would all
+    be applied in its first internal step, MODEL.md section 2), and holds the base inputs at their
+    1 ms samples, as the master sets them: the input history is the same, only dt differs. The
+    change to the finest of each kind estimates the default's own error."""
     parameters = run_parameters(fmu, {})
     by_name = {m.name: m for m in base_motions(fmu, ramp, LOAD_CONVERGENCE_SETTLE)}
     rows = []
@@ -302,8 +317,9 @@ def load_convergence(fmu, ramp):
         n, dt = LOAD_CONVERGENCE_DEFAULT
         default = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n)
         t = np.asarray(default["time"])
+        hold = LOAD_CONVERGENCE_DEFAULT[1]
         for n, dt in LOAD_CONVERGENCE_GRID:
-            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n)
+            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n, base_hold=hold)
             idx = np.rint(t / dt).astype(int)
             if np.max(np.abs(np.asarray(r["time"])[idx] - t)) > 1e-9:
                 raise ValueError("load convergence grids do not nest")
