@@ -216,6 +216,10 @@ def _base_section(validation):
     lines += ["", _comparison_table(validation.group("base")), ""]
     if validation.load_convergence:
         n, dt = LOAD_CONVERGENCE_DEFAULT
+        mesh = [r for r in validation.load_convergence if r[2] == dt] or validation.load_convergence
+        steps = [r for r in validation.load_convergence if r[2] != dt] or mesh
+        mesh_F, mesh_M = max(r[3] for r in mesh), max(r[4] for r in mesh)
+        dt_F, dt_M = max(r[3] for r in steps), max(r[4] for r in steps)
         lines += ["### The reference's own convergence of the loads", "",
                   f"The default reference ({n} + {n} elements, dt = {dt * 1e3:g} ms) against finer meshes at "
                   "the same dt and shorter steps on the same mesh (each at communication step = dt on the "
@@ -230,18 +234,23 @@ def _base_section(validation):
                   f"The verdict on the loads compares them averaged over {LOAD_WINDOW * 1e3:g} ms (a centred "
                   f"moving average, the band below about {1 / LOAD_WINDOW:g} Hz, which holds the chassis's "
                   "modes and the boom's first two or three). Unaveraged, the loads after an abrupt change "
-                  "of an input (the drives' deceleration ramp, an end stop) ring at frequencies that each "
-                  "solver carries only as far as its modes and dt reach: the raw columns above grow, not "
-                  "shrink, as the reference's dt shrinks, so a raw tolerance would measure truncation, not "
-                  "the boom. The raw differences are shown beside the averaged ones in the tables. "
+                  "of an input (the drives' deceleration ramp) ring at frequencies that each solver carries "
+                  "only as far as its modes and dt reach, so a raw tolerance would measure truncation, not "
+                  "the boom; the raw differences are shown beside the averaged ones in the tables. "
                   "Runs with a velocity jump within one internal step show their loads but are not judged "
                   "on them: an end stop takes a drive's velocity to 0, and the mass crossing x = L1 while "
                   "the beam moves changes its ground speed by v_B, within one internal step (MODEL.md "
                   "section 2), so a_B or a = jump / dt and the loads' spike there grows as dt shrinks, in "
-                  "both solvers alike. "
-                  f"The tolerance, {_load_tolerance_text()} averaged, is several times the default "
-                  "reference's own averaged error in this table, so a failure is the FMU's and not the "
-                  "reference's, and small against the loads' ranges in the runs.", ""]
+                  "both solvers alike.", "",
+                  f"The FMU and the reference are compared at the same dt, so the tolerance is set against "
+                  f"the reference's spatial error, the mesh rows: at most {mesh_F:.1f} N and {mesh_M:.0f} N m "
+                  f"averaged. The tolerance, {_load_tolerance_text()} averaged, is {LOAD_TOLERANCE['F_root'] / mesh_F:.0f} "
+                  f"and {LOAD_TOLERANCE['M_root'] / mesh_M:.0f} times that, so a failure is the FMU's and not the "
+                  "reference's. It is 0.14 % of the boom's weight (17.7 kN) and 0.2 % of its moment with the "
+                  "tip at 19 m and the mass at 2 m (121 kN m). The dt rows are not a difference between the "
+                  "two solvers. They are the time-step error both share at dt = 1 ms: Newmark's period "
+                  "error, (omega dt)^2 / 12, on modes 2 to 4 over seconds of undamped ringing, up to "
+                  f"{dt_F:.0f} N and {dt_M:.0f} N m averaged. That is what a finer dt buys a user of either.", ""]
     if validation.load_modes:
         lines += [f"### The FMU's loads on a moving base against n_modes ({LOAD_MODES_RUN})", "",
                   _table(["n_modes", "max abs du_tip [mm]", "dF_root averaged [N]", "dM_root averaged [N m]",
