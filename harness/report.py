@@ -223,8 +223,7 @@ def _base_section(validation):
         lines += ["### The reference's own convergence of the loads", "",
                   f"The default reference ({n} + {n} elements, dt = {dt * 1e3:g} ms) against finer meshes at "
                   "the same dt and shorter steps on the same mesh (each at communication step = dt on the "
-                  "same drive table, the base inputs held at their 1 ms samples: the same input history), "
-                  "compared at the default's 1 ms points "
+                  "default's input history), compared at the default's 1 ms points "
                   f"(settle {LOAD_CONVERGENCE_SETTLE:g} s). The change to the finest of each kind "
                   "estimates the default's own error:", "",
                   _table(["run", "elements per beam", "dt [ms]", "dF_root averaged [N]", "dM_root averaged [N m]",
@@ -242,15 +241,23 @@ def _base_section(validation):
                   "the beam moves changes its ground speed by v_B, within one internal step (MODEL.md "
                   "section 2), so a_B or a = jump / dt and the loads' spike there grows as dt shrinks, in "
                   "both solvers alike.", "",
-                  f"The FMU and the reference are compared at the same dt, so the tolerance is set against "
-                  f"the reference's spatial error, the mesh rows: at most {mesh_F:.1f} N and {mesh_M:.0f} N m "
-                  f"averaged. The tolerance, {_load_tolerance_text()} averaged, is {LOAD_TOLERANCE['F_root'] / mesh_F:.0f} "
-                  f"and {LOAD_TOLERANCE['M_root'] / mesh_M:.0f} times that, so a failure is the FMU's and not the "
-                  "reference's. It is 0.14 % of the boom's weight (17.7 kN) and 0.2 % of its moment with the "
-                  "tip at 19 m and the mass at 2 m (121 kN m). The dt rows are not a difference between the "
-                  "two solvers. They are the time-step error both share at dt = 1 ms: Newmark's period "
-                  "error, (omega dt)^2 / 12, on modes 2 to 4 over seconds of undamped ringing, up to "
-                  f"{dt_F:.0f} N and {dt_M:.0f} N m averaged. That is what a finer dt buys a user of either.", ""]
+                  "The FMU and the reference are compared at the same dt with the same Newmark scheme, so "
+                  "what the comparison can tell apart is the spatial discretisation; the tolerance is set "
+                  f"against the reference's own spatial error, the mesh rows: at most {mesh_F:.1f} N and "
+                  f"{mesh_M:.0f} N m averaged. The tolerance, {_load_tolerance_text()} averaged, is "
+                  f"{LOAD_TOLERANCE['F_root'] / mesh_F:.0f} and {LOAD_TOLERANCE['M_root'] / mesh_M:.0f} times that, "
+                  "so a failure is the FMU's and not the reference's. It is 0.14 % of the boom's weight "
+                  "(17.7 kN) and 0.2 % of its moment with the tip at 19 m and the mass at 2 m (121 kN m).", "",
+                  "The dt rows are the time-step error at dt = 1 ms, which both solvers share: Newmark's "
+                  "period error on modes 2 to 4, (omega dt)^2 / 12, accumulating over seconds of undamped "
+                  "ringing; the rows fall as dt^2. Up to "
+                  f"{dt_F:.0f} N and {dt_M:.0f} N m averaged against dt = {min(r[2] for r in steps) * 1e3:g} ms; "
+                  "the whole error at 1 ms is about 4/3 of that. The validation does not see it. A user who "
+                  "needs the loads after a hard base input closer than that needs a smaller dt. These runs "
+                  "use the default's input history (each input reached linearly one 1 ms step after it is "
+                  "set, as both solvers do at a 1 ms communication step). Fed a finer sampling of the inputs "
+                  "themselves, they would measure that one-step lag of the co-simulation instead, which is "
+                  "first order in the step.", ""]
     if validation.load_modes:
         lines += [f"### The FMU's loads on a moving base against n_modes ({LOAD_MODES_RUN})", "",
                   _table(["n_modes", "max abs du_tip [mm]", "dF_root averaged [N]", "dM_root averaged [N m]",

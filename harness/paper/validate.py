@@ -64,8 +64,9 @@ TOLERANCE = 0.5e-3  # m, on u_tip over the whole history
 # drives' deceleration ramps, an end stop) ring at frequencies that both solvers
 # carry only as far as their modes and dt reach, so their raw maximum difference
 # measures the truncation, not the boom; it is reported beside. The tolerance is
-# chosen from the reference's own convergence of the averaged loads in elements
-# and dt (see the report's load convergence).
+# chosen from the reference's own convergence of the averaged loads in elements:
+# the two solvers are compared at the same dt with the same Newmark scheme, so
+# their shared time-step error (the study's dt rows) is reported, not judged.
 LOAD_WINDOW = 0.02                                   # s
 LOAD_TOLERANCE = {"F_root": 25.0, "M_root": 250.0}   # N, N m
 
@@ -251,16 +252,24 @@ def band_average(t, x, window=LOAD_WINDOW):
     return np.convolve(np.asarray(x, float), np.ones(n) / n, mode="valid")
 
 
-def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None, base_hold=None):
+def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None, like_step=None):
     """The reference solver on the drive and base values fmpy would set at each communication point.
 
-    base_hold: sample the base inputs only every base_hold seconds and hold them in between
-    (a finer step then sees the same base input history as the master's 1 ms grid)."""
+    like_step: give the finer `step` the input history of a run at communication step like_step
+    = dt' (>= step). There each value set at t_k is reached linearly at t_k + dt', so the inputs
+    follow the samples at like_step linearly, one like_step late; the finer run gets that curve
+    sampled one `step` late, and then only dt differs between the two runs."""
     from harness.reference.solver import DEFAULT_ELEMENTS, simulate_reference
     times = communication_times(motion, step)
-    v_P, v_B = sample_drives(drive_table(motion), times)
-    held = times if base_hold is None else np.floor(times / base_hold + 1e-9) * base_hold
-    a_base, omega_base, alpha_base = sample_base(motion.base, held)
+    if like_step is None:
+        v_P, v_B = sample_drives(drive_table(motion), times)
+        a_base, omega_base, alpha_base = sample_base(motion.base, times)
+    else:
+        coarse = communication_times(motion, like_step)
+        shifted = np.clip(times + step - like_step, 0.0, None)
+        v_P, v_B, a_base, omega_base, alpha_base = (
+            np.interp(shifted, coarse, x) for x in sample_drives(drive_table(motion), coarse)
+            + sample_base(motion.base, coarse))
     params = dict(parameters)
     params.update(motion.parameters)
     return simulate_reference(params, times, v_P, v_B, n_elements or DEFAULT_ELEMENTS, dt=dt,
@@ -304,11 +313,10 @@ def load_convergence(fmu, ramp):
     """The reference's own convergence of F_root and M_root (and u_tip) on LOAD_CONVERGENCE_RUNS:
     the default discretisation against each finer one of LOAD_CONVERGENCE_GRID (a finer mesh at
     the same dt, or a shorter dt on the same mesh), compared at the default's 1 ms points. A
-    shorter dt runs at communication step = dt, so that it follows the drives' piecewise-linear
-    velocities as the default does (with a longer communication step an input's change would all
-    be applied in its first internal step, MODEL.md section 2), and holds the base inputs at their
-    1 ms samples, as the master sets them: the input history is the same, only dt differs. The
-    change to the finest of each kind estimates the default's own error."""
+    shorter dt runs at communication step = dt on the default's input history (reference_run's
+    like_step: with a longer communication step an input's change would all be applied in its
+    first internal step, MODEL.md section 2), so that only dt differs. The change to the finest
+    of each kind estimates the default's own error."""
     parameters = run_parameters(fmu, {})
     by_name = {m.name: m for m in base_motions(fmu, ramp, LOAD_CONVERGENCE_SETTLE)}
     rows = []
@@ -317,9 +325,9 @@ def load_convergence(fmu, ramp):
         n, dt = LOAD_CONVERGENCE_DEFAULT
         default = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n)
         t = np.asarray(default["time"])
-        hold = LOAD_CONVERGENCE_DEFAULT[1]
+        like = LOAD_CONVERGENCE_DEFAULT[1]
         for n, dt in LOAD_CONVERGENCE_GRID:
-            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n, base_hold=hold)
+            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n, like_step=like)
             idx = np.rint(t / dt).astype(int)
             if np.max(np.abs(np.asarray(r["time"])[idx] - t)) > 1e-9:
                 raise ValueError("load convergence grids do not nest")
