@@ -62,8 +62,8 @@ fmu: venv $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
-# The sweeps, the plan and the quiet cases run before validate so that
-# report.md includes their maps, tables and curves.
+# The sweeps, the plan, the quiet cases and the vehicle example run before
+# validate so that report.md includes their maps, tables and curves.
 demo: fmu
 	$(VENV_PYTHON) -m harness table
 	$(VENV_PYTHON) -m harness figures
@@ -73,6 +73,7 @@ demo: fmu
 	$(VENV_PYTHON) -m harness sweep --start 18.5 --dest 15.5 --tip0 18.5 --vP=-1.5 --vB=0 \
 	  --shape linear,scurve,zv,zvd --start-ramp 2 --start-unit period --stop-ramp 0.2:3.0:15 --settle 2 \
 	  --out results/ramp_sweep
+	$(VENV_PYTHON) -m harness vehicle --out results/vehicle
 	$(VENV_PYTHON) -m harness validate
 
 test: test-unit test-python test-sanitize

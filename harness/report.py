@@ -7,11 +7,13 @@ from harness.paper.cases import CASES
 from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.planning.report import quiet_section
 from harness.sweep.report import sweep_section
+from harness.vehicle.report import vehicle_section
 from harness.io import write_text
 from harness.motion.metrics import METRICS
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
-                              CONVERGENCE_SETTLE, EXTRA_SETTLE, PRINTED_SETTLE, STARTUP, STARTUP_RUNS,
-                              STARTUP_SETTLE, TOLERANCE, RAMP_AFTER)
+                              CONVERGENCE_SETTLE, BASE_N_MODES, EXTRA_SETTLE, LOAD_CONVERGENCE_DEFAULT,
+                              LOAD_CONVERGENCE_SETTLE, LOAD_MODES_RUN, LOAD_TOLERANCE, LOAD_WINDOW, PRINTED_SETTLE,
+                              RAMP_AFTER, STARTUP, STARTUP_RUNS, STARTUP_SETTLE, TOLERANCE)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
@@ -101,6 +103,9 @@ def _comparison_rows(comparisons, held=False):
                     + ([f"{_mm(c.held_du_tip)} / {_mm(c.held_du_ramp)}"] if held else [])
                     + [f"{c.max_du_static * 1e3:.4f}", f"{c.max_dx_P:.1e}", f"{c.max_dL2e:.1e}",
                        f"{c.v_tip0_fmu * 1e3:.3f} / {c.v_tip0_ref * 1e3:.3f}",
+                       f"{c.max_dF_root:.2f} / {c.raw_dF_root:.1f} / {c.range_F_root:.0f}",
+                       f"{c.max_dM_root:.1f} / {c.raw_dM_root:.0f} / {c.range_M_root:.0f}"
+                       + (" (velocity jump: not judged)" if c.velocity_jump else ""),
                        "pass" if c.passed else "**FAIL**"])
     return rows
 
@@ -112,7 +117,8 @@ def comparison_header(held=False):
     return (["run", "formulation", "max abs du_tip [mm]", "at t [s]", "max abs du_tip on the ramp [mm]"]
             + ([HELD_HEADER] if held else [])
             + ["max abs du_static [mm]", "max abs dx_P [m]", "max abs dL2e [m]", "v_tip(0) FMU / ref [mm/s]",
-               "within tolerance"])
+               "max abs dF_root averaged / raw / ref range [N]",
+               "max abs dM_root averaged / raw / ref range [N m]", "within tolerance"])
 
 
 def _comparison_table(comparisons, held=False):
@@ -178,11 +184,19 @@ def _validation_section(validation):
     verdict = "PASS" if all(c.passed for c in checked) else "FAIL"
     failed = [c for c in checked if not c.passed]
     worst = max(checked, key=lambda c: c.max_du_tip)
+    judged = [c for c in checked if not c.velocity_jump] or checked
+    worst_F = max(judged, key=lambda c: c.max_dF_root)
+    worst_M = max(judged, key=lambda c: c.max_dM_root)
     lines = ["## Validation: FMU against the finite-element reference", "",
              f"**{verdict}**: {len(checked) - len(failed)} of {len(checked)} "
-             f"runs (Table 1, the extra runs and formulation 2) agree within {TOLERANCE * 1e3:g} mm on u_tip over the whole "
-             f"history at the FMU's default n_modes = {validation.n_modes}; the largest difference is "
-             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s).", "",
+             f"runs (Table 1, the extra runs, formulation 2 and the runs on a moving base) agree within "
+             f"{TOLERANCE * 1e3:g} mm on u_tip and {_load_tolerance_text()} over the whole "
+             f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without a "
+             f"velocity jump) at the FMU's default n_modes = {validation.n_modes} (the runs on a moving base at "
+             f"{BASE_N_MODES}); the largest u_tip difference is "
+             f"{worst.max_du_tip * 1e3:.4f} mm ({worst.name}, t = {worst.t_max_du_tip:.3f} s), the largest load "
+             f"differences {worst_F.max_dF_root:.2f} N ({worst_F.name}) and {worst_M.max_dM_root:.1f} N m "
+             f"({worst_M.name}).", "",
              "The reference (harness/reference/) solves the same equation of motion with C1 Hermite "
              "cubic finite elements on a mesh whose telescopic part stretches with L2e, so it shares "
              "no eigenfunction, root or modal integral with the FMU. Both follow the drive table exactly "
@@ -199,6 +213,7 @@ def _validation_section(validation):
     lines += ["", _comparison_table(validation.group("extra")), "",
               f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
               _comparison_table(validation.group("printed")), ""]
+    lines += _base_section(validation)
     if validation.group("startup"):
         lines += [f"### Start-up check of the failing runs: drives accelerating from rest over {STARTUP:g} s "
                   f"(settle {STARTUP_SETTLE:g} s)", "",
@@ -236,6 +251,75 @@ def _standards_section(validation):
             f"same drive table and communication points; the largest difference of u_tip is "
             f"{worst.max_du_tip:.3e} m ({worst.name}), tolerance {STANDARDS_TOLERANCE:g} m.", "",
             _table(["case", "samples", "max abs du_tip [m]", "at t [s]", "within"], rows), ""]
+def _load_tolerance_text():
+    return (f"{LOAD_TOLERANCE['F_root']:g} N on F_root and {LOAD_TOLERANCE['M_root']:g} N m on M_root")
+
+
+def _base_section(validation):
+    """The base-motion runs and the reference's own convergence of the loads."""
+    lines = [f"### On a moving base (settle {validation.settle:g} s)", "",
+             "Table 1 drives with the base's motion as inputs (MODEL.md section 9), sampled at the "
+             "communication points and given to both solvers alike, the FMU at "
+             f"n_modes = {BASE_N_MODES} (its default below: see the n_modes table after the load convergence):", ""]
+    lines += [f"- {name}: {text}" for name, text in validation.base_descriptions.items()]
+    lines += ["", _comparison_table(validation.group("base")), ""]
+    if validation.load_convergence:
+        n, dt = LOAD_CONVERGENCE_DEFAULT
+        mesh = [r for r in validation.load_convergence if r[2] == dt] or validation.load_convergence
+        steps = [r for r in validation.load_convergence if r[2] != dt] or mesh
+        mesh_F, mesh_M = max(r[3] for r in mesh), max(r[4] for r in mesh)
+        dt_F, dt_M = max(r[3] for r in steps), max(r[4] for r in steps)
+        lines += ["### The reference's own convergence of the loads", "",
+                  f"The default reference ({n} + {n} elements, dt = {dt * 1e3:g} ms) against finer meshes at "
+                  "the same dt and shorter steps on the same mesh (each at communication step = dt on the "
+                  "default's input history), compared at the default's 1 ms points "
+                  f"(settle {LOAD_CONVERGENCE_SETTLE:g} s). The change to the finest of each kind "
+                  "estimates the default's own error:", "",
+                  _table(["run", "elements per beam", "dt [ms]", "dF_root averaged [N]", "dM_root averaged [N m]",
+                          "dF_root raw [N]", "dM_root raw [N m]", "du_tip [mm]"],
+                         [[r[0], r[1], f"{r[2] * 1e3:g}", f"{r[3]:.2f}", f"{r[4]:.1f}", f"{r[5]:.1f}",
+                           f"{r[6]:.0f}", f"{r[7] * 1e3:.4f}"] for r in validation.load_convergence]), "",
+                  f"The verdict on the loads compares them averaged over {LOAD_WINDOW * 1e3:g} ms (a centred "
+                  f"moving average, the band below about {1 / LOAD_WINDOW:g} Hz, which holds the chassis's "
+                  "modes and the boom's first two or three). Unaveraged, the loads after an abrupt change "
+                  "of an input (the drives' deceleration ramp) ring at frequencies that each solver carries "
+                  "only as far as its modes and dt reach, so a raw tolerance would measure truncation, not "
+                  "the boom; the raw differences are shown beside the averaged ones in the tables. "
+                  "Runs with a velocity jump within one internal step show their loads but are not judged "
+                  "on them: an end stop takes a drive's velocity to 0, and the mass crossing x = L1 while "
+                  "the beam moves changes its ground speed by v_B, within one internal step (MODEL.md "
+                  "section 2), so a_B or a = jump / dt and the loads' spike there grows as dt shrinks, in "
+                  "both solvers alike.", "",
+                  "The FMU and the reference are compared at the same dt with the same Newmark scheme, so "
+                  "what the comparison can tell apart is the spatial discretisation; the tolerance is set "
+                  f"against the reference's own spatial error, the mesh rows: at most {mesh_F:.1f} N and "
+                  f"{mesh_M:.0f} N m averaged. The tolerance, {_load_tolerance_text()} averaged, is "
+                  f"{LOAD_TOLERANCE['F_root'] / mesh_F:.0f} and {LOAD_TOLERANCE['M_root'] / mesh_M:.0f} times that, "
+                  "so a failure is the FMU's and not the reference's. It is 0.14 % of the boom's weight "
+                  "(17.7 kN) and 0.2 % of its moment with the tip at 19 m and the mass at 2 m (121 kN m).", "",
+                  "The dt rows are the time-step error at dt = 1 ms, which both solvers share: Newmark's "
+                  "period error on modes 2 to 4, (omega dt)^2 / 12, accumulating over seconds of undamped "
+                  "ringing; the rows fall as dt^2. Up to "
+                  f"{dt_F:.0f} N and {dt_M:.0f} N m averaged against dt = {min(r[2] for r in steps) * 1e3:g} ms; "
+                  "the whole error at 1 ms is about 4/3 of that. The validation does not see it. A user who "
+                  "needs the loads after a hard base input closer than that needs a smaller dt. These runs "
+                  "use the default's input history (each input reached linearly one 1 ms step after it is "
+                  "set, as both solvers do at a 1 ms communication step). Fed a finer sampling of the inputs "
+                  "themselves, they would measure that one-step lag of the co-simulation instead, which is "
+                  "first order in the step.", ""]
+    if validation.load_modes:
+        lines += [f"### The FMU's loads on a moving base against n_modes ({LOAD_MODES_RUN})", "",
+                  _table(["n_modes", "max abs du_tip [mm]", "dF_root averaged [N]", "dM_root averaged [N m]",
+                          "dF_root raw [N]"],
+                         [[n, f"{du * 1e3:.4f}", f"{dF:.2f}", f"{dM:.1f}", f"{raw:.1f}"]
+                          for n, du, dF, dM, raw in validation.load_modes]), "",
+                  "After the heave step the boom rings for seconds without damping. The loads weigh modes "
+                  "2 to 4 by their accelerations, so the small errors of those modes' frequencies (the "
+                  "modal basis converges from above) drift the loads apart over the settle window. This "
+                  "is the FMU's modal convergence, not the reference's: the difference falls to a few N "
+                  f"at 16 modes. The base-motion runs are therefore judged at n_modes = {BASE_N_MODES}; "
+                  "the Table 1 and extra runs, with far weaker vibration, at the default.", ""]
+    return lines
 
 
 def _figures_section(out):
@@ -258,11 +342,14 @@ def _summary(validation):
     if failed:
         groups = sorted({c.group for c in failed})
         verdict = (f"**FAIL**: {len(failed)} of {len(checked)} runs differ from the reference by more than "
-                   f"{TOLERANCE * 1e3:g} mm on u_tip (worst {worst.max_du_tip * 1e3:.3f} mm, {worst.name}; "
-                   f"groups: {', '.join(groups)}). See the diagnosis in the validation section.")
+                   f"{TOLERANCE * 1e3:g} mm on u_tip or {_load_tolerance_text()} (worst u_tip "
+                   f"{worst.max_du_tip * 1e3:.3f} mm, {worst.name}; failing: "
+                   f"{', '.join(c.name for c in failed[:6])}; groups: {', '.join(groups)}). "
+                   "See the validation section.")
     else:
         verdict = (f"**PASS**: all {len(checked)} runs agree with the reference within {TOLERANCE * 1e3:g} mm "
-                   f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}).")
+                   f"on u_tip (worst {worst.max_du_tip * 1e3:.4f} mm, {worst.name}) and within "
+                   f"{_load_tolerance_text()}.")
     lines = ["## Summary", "", f"- Validation of the FMU: {verdict}"]
     if validation.standards:
         worst = max(validation.standards, key=lambda c: c.max_du_tip)
@@ -323,6 +410,7 @@ def render_report(validation, out):
               _formulation_table(validation), ""]
     lines += sweep_section(out)
     lines += quiet_section(out)
+    lines += vehicle_section(out)
     lines += _validation_section(validation)
     lines += _standards_section(validation)
     return "\n".join(lines) + "\n"

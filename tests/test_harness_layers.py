@@ -3,7 +3,8 @@
 Layers, lowest first: the foundation (errors, io); motion (geometry, kinematics,
 profiles, metrics); the two solvers' sides, reference and master, which never
 import each other; the jobs built on them, sweep and paper, which never import
-each other; the planner of quiet motions, which runs its simulations on the
+each other; the vehicle example, which runs the paper's cases on a truck;
+the planner of quiet motions, which runs its simulations on the
 sweep's cluster and compares the paper's cases (planning); the run job and the
 report that assemble them (run, report); and the command line above all (cli,
 then __main__).
@@ -22,6 +23,7 @@ LAYER = {
     "motion": 1,
     "reference": 2, "master": 2,
     "sweep": 3, "paper": 3,
+    "vehicle": 3.5,   # runs the paper's Table 1 on a truck: above paper
     "planning": 4,
     "run": 5, "report": 5,
     "cli": 6,

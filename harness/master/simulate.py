@@ -22,7 +22,8 @@ import numpy as np
 
 from harness.errors import HarnessError
 from harness.master.profile_master import instantiate, release, run_profile
-from harness.motion.profiles import communication_times, drive_table, motion_profile, sample_drives
+from harness.motion.base import BASE_INPUTS
+from harness.motion.profiles import communication_times, drive_table, input_table, motion_profile, sample_drives
 
 COMMUNICATION_STEP = 1e-3  # s
 MAX_STEP = 0.1  # s: a tenth of the first period (about 1 s); coarser samples say nothing of the vibration
@@ -171,6 +172,9 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     through fmpy's simulate_fmu, sample and hold; compare it with an FMI 2.0
     run made with sample_and_hold=True, which gets the same inputs at the same
     communication points."""
+    if motion.base is not None and not set(BASE_INPUTS) <= set(fmu.inputs):
+        raise HarnessError(f"run {motion.name} moves the base, but FMU {fmu.path} has no inputs "
+                           f"{', '.join(BASE_INPUTS)}")
     if fmu.fmi_version == 3:
         if instance is not None:
             raise HarnessError("an FMI 3.0 FMU runs on fresh instances only")
@@ -212,19 +216,6 @@ def _with_drives(result, motion):
     return series
 
 
-def _input_table(fmu, table):
-    """The drive table with every other input of the FMU at its start value
-    (fmpy warns of, and leaves unset, an input its table lacks)."""
-    others = [v for v in fmu.model_description.modelVariables
-              if v.causality == "input" and v.name not in table.dtype.names]
-    full = np.zeros(len(table), dtype=table.dtype.descr + [(v.name, np.float64) for v in others])
-    for name in table.dtype.names:
-        full[name] = table[name]
-    for v in others:
-        full[v.name] = float(v.start or 0.0)
-    return full
-
-
 def _simulate_sample_and_hold(fmu, motion, step):
     """One run through fmpy.simulate_fmu with the drive table as its input table."""
     from fmpy import simulate_fmu
@@ -233,7 +224,8 @@ def _simulate_sample_and_hold(fmu, motion, step):
     try:
         result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
                               start_time=0.0, stop_time=float(times[-1]), output_interval=step,
-                              input=_input_table(fmu, drive_table(motion)), start_values=dict(motion.parameters),
+                              input=input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs)),
+                              start_values=dict(motion.parameters),
                               output=fmu.outputs, logger=message_logger(fmu, messages))
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]

@@ -27,6 +27,7 @@ import math
 
 import numpy as np
 
+from harness.motion.base import BASE_INPUTS, sample_base
 from harness.motion.geometry import check_geometry, motion_duration, start_position
 from harness.errors import HarnessError
 
@@ -53,6 +54,7 @@ class Motion:
     # rest with the mass at its destination, and ramp is 0.
     table: tuple = ()
     profile: str = ""   # what the table is, for titles and reports
+    base: object = None   # the base's motion (a signal of harness.motion.base); None: at rest
 
     @property
     def t_end(self):
@@ -119,6 +121,28 @@ def drive_table(motion):
     if motion.settle > 0:
         rows.append((motion.t_end, 0.0, 0.0))
     return np.array(rows, dtype=dtype)
+
+
+def input_table(motion, times, base_inputs=False):
+    """The fmpy input table of a run: the drive table with the base at rest (with
+    zero columns for the base inputs when the FMU has them, base_inputs); with a
+    base motion, every input sampled at the communication points (fmpy then sets
+    exactly these values there)."""
+    table = drive_table(motion)
+    if motion.base is None:
+        if not base_inputs:
+            return table
+        padded = np.zeros(len(table), dtype=table.dtype.descr + [(n, np.float64) for n in BASE_INPUTS])
+        for name in table.dtype.names:
+            padded[name] = table[name]
+        return padded
+    v_P, v_B = sample_drives(table, times)
+    a, omega, alpha = sample_base(motion.base, times)
+    names = ("time", "v_P", "v_B") + BASE_INPUTS
+    dense = np.empty(len(times), dtype=[(n, np.float64) for n in names])
+    for name, column in zip(names, (times, v_P, v_B, a, omega, alpha)):
+        dense[name] = column
+    return dense
 
 
 def communication_times(motion, step):
@@ -196,9 +220,25 @@ def held_profile(table, output_times):
     return ExactProfile(output_times, values, slopes, np.arange(output_times.size))
 
 
-def motion_profile(motion, step, sample_and_hold=False):
+def motion_profile(motion, step, sample_and_hold=False, base_step=None):
     """The run's drive table as a master feeds it: outputs every `step` seconds
     up to t_end; exactly (value and slope at every communication point,
-    corners stepped to) unless `sample_and_hold`."""
+    corners stepped to) unless `sample_and_hold`.
+
+    A moving base (motion.base) comes as its three inputs sampled every
+    `base_step` seconds (default `step`) and joined linearly between the
+    samples: that curve is fed exactly like the drives (or, sample and hold,
+    its samples at the output times), so both solvers get the same base
+    history whatever the output step."""
     build = held_profile if sample_and_hold else exact_profile
-    return build(drive_table(motion), communication_times(motion, step))
+    profile = build(drive_table(motion), communication_times(motion, step))
+    if motion.base is None:
+        return profile
+    grid = communication_times(motion, base_step or step)
+    samples = sample_base(motion.base, grid)
+    for name, column in zip(BASE_INPUTS, samples):
+        v = np.interp(profile.times, grid, column)
+        profile.values[name] = v
+        profile.slopes[name] = (np.zeros_like(v) if sample_and_hold
+                                else np.append(np.diff(v) / np.diff(profile.times), 0.0))
+    return profile

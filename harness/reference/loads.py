@@ -1,0 +1,167 @@
+"""The loads the boom puts on its base, from the reference's state (MODEL.md section 9).
+
+Force summation over the real mass distribution, not EI u''(0): the constant
+beam rhoA1 on [0, L1], the whole telescopic beam rhoA2 on [a, L1 + L2e] (its
+overlap [a, L1] riding on the constant beam's deflection) and the mass m_P,
+
+    F_root = int rho (g + A(x, w) + D_w u) dx + m_P (g + A(x_P, v) + D_v u|xP),  M_root: the same times x,
+
+with D_w u = u_tt + 2 w u_xt + w^2 u_xx + (dw/dt) u_x the acceleration of the
+material moving at w along the deflected boom. In the stretching-mesh basis
+u = N(x; L2e) q, so at fixed x
+
+    u_t  = N q' + v_B N_L q,                 u_xt = N' q' + v_B N'_L q,
+    u_tt = N q'' + 2 v_B N_L q' + (v_B^2 N_LL + a_B N_L) q,
+
+and on the constant beam (nodes fixed) N_L = N'_L = N_LL = 0. Every load is
+then a row vector of L2e (cached per L2e) times q'', q' and q, plus the rigid
+part g m_boom + a_base m_boom + alpha S_root + 2 omega (rhoA2 L2 v_B + m_P v).
+Gauss quadrature with 4 points per element piece is exact: the integrands are
+polynomials of degree at most 5 in x.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.reference.hermite import LENGTH_POWER, hermite_reference
+from harness.reference.matrices import N_GAUSS, point_basis, stretch_derivatives
+from harness.motion.kinematics import overlap_start
+
+LOAD_KEYS = ("F_root", "M_root", "m_boom", "S_root", "J_root")
+
+
+def rigid_inertia(p, L2e, x_P):
+    """m_boom [kg], S_root [kg m], J_root [kg m2] of MODEL.md section 9: mass, first
+    and second moment about the root of the real distribution (overlap where it is)."""
+    L1, L2, tip, a = p["L1"], p["L2"], p["L1"] + L2e, overlap_start(p, L2e)
+    r1, r2, m = p["rhoA1"], p["rhoA2"], p["m_P"]
+    m_boom = r1 * L1 + r2 * L2 + m
+    S = r1 * L1 ** 2 / 2 + r2 * (tip ** 2 - a ** 2) / 2 + m * x_P
+    J = r1 * L1 ** 3 / 3 + r2 * (tip ** 3 - a ** 3) / 3 + m * x_P ** 2
+    return m_boom, S, J
+
+
+@dataclass(frozen=True)
+class LoadRows:
+    """At one L2e, rows [0] for the force and [1] for the moment (times x):
+    acc . q'' is int rho u_tt's N q'' part; the telescopic material's convective
+    rows are int rhoA2 (N_L + N') and int rhoA2 (N_LL + 2 N'_L + N'')."""
+    acc: np.ndarray     # (2, n_dof)
+    conv1: np.ndarray   # (2, n_dof): times 2 v_B on q', times a_B on q
+    conv2: np.ndarray   # (2, n_dof): times v_B^2 on q
+
+
+def _hermite_on(mesh_x0, h, x):
+    """Shape functions and x-derivatives 0..2 at points x (n_el, n_q) of elements starting at
+    mesh_x0 with lengths h (n_el,): array (3, 4, n_el, n_q)."""
+    ref = hermite_reference((x - mesh_x0[:, None]) / h[:, None])[:3]          # (3, 4, ne, nq)
+    power = LENGTH_POWER[None, :, None] - np.arange(3)[:, None, None]          # (3, 4, 1)
+    return ref * h[None, None, :, None] ** power[..., None]
+
+
+def _gauss(lo, hi):
+    """Gauss points and weights on the intervals [lo_e, hi_e]: (n_el, N_GAUSS) each."""
+    xi, w = np.polynomial.legendre.leggauss(N_GAUSS)
+    xi, w = 0.5 * (xi + 1.0), 0.5 * w
+    length = (hi - lo)[:, None]
+    return lo[:, None] + length * xi[None, :], length * w[None, :]
+
+
+def _integrate(target, dofs, values, weights):
+    """target[dofs] += sum over points of values (4, ne, nq) * weights (ne, nq)."""
+    local = np.einsum("fen,en->ef", values, weights)          # (ne, 4)
+    keep = dofs >= 0
+    np.add.at(target, dofs[keep], local[keep])
+
+
+@dataclass(frozen=True)
+class _FixedRows:
+    """The parts of the rows that do not move with L2e: the constant beam's own material and
+    the exposed telescopic part at L2e = 1 (in s), scaled per L2e as the operators are."""
+    const: np.ndarray       # (2, n): int rhoA1 N (1, x) over [0, L1]
+    tele: np.ndarray        # (3 kinds, 2 moments s^0, s^1, n) at L2e = 1: N, N_L + N', N_LL + 2 N'_L + N''
+
+
+def _fixed_rows(ops, p):
+    memo = ops.mesh.point_memo
+    key = ("load_rows", p["rhoA1"], p["rhoA2"])
+    if memo.get("fixed_rows_key") == key:
+        return memo["fixed_rows"]
+    mesh = ops.mesh
+    n = mesh.n_dof
+    x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
+    x, w = _gauss(x0, x1)
+    N = _hermite_on(x0, x1 - x0, x)
+    const = np.zeros((2, n))
+    dofs = mesh.dofs[:mesh.n_const]
+    for j, moment in enumerate((w, w * x)):
+        _integrate(const[j], dofs, p["rhoA1"] * N[0], moment)
+    s0, s1 = mesh.s_tele[:-1], mesh.s_tele[1:]
+    s, ws = _gauss(s0, s1)
+    H = _hermite_on(s0, s1 - s0, s)
+    k = LENGTH_POWER[:, None, None]
+    N_L, N1_L, N_LL = stretch_derivatives(H[0], H[1], H[2], k, s, 1.0)
+    kinds = (H[0], N_L + H[1], N_LL + 2.0 * N1_L + H[2])
+    tele = np.zeros((3, 2, n))
+    dofs = mesh.dofs[mesh.n_const:]
+    for i, values in enumerate(kinds):
+        for j, moment in enumerate((ws, ws * s)):
+            _integrate(tele[i, j], dofs, p["rhoA2"] * values, moment)
+    rows = _FixedRows(const, tele)
+    memo["fixed_rows_key"], memo["fixed_rows"] = key, rows
+    return rows
+
+
+def load_rows(ops, p, L2e):
+    """The LoadRows of the real mass distribution at L2e.
+
+    The exposed part is the L2e = 1 integral scaled: at fixed s = (x - L1) / L2e the slope
+    DOFs' shape functions carry L2e^k, and N, N_L + N', N_LL + 2 N'_L + N'' scale as L2e^k,
+    L2e^(k-1), L2e^(k-2) (matrices.stretch_derivatives), times dx = L2e ds; x = L1 + L2e s.
+    The overlap [a, L1] cuts the constant beam's elements where a falls and is integrated there."""
+    mesh = ops.mesh
+    fixed = _fixed_rows(ops, p)
+    d = L2e ** ops.length_power
+    L1 = mesh.L1
+    acc, conv1, conv2 = fixed.const.copy(), np.zeros_like(fixed.const), np.zeros_like(fixed.const)
+    for row, kind, power in ((acc, 0, 1), (conv1, 1, 0), (conv2, 2, -1)):
+        scale = d * L2e ** power
+        base, first = fixed.tele[kind]
+        row[0] += scale * base
+        row[1] += scale * (L1 * base + L2e * first)
+    a = overlap_start(p, L2e)
+    x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
+    cut = x1 > a
+    if np.any(cut):
+        lo = np.maximum(x0[cut], a)
+        x, w = _gauss(lo, x1[cut])
+        N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
+        dofs = mesh.dofs[:mesh.n_const][cut]
+        r2 = p["rhoA2"]
+        for j, moment in enumerate((w, w * x)):
+            _integrate(acc[j], dofs, r2 * N[0], moment)
+            _integrate(conv1[j], dofs, r2 * N[1], moment)
+            _integrate(conv2[j], dofs, r2 * N[2], moment)
+    return LoadRows(acc, conv1, conv2)
+
+
+def root_loads(ops, p, rows, drive, a_B, a, base, q, qd, qdd):
+    """(F_root, M_root) of MODEL.md section 9 at one time level.
+
+    drive: the DriveState (L2e, x_P, v_B, v); a_B, a: the drives' accelerations
+    of the last step; base: BaseState; rows: load_rows at drive.L2e."""
+    L2e, x_P, v_B, v = drive.L2e, drive.x_P, drive.v_B, drive.v
+    m_boom, S, J = rigid_inertia(p, L2e, x_P)
+    tip, a0 = p["L1"] + L2e, overlap_start(p, L2e)
+    g_a = p["g"] + base.a
+    F = g_a * m_boom + base.alpha * S + 2.0 * base.omega * (p["rhoA2"] * p["L2"] * v_B + p["m_P"] * v)
+    M = (g_a * S + base.alpha * J
+         + 2.0 * base.omega * (p["rhoA2"] * v_B * (tip ** 2 - a0 ** 2) / 2 + p["m_P"] * v * x_P))
+    flexible = rows.acc @ qdd + 2.0 * v_B * (rows.conv1 @ qd) + (v_B * v_B * rows.conv2 + a_B * rows.conv1) @ q
+    # the mass: D_v u = u_tt + 2 v u_xt + v^2 u_xx + a u_x at x_P
+    dofs, N, N1, N2, N_L, N1_L, N_LL = point_basis(ops.mesh, L2e, x_P)
+    D_v = (N @ qdd[dofs] + (2.0 * v_B * N_L + 2.0 * v * N1) @ qd[dofs]
+           + (v_B * v_B * N_LL + a_B * N_L + 2.0 * v * v_B * N1_L + v * v * N2 + a * N1) @ q[dofs])
+    m_P = p["m_P"]
+    return F + flexible[0] + m_P * D_v, M + flexible[1] + m_P * x_P * D_v
