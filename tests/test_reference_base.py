@@ -158,7 +158,7 @@ def test_the_force_on_the_base_is_the_weight_plus_the_momentum_rate(v_P, v_B, L2
     momenta, flexible = [_transverse_momentum(run)], [outputs(run)["F_root"] - run.p["g"] * 1801.7]
     for k in range(steps):
         a_base = math.sin(2 * math.pi * 3 * k * h)
-        advance(run, h, v_P, v_B, BaseState(a=a_base))
+        advance(run, h, v_P, v_B, base_in=BaseState(a=a_base))
         o = outputs(run)
         momenta.append(_transverse_momentum(run))
         flexible.append(o["F_root"] - o["m_boom"] * (run.p["g"] + a_base))
