@@ -139,7 +139,9 @@ def _vehicle_parser(sub):
                                        "strategy), wheel loads and the explicit exchange's stability")
     _common(p)
     p.set_defaults(out=f"{DEFAULT_OUT}/vehicle")
-    p.add_argument("--step", type=float, default=DEFAULT_STEP, help=f"communication step [s] (default {DEFAULT_STEP:g})")
+    p.add_argument("--step", type=_milliseconds, default=DEFAULT_STEP, metavar="MS",
+                   help=f"communication step of the explicit exchange [ms] (default {DEFAULT_STEP * 1e3:g}), "
+                        "in milliseconds like the other commands' --step")
     p.add_argument("--coupling", choices=COUPLINGS, default=COUPLINGS[0],
                    help=f"how the boom's loads reach the chassis (default {COUPLINGS[0]}; see docs/vehicle.md)")
     chassis = Chassis()
