@@ -3,11 +3,11 @@
 # fmu_history: the same fmi2 calls on any platform's binary, as a CSV history;
 # built here and in the win64 tree (run under Wine by tests/test_fmu_win64.py).
 if(WIN32)
-  add_executable(fmu_history fmu_history.cpp fmu_library_win32.cpp)
+  add_executable(fmu_history fmu_history.cpp fmu_library_win32.cpp fmu_library_entries.cpp)
   # A console program that needs no MinGW DLL next to it under Wine.
   target_link_options(fmu_history PRIVATE -static)
 else()
-  add_executable(fmu_history fmu_history.cpp fmu_library.cpp)
+  add_executable(fmu_history fmu_history.cpp fmu_library.cpp fmu_library_entries.cpp)
   target_link_libraries(fmu_history PRIVATE ${CMAKE_DL_LIBS})
 endif()
 target_include_directories(fmu_history PRIVATE "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
@@ -20,7 +20,7 @@ endif()
 
 # fmu_driver, a dlopen master: threads, allocation cycles and the C-level
 # contract (NULL pointers, foreign handles), registered with ctest.
-add_executable(fmu_driver driver.cpp fmu_library.cpp)
+add_executable(fmu_driver driver.cpp fmu_library.cpp fmu_library_entries.cpp)
 target_include_directories(fmu_driver PRIVATE
   "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
 target_include_directories(fmu_driver SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")

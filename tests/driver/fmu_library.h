@@ -39,6 +39,12 @@ struct FmuLibrary {
     fmi2SetRealInputDerivativesTYPE* SetRealInputDerivatives = nullptr;
     fmi2DoStepTYPE* DoStep = nullptr;
     fmi2GetRealStatusTYPE* GetRealStatus = nullptr;
+
+    // The platform's symbol lookup: the address of `name` in `handle`, or null.
+    using Lookup = void* (*)(void* handle, const char* name);
+
+private:
+    void bind_entry_points(Lookup lookup);  // throws std::runtime_error naming a missing symbol
 };
 
 }  // namespace driver
