@@ -29,6 +29,7 @@ add_custom_command(
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/gen_model_description.py"
           "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB3_MODEL_DESCRIPTION}"
   DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/gen_model_description.py"
+          "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
   COMMENT "Generating the FMI 3.0 modelDescription.xml from the FMI 2.0 one"
   VERBATIM)
 add_custom_command(

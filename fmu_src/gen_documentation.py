@@ -17,10 +17,9 @@ import argparse
 import html
 import os
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 
-from gen_value_refs import XmlError, read_model_description
+from gen_value_refs import XmlError, read_model_description, write_atomically
 
 # How each binary is built and tested here; a platform not named here has
 # none in the FMU and is built from sources/.
@@ -179,20 +178,6 @@ its copyright statement with the licence texts, <a href="licenses/Eigen-copyrigh
 </body>
 </html>
 """
-
-
-def write_atomically(path, text):
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".index.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def main(argv):

@@ -228,12 +228,17 @@ def render(md, source_name):
 
 
 def write_atomically(path, text):
+    """Write `text` to `path` under a temporary name in the same folder and rename
+    it over the target, so that no reader (the build, a test) sees half a file.
+    The other generators of the build use this one too."""
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".value_refs.", suffix=".tmp")
+    stem = os.path.splitext(os.path.basename(path))[0]
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{stem}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w") as f:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
+        os.chmod(tmp, 0o644)  # mkstemp's 0600 would travel into the FMU's zip entries
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

@@ -20,9 +20,12 @@ The output is written to a temporary name and renamed.
 
 import os
 import sys
-import tempfile
 import uuid
 import xml.etree.ElementTree as ET
+
+# The FMI 2.0 generators beside this folder: one atomic write for every generated file.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from gen_value_refs import write_atomically  # noqa: E402
 
 TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
 
@@ -193,20 +196,6 @@ def convert(fmi2_root):
         for vr in arrays:
             sub(structure, fmi3_tag, [("valueReference", vr)] + ([("dependencies", "")] if kind == "Outputs" else []))
     return root
-
-
-def write_atomically(path, text):
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".modelDescription.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def main(argv):
