@@ -52,11 +52,6 @@ def shaper_impulses(kind, frequency, zeta=0.0):
     return [(k * half_period, w / total) for k, w in enumerate(weights)]
 
 
-def shaper_length(kind, frequency, zeta=0.0):
-    """Time from the first to the last impulse of the shaper."""
-    return shaper_impulses(kind, frequency, zeta)[-1][0]
-
-
 def linear_transition(duration):
     _check_duration(duration)
     return [(0.0, 0.0), (duration, 1.0)]
