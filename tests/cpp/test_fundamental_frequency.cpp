@@ -1,4 +1,5 @@
-// f1 by inverse iteration against Eigen's generalized eigensolver.
+// f1's secular equation and the bending solve of u_static against Eigen's
+// dense generalized eigensolver and LDLT factorization.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,25 +10,46 @@
 namespace tb {
 namespace {
 
+const BeamSegments kSegments{10.7, 85.0, 3.5e7, 46.0, 3.5e7};
+
 TEST(FundamentalFrequency, MatchesTheGeneralizedEigensolver) {
-    const BeamSegments seg{10.7, 85.0, 3.5e7, 46.0, 3.5e7};
     for (int n : {1, 4, 8, 16})
         for (double L : {0.5, 4.0, 9.3})
-            for (double xP : {0.0, 2.0, 10.7, 10.7 + L}) {
-                const BasisAtLength b = basis_at_length(seg, L, n);
-                const LengthTerms t = length_terms(seg, 10.7, b);
-                const Vec U = point_terms(seg, b, xP).U;
-                for (double mP : {0.0, 400.0, 5000.0}) {
+            // At the root (no mass on the modes), inside both beams, at the joint and at the tip.
+            for (double xP : {0.0, 2.0, 10.7, 10.7 + 0.5 * L, 10.7 + L}) {
+                const BasisAtLength b = basis_at_length(kSegments, L, n);
+                const LengthTerms t = length_terms(kSegments, 10.7, b);
+                const Vec U = point_terms(kSegments, b, xP).U;
+                for (double mP : {0.0, 400.0, 5000.0, 1e6}) {
                     Mat M = t.Mb;
                     M.noalias() += t.m_e * t.UJ * t.UJ.transpose() + mP * U * U.transpose();
                     Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(t.Kb, M, Eigen::EigenvaluesOnly);
                     // The symmetric eigensolver's error bound, eps ||K|| (times a small
                     // constant), relative to the lowest eigenvalue.
                     const double bound = 50.0 * 2.2e-16 * t.Kb.diagonal().maxCoeff() / ges.eigenvalues()[0];
-                    EXPECT_NEAR(lowest_eigenvalue(t.Kb, M) / ges.eigenvalues()[0], 1.0, std::max(bound, 1e-13))
+                    const double w2 = lowest_eigenvalue(LoadedModes{t.Kb, M, t.UJ, t.m_e, U, mP});
+                    EXPECT_NEAR(w2 / ges.eigenvalues()[0], 1.0, std::max(bound, 1e-13))
                         << "n " << n << " L2e " << L << " x_P " << xP << " m_P " << mP;
                 }
             }
+}
+
+TEST(FundamentalFrequency, NoMassGivesTheBareFirstMode) {
+    const BasisAtLength b = basis_at_length(kSegments, 4.0, 8);
+    const LengthTerms t = length_terms(kSegments, 10.7, b);
+    const Vec zero = Vec::Zero(8);
+    const double w2 = lowest_eigenvalue(LoadedModes{t.Kb, t.Mb, zero, 0.0, zero, 0.0});
+    EXPECT_NEAR(w2 / (t.omega[0] * t.omega[0]), 1.0, 1e-13);
+}
+
+TEST(BendingSolve, MatchesTheFactorization) {
+    for (double L : {0.5, 4.0, 9.3}) {
+        const BasisAtLength b = basis_at_length(kSegments, L, 8);
+        const LengthTerms t = length_terms(kSegments, 10.7, b);
+        const Vec F = -9.81 * (t.fb + t.m_e * t.UJ);
+        const Vec exact = t.Kb.ldlt().solve(F);
+        EXPECT_LE((solve_bending(t.Kb, F) - exact).norm(), 1e-14 * exact.norm()) << "L2e " << L;
+    }
 }
 
 }  // namespace

@@ -14,6 +14,17 @@
 #include "newmark.h"
 
 namespace tb TB_HIDDEN {
+namespace {
+// Formats the parts as an ostream does, only when there is something to say:
+// an ostringstream made for every communication step cost about as much as
+// the point terms of one internal step.
+template <typename... Parts>
+void append(std::string& text, const Parts&... parts) {
+    std::ostringstream o;
+    (o << ... << parts);
+    text += o.str();
+}
+}  // namespace
 
 struct BeamModel::Impl {
     Parameters p;
@@ -133,13 +144,14 @@ struct BeamModel::Impl {
         o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
         // Gravity alone (docs/model.md#base-coupling): u_dyn then holds the response to the base's motion too.
         const Vec F_gravity = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
-        o.u_static = lt.Ut.dot(lt.Kb.ldlt().solve(F_gravity));
+        o.u_static = lt.Ut.dot(solve_bending(lt.Kb, F_gravity));
         o.u_dyn = o.u_tip - o.u_static;
         o.u_P = pt.U.dot(nm.q);
         o.x_P = drive.x_P;
         o.L2e = drive.L2e;
         o.L_tip = p.L1 + drive.L2e;
-        o.f1 = std::sqrt(std::max(0.0, lowest_eigenvalue(lt.Kb, sys.M))) / (2.0 * std::acos(-1.0));
+        const double w2 = lowest_eigenvalue(LoadedModes{lt.Kb, sys.M, lt.UJ, lt.m_e, pt.U, p.m_P});
+        o.f1 = std::sqrt(std::max(0.0, w2)) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
         loads_on_base(o);
@@ -197,7 +209,7 @@ struct BeamModel::Impl {
         const BaseMotion base0 = base;
         const Outputs out0 = out;
         const long n_steps = std::max(1L, static_cast<long>(std::ceil(h / p.dt - 1e-9)));
-        std::ostringstream msg;
+        std::string msg;
         double tau_prev = 0.0;
         for (long k = 0; k < n_steps; ++k) {
             const double tau_next = (k == n_steps - 1) ? h : (k + 1) * p.dt;
@@ -210,13 +222,13 @@ struct BeamModel::Impl {
             const DriveStep ds = drive_step(drive, vP, vB, hk, lim);
             if (ds.extension_stop_hit) {
                 rep.end_stop_hit = true;
-                msg << "extension reached its end stop at t = " << t_next << " s (L2e = " << ds.next.L2e
-                    << " m, allowed [" << lim.L2e_min << ", " << lim.L2e_max << "]); v_B held at 0. ";
+                append(msg, "extension reached its end stop at t = ", t_next, " s (L2e = ", ds.next.L2e, " m, allowed [",
+                       lim.L2e_min, ", ", lim.L2e_max, "]); v_B held at 0. ");
             }
             if (ds.mass_stop_hit) {
                 rep.end_stop_hit = true;
-                msg << "the mass reached the end of the boom at t = " << t_next << " s (x_P = " << ds.next.x_P
-                    << " m, allowed [0, " << p.L1 + ds.next.L2e << "]); v_P held at 0. ";
+                append(msg, "the mass reached the end of the boom at t = ", t_next, " s (x_P = ", ds.next.x_P,
+                       " m, allowed [0, ", p.L1 + ds.next.L2e, "]); v_P held at 0. ");
             }
             if (ds.crossed_joint && ds.joint_step != 0.0) {
                 rep.joint_impulse_crossed = true;
@@ -254,7 +266,7 @@ struct BeamModel::Impl {
         t = tc + h;
         last_inputs = in;
         update_outputs();
-        rep.message = msg.str();
+        rep.message = msg;
         return rep;
     }
 };

@@ -1,5 +1,5 @@
 // f1 of docs/model.md#outputs: the lowest natural frequency of K_bend x = w^2 M x
-// with m_e and m_P, once per communication step.
+// with m_e and m_P, and the static solve of u_static, once per communication step.
 #pragma once
 
 #include "hidden_symbols.h"
@@ -7,12 +7,32 @@
 
 namespace tb TB_HIDDEN {
 
-// Lowest eigenvalue w^2 of Kb x = w^2 M x (Kb, M symmetric positive definite).
-// Inverse iteration from the first bare mode, which dominates the loaded first
-// mode: the error falls by (w1/w2)^2 ~ 0.04 per iteration here, and the start
-// does not depend on history, so a restored run gives the same bits. The
-// result is confirmed by the inertia of Kb - w^2 (1 + 1e-9) M (exactly one
-// eigenvalue below); if that fails the full generalized eigensolver answers.
-double lowest_eigenvalue(const Mat& Kb, const Mat& M);
+// The loaded boom's mass matrix in the bare stepped beam's modes
+// (docs/model.md#galerkin): the modes are K_bend- and mass-orthonormal, so
+// K_bend = diag(w_i^2) and M = I + m_e U_J U_J^T + m_P U U^T, a rank-2
+// update of the identity, to rounding.
+struct LoadedModes {
+    const Mat& Kb;   // K_bend
+    const Mat& M;    // the full mass matrix, as assembled
+    const Vec& UJ;   // the modes at the joint x = L1, carrying m_e
+    double m_e;
+    const Vec& U;    // the modes at the mass
+    double m_P;
+};
+
+// Lowest eigenvalue w^2 of Kb x = w^2 M x. The structure above makes it the
+// smallest root of a 2 x 2 secular equation below the lowest bare w_i^2: a
+// handful of Newton steps on n terms each, where a dense solve needs
+// factorizations. The root's eigenvector then gives the Rayleigh quotient of
+// the full Kb and M, so that the result is that of the matrices as assembled
+// (Kb and M off the structure by rounding change it at second order only).
+// Nothing depends on history: a restored run gives the same bits. Should the
+// iteration fail (not finite, no convergence), the dense generalized
+// eigensolver answers.
+double lowest_eigenvalue(const LoadedModes& m);
+
+// x = Kb^-1 F for K_bend diagonal to rounding: the diagonal solve and one
+// step of iterative refinement with the full Kb.
+Vec solve_bending(const Mat& Kb, const Vec& F);
 
 }  // namespace tb
