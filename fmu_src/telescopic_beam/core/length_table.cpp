@@ -205,7 +205,10 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         build_grid(h);
         error = grid_deviation(kGridChecks);
         grid_error_ = *std::max_element(error.begin(), error.end());
-        if (grid_error_ < kGridTolerance) return;
+        if (grid_error_ < kGridTolerance) {
+            build_load_grid();
+            return;
+        }
         for (std::size_t p = 0; p < h.size(); ++p)
             if (error[p] >= kGridTolerance) h[p] *= 0.5;
     }
@@ -275,6 +278,8 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
 void LengthTable::drop_grid() {
     grid_.clear();
     grid_.shrink_to_fit();
+    load_grid_.clear();
+    load_grid_.shrink_to_fit();
     grid_panels_.clear();
     grid_error_ = 0.0;
 }
@@ -320,6 +325,38 @@ void LengthTable::build_grid(const std::vector<double>& h) {
     }
 }
 
+void LengthTable::build_load_grid() {
+    // The loads ride on the grid the steps' terms chose (their agreement with
+    // direct evaluation is held by the tests), where the memory cap leaves
+    // room for them; elsewhere the outputs keep interpolating the panels.
+    const std::size_t lw = packed_load_width(n_), rows = grid_.size() / (2 * width_);
+    if ((grid_.size() + rows * 2 * lw) * sizeof(double) > kMaxGridBytes) return;
+    load_grid_.resize(rows * 2 * lw);
+    for (std::size_t p = 0; p < lo_.size(); ++p) {
+        const GridPanel& g = grid_panels_[p];
+        Eigen::MatrixXd W(kNodes, g.cells + 1);
+        for (std::size_t c = 0; c <= g.cells; ++c)
+            barycentric_weights(lo_[p], hi_[p], std::min(g.lo + c * g.h, hi_[p]), W.col(c).data());
+        Eigen::MatrixXd D1, D2;
+        ChebyshevPanel{lo_[p], hi_[p], kNodes}.differentiation(D1, D2);
+        const Eigen::Map<const Eigen::MatrixXd> F(load_samples_.data() + p * kNodes * lw, lw, kNodes);
+        Eigen::Map<Eigen::MatrixXd> G(load_grid_.data() + g.offset / width_ * lw, 2 * lw, g.cells + 1);
+        G.topRows(lw).noalias() = F * W;
+        G.bottomRows(lw).noalias() = (F * D1.transpose()) * W;
+    }
+}
+
+LengthTable::HermiteCell LengthTable::hermite_cell(const GridPanel& g, double L2e) {
+    const double L = std::min(std::max(L2e, g.lo), g.lo + g.cells * g.h);
+    const double u = (L - g.lo) / g.h;
+    HermiteCell c;
+    c.k = std::min(g.cells - 1, static_cast<std::size_t>(u));
+    const double t = u - c.k, t2 = t * t, t3 = t2 * t;
+    // Cubic Hermite basis on the cell [L_k, L_k+1] (derivatives scaled by h).
+    c.h00 = 2 * t3 - 3 * t2 + 1, c.h10 = (t3 - 2 * t2 + t) * g.h, c.h01 = -2 * t3 + 3 * t2, c.h11 = (t3 - t2) * g.h;
+    return c;
+}
+
 void LengthTable::barycentric_weights(double lo, double hi, double L, double* weights) {
     const double s = 2.0 * (L - lo) / (hi - lo) - 1.0;  // position in the panel, [-1, 1]
     double denom = 0.0;
@@ -361,18 +398,18 @@ std::vector<double> LengthTable::sample_panel(double lo, double hi, std::vector<
 void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
     if (grid_panels_.empty()) return evaluate_panels(L2e, basis, terms);
     const GridPanel& g = grid_panels_[panel_of(L2e)];
-    const double L = std::min(std::max(L2e, g.lo), g.lo + g.cells * g.h);
-    const double u = (L - g.lo) / g.h;
-    const std::size_t k = std::min(g.cells - 1, static_cast<std::size_t>(u));
-    const double t = u - k, t2 = t * t, t3 = t2 * t;
-    // Cubic Hermite basis on the cell [L_k, L_k+1] (derivatives scaled by h).
-    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * g.h, h01 = -2 * t3 + 3 * t2,
-                 h11 = (t3 - t2) * g.h;
-    const double* a = grid_.data() + g.offset + k * 2 * width_;
+    const HermiteCell c = hermite_cell(g, L2e);
+    const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
+    const double* a = grid_.data() + g.offset + c.k * 2 * width_;
     const double* b = a + 2 * width_;
     const std::size_t w = width_;
-    auto hermite = [&](std::size_t from, std::size_t size, double* dst) {
-        for (std::size_t j = from; j < from + size; ++j) *dst++ = h00 * a[j] + h10 * a[w + j] + h01 * b[j] + h11 * b[w + j];
+    // The table and the terms never overlap: said so, the loop runs on vector registers.
+    auto hermite = [&](std::size_t from, std::size_t size, double* __restrict dst) {
+        const double* __restrict fa = a + from;
+        const double* __restrict da = a + w + from;
+        const double* __restrict fb = b + from;
+        const double* __restrict db = b + w + from;
+        for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
     };
     const std::size_t jets = 27 * static_cast<std::size_t>(n_);
     double modes[27 * kMaxModes];
@@ -397,6 +434,19 @@ void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms&
 
 void LengthTable::evaluate_loads(double L2e, LoadTerms& loads) const {
     const std::size_t p = panel_of(L2e);
+    if (!load_grid_.empty()) {
+        const GridPanel& g = grid_panels_[p];
+        const HermiteCell c = hermite_cell(g, L2e);
+        const std::size_t lw = packed_load_width(n_);
+        const double* __restrict fa = load_grid_.data() + g.offset / width_ * lw + c.k * 2 * lw;
+        const double* __restrict da = fa + lw;
+        const double* __restrict fb = fa + 2 * lw;
+        const double* __restrict db = fa + 3 * lw;
+        double flat[packed_load_width(kMaxModes)];
+        for (std::size_t j = 0; j < lw; ++j) flat[j] = c.h00 * fa[j] + c.h10 * da[j] + c.h01 * fb[j] + c.h11 * db[j];
+        unpack_load_data(flat, n_, std::min(std::max(L2e, lo_[p]), hi_[p]), loads);
+        return;
+    }
     const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
     const std::size_t w = packed_load_width(n_);
     double weights[kNodes];

@@ -51,11 +51,13 @@ public:
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
-    // The load integrals, from the same panels (no grid: they are needed once
-    // per communication step, where 16 x width costs nothing). The panels are
-    // chosen on the assembled system alone, as before the loads existed, so
-    // that the steps interpolate exactly what they did; the loads' own
-    // agreement with direct evaluation is held by the table's tests.
+    // The load integrals, once per communication point: cubic Hermite on the
+    // steps' grid where the memory cap leaves room for them, else the panels
+    // (16 x width, six times the Hermite's cost: at 1 ms communication steps
+    // it was a seventh of the whole). The panels and the grid are chosen on
+    // the assembled system alone, as before the loads existed, so that the
+    // steps interpolate exactly what they did; the loads' own agreement with
+    // direct evaluation is held by the table's tests.
     void evaluate_loads(double L2e, LoadTerms& loads) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }
@@ -63,7 +65,8 @@ public:
     // Finest and coarsest grid spacing over the panels (0 without a grid).
     double finest_spacing() const;
     double coarsest_spacing() const;
-    std::size_t grid_bytes() const { return grid_.size() * sizeof(double); }
+    bool has_load_grid() const { return !load_grid_.empty(); }  // false: the loads use the panels
+    std::size_t grid_bytes() const { return (grid_.size() + load_grid_.size()) * sizeof(double); }
     double grid_error() const { return grid_error_; }  // on the checked cell midpoints
     // Largest estimated interpolation error of the kept panels.
     double estimated_error() const { return estimated_error_; }
@@ -104,6 +107,7 @@ private:
     // The panel's node samples; with `loads`, the load integrals at the same nodes too.
     std::vector<double> sample_panel(double lo, double hi, std::vector<double>* loads) const;
     void build_grid(const std::vector<double>& spacing);  // one spacing per panel
+    void build_load_grid();  // the load integrals on the accepted grid
     void drop_grid();
     // Largest deviation of each panel's grid from the panel at about `checks`
     // cell midpoints spread over all panels (0: every cell midpoint).
@@ -125,6 +129,12 @@ private:
     };
     std::vector<GridPanel> grid_panels_;  // parallel to lo_, hi_
     std::vector<double> grid_;  // per panel: [point][value row, derivative row] each width_
+    std::vector<double> load_grid_;  // the same points, rows of packed_load_width(n_)
+    struct HermiteCell {
+        std::size_t k = 0;                             // the cell [L_k, L_k+1] of a grid panel
+        double h00 = 0.0, h10 = 0.0, h01 = 0.0, h11 = 0.0;  // its cubic Hermite weights at L2e
+    };
+    static HermiteCell hermite_cell(const GridPanel& g, double L2e);
     double grid_error_ = 0.0;
 };
 
