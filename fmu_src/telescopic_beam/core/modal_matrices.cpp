@@ -2,6 +2,33 @@
 #include "modal_matrices.h"
 
 namespace tb TB_HIDDEN {
+namespace {
+
+// Column j of the L2e-only matrices, and the modes at the joint and at the mass.
+struct ColumnTerms {
+    const double *Mb, *Kb, *S1, *S2, *G1, *G2, *G3, *UJ, *U;
+};
+// What multiplies them in column j of M, C and K.
+struct ColumnWeights {
+    double mJ, mU;                  // M: m_e U_J[j], m_P U[j]
+    double S1, G1, cJ, cP;          // C
+    double S2, aB, G2, G3, kJ, kP;  // K (aB weighs S1 + G1)
+};
+
+// One column of M, C and K in one pass. Separate arrays, said so with
+// __restrict: the loop then runs on vector registers, which it did not inline.
+void assemble_column(Eigen::Index n, const ColumnTerms& t, const ColumnWeights& w, double* __restrict M,
+                     double* __restrict C, double* __restrict K) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double uJ = t.UJ[i], u = t.U[i];
+        M[i] = t.Mb[i] + uJ * w.mJ + u * w.mU;
+        C[i] = w.S1 * t.S1[i] + w.G1 * t.G1[i] + uJ * w.cJ + u * w.cP;
+        K[i] = t.Kb[i] + w.S2 * t.S2[i] + w.aB * (t.S1[i] + t.G1[i]) + w.G2 * t.G2[i] + w.G3 * t.G3[i] + uJ * w.kJ +
+               u * w.kP;
+    }
+}
+
+}  // namespace
 
 void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
                      ModalSystem& s) {
@@ -31,21 +58,13 @@ void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo
     s.M.resize(n, n);
     s.C.resize(n, n);
     s.K.resize(n, n);
-    // Column-major n x n, none overlapping: said so, the inner loop runs on vector registers.
-    double* __restrict M = s.M.data();
-    double* __restrict C = s.C.data();
-    double* __restrict K = s.K.data();
-    const double *Mb = t.Mb.data(), *Kb = t.Kb.data(), *S1 = t.S1.data(), *S2 = t.S2.data();
-    const double *G1 = t.G1.data(), *G2 = t.G2.data(), *G3 = t.G3.data();
-    const double *UJ = t.UJ.data(), *U = p.U.data();
+    const double* UJ = t.UJ.data();
+    const double* U = p.U.data();
     for (Eigen::Index j = 0; j < n; ++j) {
-        const double mJ = me * UJ[j], mU = mP * U[j], cj = cJ[j], cp = cP[j], kj = kJ[j], kp = kP[j];
-        for (Eigen::Index i = 0; i < n; ++i) {
-            const Eigen::Index e = j * n + i;
-            M[e] = Mb[e] + UJ[i] * mJ + U[i] * mU;
-            C[e] = c_S1 * S1[e] + c_G1 * G1[e] + UJ[i] * cj + U[i] * cp;
-            K[e] = Kb[e] + vB2 * S2[e] + aB * (S1[e] + G1[e]) + k_G2 * G2[e] + k_G3 * G3[e] + UJ[i] * kj + U[i] * kp;
-        }
+        const ColumnTerms c{t.Mb.col(j).data(), t.Kb.col(j).data(), t.S1.col(j).data(), t.S2.col(j).data(),
+                            t.G1.col(j).data(), t.G2.col(j).data(), t.G3.col(j).data(), UJ, U};
+        const ColumnWeights wt{me * UJ[j], mP * U[j], c_S1, c_G1, cJ[j], cP[j], vB2, aB, k_G2, k_G3, kJ[j], kP[j]};
+        assemble_column(n, c, wt, s.M.col(j).data(), s.C.col(j).data(), s.K.col(j).data());
     }
     if (lc.zeta > 0.0) s.C.diagonal() += (2.0 * lc.zeta) * t.omega;
 

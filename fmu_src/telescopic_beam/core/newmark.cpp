@@ -7,6 +7,12 @@
 namespace tb TB_HIDDEN {
 namespace {
 
+// y -= a x over two distinct columns, said so with __restrict so that the
+// elimination's inner loop runs on vector registers.
+void subtract_scaled(Eigen::Index n, double a, const double* __restrict x, double* __restrict y) {
+    for (Eigen::Index i = 0; i < n; ++i) y[i] -= x[i] * a;
+}
+
 // Gaussian elimination with partial pivoting on A x = rhs, in place (A is
 // overwritten, rhs becomes x). The same arithmetic as an LU with partial
 // pivoting, without the factor kept: at n <= 16 Eigen's dynamic-size LU
@@ -23,10 +29,7 @@ void solve_in_place(Mat& A, Vec& rhs) {
         }
         const double inv = 1.0 / A(k, k);
         for (Eigen::Index i = k + 1; i < n; ++i) A(i, k) *= inv;
-        for (Eigen::Index j = k + 1; j < n; ++j) {
-            const double akj = A(k, j);
-            for (Eigen::Index i = k + 1; i < n; ++i) A(i, j) -= A(i, k) * akj;
-        }
+        for (Eigen::Index j = k + 1; j < n; ++j) subtract_scaled(n - k - 1, A(k, j), &A(k + 1, k), &A(k + 1, j));
         for (Eigen::Index i = k + 1; i < n; ++i) rhs[i] -= A(i, k) * rhs[k];
     }
     for (Eigen::Index k = n - 1; k >= 0; --k) {
