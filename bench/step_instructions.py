@@ -40,8 +40,13 @@ def _instructions(driver, snapshot, n_modes, t_end, communication):
     return int(collected[0].split(":")[1].strip())
 
 
+# The driver runs a warm-up run before its repetitions (bench/step_cost.cpp):
+# with one repetition, each count covers two runs.
+RUNS_PER_CALL = 2
+
+
 def per_step(driver, snapshot, n_modes, communication):
-    steps = round(T_END / step_cost.DT)
+    steps = RUNS_PER_CALL * round(T_END / step_cost.DT)
     longer = _instructions(driver, snapshot, n_modes, 2 * T_END, communication)
     return (longer - _instructions(driver, snapshot, n_modes, T_END, communication)) / steps
 
