@@ -71,7 +71,7 @@ def build_parser():
     _common(p, fmu=False, windows=False)
     p = sub.add_parser("validate", help="FMU against the reference solver and the paper's claims; writes report.md")
     _common(p)
-    p.add_argument("--workers", type=int, default=None, help="worker processes (default: one per core)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: one per core; 0: serial)")
     _step(p)
     p.add_argument("--fmu3", default=DEFAULT_FMU3,
                    help=f"FMI 3.0 FMU whose Table 1 runs are compared with --fmu's (default {DEFAULT_FMU3}; "
@@ -169,7 +169,7 @@ def _vehicle_parser(sub):
                         "demo's sweep grid, SWEEP-FASTEST,-2,-0.5,18.5,15.5,18.5)")
     p.add_argument("--zeta", type=float, default=DEFAULT_ZETA,
                    help=f"the boom's modal damping ratio in these runs (default {DEFAULT_ZETA:g}; see docs/vehicle.md)")
-    p.add_argument("--workers", type=int, default=None, help="worker processes (default: one per core)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: one per core; 0: serial)")
 
 
 def _sweep_parser(sub):

@@ -10,6 +10,8 @@ what it is; the jobs put the results back in their own order.
 import multiprocessing
 import os
 
+from harness.errors import HarnessError
+
 
 def default_workers():
     """The cores this process may use (its CPU affinity: a container's or a
@@ -21,5 +23,41 @@ def default_workers():
 
 
 def process_pool(workers=None):
-    """A pool of `workers` forked processes (default: one per core)."""
-    return multiprocessing.get_context("fork").Pool(workers or default_workers())
+    """A pool of `workers` forked processes (None: one per core; 0: the runs in
+    this process, one after the other, as the sweep's and the planner's
+    --workers 0 do)."""
+    if workers is None:
+        workers = default_workers()
+    if workers < 0:
+        raise HarnessError(f"--workers must be 0 (serial) or more, got {workers}")
+    if workers == 0:
+        return SerialPool()
+    return multiprocessing.get_context("fork").Pool(workers)
+
+
+class _Done:
+    """What apply_async returns: the result, computed already."""
+
+    def __init__(self, value):
+        self._value = value
+
+    def get(self, timeout=None):
+        return self._value
+
+
+class SerialPool:
+    """The part of multiprocessing.Pool the jobs use, run in this process."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def imap(self, func, iterable):
+        return map(func, iterable)
+
+    imap_unordered = imap
+
+    def apply_async(self, func, args=(), kwds=None):
+        return _Done(func(*args, **(kwds or {})))
