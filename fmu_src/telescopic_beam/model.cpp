@@ -92,6 +92,7 @@ void write_integrator(ByteWriter& w, const tb::IntegratorState& s) {
     write_inputs(w, s.last_inputs);
     w.boolean(s.extension_stopped);
     w.boolean(s.mass_stopped);
+    for (double x : {s.axial.sum.N_root, s.axial.sum.F_drive_P, s.axial.sum.F_drive_B, s.axial.span}) w.f64(x);
 }
 
 void read_parameters(ByteReader& r, tb::Parameters& p) {
@@ -153,6 +154,10 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
     read_inputs(r, s.last_inputs);
     s.extension_stopped = r.boolean();
     s.mass_stopped = r.boolean();
+    for (double* x : {&s.axial.sum.N_root, &s.axial.sum.F_drive_P, &s.axial.sum.F_drive_B, &s.axial.span}) {
+        *x = r.f64();
+        if (r.ok() && !std::isfinite(*x)) r.fail("an axial impulse or its interval is not finite");
+    }
     if (!r.ok()) return;
     // The same ranges as tb::BeamModel::restore, checked here already so that
     // fmi2DeSerializeFMUstate rejects such bytes instead of fmi2SetFMUstate.
@@ -160,6 +165,8 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
         r.fail("L2e = " + std::to_string(s.L2e) + " is outside [L2e_min, L2e_max]");
     else if (!(s.x_P >= 0.0 && s.x_P <= p.L1 + s.L2e))
         r.fail("x_P = " + std::to_string(s.x_P) + " is off the boom");
+    else if (!(s.axial.span >= 0.0))
+        r.fail("the axial outputs' interval = " + std::to_string(s.axial.span) + " s is negative (allowed >= 0)");
 }
 
 std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {

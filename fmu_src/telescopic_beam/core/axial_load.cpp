@@ -24,4 +24,9 @@ AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMoti
     return out;
 }
 
+double first_moment(const Parameters& p, double L2e, double x_P) {
+    const double tip = p.L1 + L2e, overlap = p.L1 - p.L2 + L2e;
+    return p.rhoA1 * p.L1 * p.L1 / 2.0 + p.rhoA2 * (tip * tip - overlap * overlap) / 2.0 + p.m_P * x_P;
+}
+
 }  // namespace tb

@@ -25,4 +25,28 @@ struct AxialLoads {
 // configuration (the centripetal term of the whole boom).
 AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b, double S_root);
 
+// The first moment of the boom's mass about the root at (L2e, x_P)
+// (docs/model.md#base-coupling: S_root, the overlap included).
+double first_moment(const Parameters& p, double L2e, double x_P);
+
+// The axial loads' impulses since the outputs were last evaluated. A master
+// holds an output over its whole communication step, so the outputs are the
+// means over that interval, not the last internal step's values: within an
+// internal step the drives' accelerations are constant, so the mean is the
+// axial momentum's change over the interval divided by its length, and an
+// end stop's velocity step -v within one internal step passes the impulse
+// m v for any communication step (docs/model.md#axial-load).
+struct AxialImpulse {
+    AxialLoads sum;     // each internal step's loads times its length [N s]
+    double span = 0.0;  // the interval's length [s]; 0: no step since the last evaluation
+
+    void add(const AxialLoads& l, double h) {
+        sum.N_root += l.N_root * h;
+        sum.F_drive_P += l.F_drive_P * h;
+        sum.F_drive_B += l.F_drive_B * h;
+        span += h;
+    }
+    AxialLoads mean() const { return AxialLoads{sum.N_root / span, sum.F_drive_P / span, sum.F_drive_B / span}; }
+};
+
 }  // namespace tb

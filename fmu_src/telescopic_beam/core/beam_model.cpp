@@ -41,6 +41,7 @@ struct BeamModel::Impl {
     double a = 0.0;    // ground acceleration of the mass of the last internal step (for the loads)
     double a_P = 0.0;  // slope of v_P of the last internal step (for the drive forces)
     BaseMotion base;   // the base's motion applied at t
+    AxialImpulse axial;  // since the outputs were last evaluated: N_root, F_drive_P, F_drive_B are its means
     ModalSystem sys;
     PointTerms point;  // at the mass, of the last assembly
     Outputs out;
@@ -113,6 +114,7 @@ struct BeamModel::Impl {
         a = 0.0;
         a_P = 0.0;
         base = in.base;
+        axial = AxialImpulse{};
         const int n = p.n_modes;
         if (p.initial_state == InitialState::static_equilibrium) {
             // K_bend q0 = F (docs/model.md#time-integration and #base-coupling: F with the base's motion at t0)
@@ -155,11 +157,17 @@ struct BeamModel::Impl {
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
         loads_on_base(o);
-        const AxialLoads ax = axial_loads(p, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base, o.S_root);
+        const AxialLoads ax = axial.span > 0.0 ? axial.mean() : axial_loads_now();
         o.N_root = ax.N_root;
         o.F_drive_P = ax.F_drive_P;
         o.F_drive_B = ax.F_drive_B;
         out = o;
+    }
+
+    // The axial balances of the last internal step: its drive accelerations
+    // are constant over it, the configuration and the base's motion those at its end.
+    AxialLoads axial_loads_now() const {
+        return axial_loads(p, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base, first_moment(p, drive.L2e, drive.x_P));
     }
 
     // docs/model.md#base-coupling: the rigid inertia about the root, and F_root,
@@ -171,7 +179,7 @@ struct BeamModel::Impl {
         const double L1 = p.L1, Lt = L1 + drive.L2e, La = L1 - p.L2 + drive.L2e, xP = drive.x_P, mP = p.m_P;
         const double vB = drive.v_B, v = drive.v, aB = a_B;
         o.m_boom = p.rhoA1 * L1 + p.rhoA2 * p.L2 + mP;
-        o.S_root = p.rhoA1 * L1 * L1 / 2.0 + p.rhoA2 * (Lt * Lt - La * La) / 2.0 + mP * xP;
+        o.S_root = first_moment(p, drive.L2e, xP);
         o.J_root = p.rhoA1 * L1 * L1 * L1 / 3.0 + p.rhoA2 * (Lt * Lt * Lt - La * La * La) / 3.0 + mP * xP * xP;
         const double gz = p.g + base.a;
         // Rigid part: the uniform g + a_base, alpha_base x, and 2 omega_base w
@@ -208,6 +216,8 @@ struct BeamModel::Impl {
         const double aB0 = a_B, a0 = a, aP0 = a_P, t0 = t;
         const BaseMotion base0 = base;
         const Outputs out0 = out;
+        const AxialImpulse axial0 = axial;
+        axial = AxialImpulse{};  // the outputs were evaluated at tc
         const long n_steps = std::max(1L, static_cast<long>(std::ceil(h / p.dt - 1e-9)));
         std::string msg;
         double tau_prev = 0.0;
@@ -250,16 +260,19 @@ struct BeamModel::Impl {
                 base = base0;
                 t = t0;
                 out = out0;
+                axial = axial0;
                 assemble_at(drive, a_B, a, base);  // point terms, M and F of the kept state
                 rep.ok = false;
                 rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
                               " s; outputs keep their last finite values";
                 return rep;
             }
+            axial.add(axial_loads_now(), hk);
             tau_prev = tau_next;
             if (update != nullptr && k < n_steps - 1 && update->wants_outputs()) {
                 t = t_next;
                 update_outputs();
+                axial = AxialImpulse{};
                 update->step_finished(t_next);
             }
         }
@@ -327,6 +340,7 @@ IntegratorState BeamModel::state() const {
     s.qd.assign(m.nm.qd.data(), m.nm.qd.data() + m.nm.qd.size());
     s.qdd.assign(m.nm.qdd.data(), m.nm.qdd.data() + m.nm.qdd.size());
     s.last_inputs = m.last_inputs;
+    s.axial = m.axial;
     s.extension_stopped = m.drive.extension_stopped;
     s.mass_stopped = m.drive.mass_stopped;
     return s;
@@ -354,6 +368,11 @@ std::string BeamModel::restore(const IntegratorState& s) {
                      s.last_inputs.dbase.omega, s.last_inputs.dbase.alpha, s.last_inputs.dbase.ax,
                      s.last_inputs.dbase.theta})
         if (!std::isfinite(x)) return "state holds a non-finite time, velocity or acceleration";
+    const AxialImpulse& ai = s.axial;
+    if (!(std::isfinite(ai.sum.N_root) && std::isfinite(ai.sum.F_drive_P) && std::isfinite(ai.sum.F_drive_B) &&
+          std::isfinite(ai.span) && ai.span >= 0.0))
+        return "state holds a non-finite axial impulse or a negative or non-finite interval (span = " +
+               std::to_string(ai.span) + " s, allowed >= 0)";
     m.t = s.time;
     m.drive.L2e = s.L2e;
     m.drive.x_P = s.x_P;
@@ -370,6 +389,7 @@ std::string BeamModel::restore(const IntegratorState& s) {
     m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
     m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
     m.last_inputs = s.last_inputs;
+    m.axial = s.axial;
     m.assemble_at(m.drive, m.a_B, m.a, m.base);  // M, F and the point terms of the restored state
     m.update_outputs();
     return "";

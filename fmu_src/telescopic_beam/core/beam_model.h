@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "axial_load.h"
 #include "hidden_symbols.h"
 #include "modal_matrices.h"
 #include "parameters.h"
@@ -38,7 +39,11 @@ struct Outputs {
     double F_root = 0.0, M_root = 0.0;
     double m_boom = 0.0, S_root = 0.0, J_root = 0.0;
     // Rigid-body axial balances: the boom's axial force on the base along -x,
-    // the drives' forces on the mass and on the telescopic beam along +x [N].
+    // the drives' forces on the mass and on the telescopic beam along +x [N];
+    // means over the interval since the outputs were last evaluated (the last
+    // communication point or intermediate update), so that a master holding
+    // them over its step passes on the right impulse (docs/model.md#axial-load).
+    // Before the first step: the values at the start.
     double N_root = 0.0, F_drive_P = 0.0, F_drive_B = 0.0;
     bool on_telescopic = false;
     bool at_end_stop = false;
@@ -56,6 +61,7 @@ struct IntegratorState {
     BaseMotion base;                       // the base's motion applied at `time`
     std::vector<double> q, qd, qdd;
     DriveInputs last_inputs;               // inputs the previous step was driven with
+    AxialImpulse axial;                    // over the interval the axial outputs are the means of
     bool extension_stopped = false;        // L2e sits at an end stop
     bool mass_stopped = false;             // the mass sits at an end of the boom
 };
