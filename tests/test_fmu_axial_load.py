@@ -146,19 +146,90 @@ def test_N_root_is_the_rate_of_the_axial_momentum(new_slave):
     assert f"impulse m_P v_B = {impulse:.6f} N s along +x" in events[0]
 
 
+# ---------------------------------------------------------------- a sample-and-hold master
+
+def ax_base_held(t):
+    """ax_base in 10 ms pieces, so every H below holds the same values."""
+    return 0.5 if t < 0.5 - 1e-9 else -0.3
+
+
+@pytest.mark.parametrize("H", [1e-3, 5e-3, 10e-3])
+def test_held_N_root_passes_the_axial_momentum_change_for_any_step(new_slave, H):
+    # No input derivatives: each drive velocity is reached after the first
+    # internal step of the communication step, its ramp invisible to the point
+    # value of the last one. The means over the step pass sum N_root H =
+    # the axial momentum's change (from the velocities the test commands) +
+    # gravity's and the base's parts, minus the joint's impulse m_P v_B (an
+    # event), whatever H.
+    s = new_slave(logging_on=True)
+    s.fmu.setDebugLogging(True, ["logEvents"])
+    s.initialize(L2e0=L2E0, xP0=XP0, theta_base=THETA, ax_base=ax_base_held(0.0))
+    T = 1.0
+    impulse = {"N_root": 0.0, "F_drive_P": 0.0, "F_drive_B": 0.0}
+    for k in range(round(T / H)):
+        t = k * H
+        s.set(v_P=piecewise_linear(t, V_P), v_B=piecewise_linear(t, V_B), ax_base=ax_base_held(t))
+        s.fmu.doStep(t, H)
+        for name, value in zip(impulse, s.real(*impulse)):
+            impulse[name] += value * H
+    assert s.boolean("on_telescopic")
+    joint = M_P * 0.4  # v_B is held at 0.4 m/s while the mass crosses (at about 0.67 s)
+    events = [m for _, cat, m in s.messages if cat == "logEvents" and "impulse" in m]
+    assert len(events) == 1 and f"impulse m_P v_B = {joint:.6f} N s" in events[0]
+    # the velocities of the last command, set at T - H: v_B is still falling there
+    v_B_end, v_P_end = piecewise_linear(T - H, V_B), piecewise_linear(T - H, V_P)
+    base = M_BOOM * (0.5 * 0.5 - 0.3 * 0.5 + G * math.sin(THETA) * T)
+    momentum = M_2 * v_B_end + M_P * (v_P_end + v_B_end)  # from rest
+    assert impulse["N_root"] == pytest.approx(base + momentum - joint, rel=1e-10)
+    # the mass's own balance: its drive passes its momentum (less the joint's step)
+    along = M_P * (0.5 * 0.5 - 0.3 * 0.5 + G * math.sin(THETA) * T)
+    assert impulse["F_drive_P"] == pytest.approx(along + M_P * (v_P_end + v_B_end) - joint, rel=1e-10)
+
+
+@pytest.mark.parametrize("H", [1e-3, 5e-3, 10e-3])
+def test_an_end_stop_passes_its_impulse_to_a_held_exchange_for_any_step(new_slave, H):
+    # The extension runs into its stop L2e_max = 9.3 m at 0.5 m/s, the mass
+    # riding on the telescopic beam, base at rest: the stop takes the momentum
+    # (m_2 + m_P) v_B within one internal step. Held over H, N_root passes
+    # that impulse for every H: its largest value is the impulse over H (a
+    # point value would pass H/dt times the impulse, or nothing).
+    s = new_slave()
+    s.initialize(L2e0=9.0, xP0=15.0, v_B=0.5)
+    J = {"N_root": 0.0, "F_drive_P": 0.0, "F_drive_B": 0.0}
+    largest = 0.0
+    for k in range(round(0.7 / H)):
+        s.fmu.doStep(k * H, H)
+        values = s.real(*J)
+        for name, value in zip(J, values):
+            J[name] += value * H
+        largest = min(largest, values[0])
+    assert s.boolean("at_end_stop") and s.real("L2e") == 9.3
+    stop = (M_2 + M_P) * 0.5
+    assert (J["N_root"], J["F_drive_B"], J["F_drive_P"]) == pytest.approx((-stop, -stop, -M_P * 0.5), rel=1e-9)
+    assert largest == pytest.approx(-stop / H, rel=1e-9)
+
+
 def test_drive_forces_add_up_to_N_root(new_slave):
     # docs/model.md#axial-load: N_root is the constant beam's balance plus the
-    # drive forces' reactions on it, here with every axial term moving.
+    # drive forces' reactions on it, here with every axial term moving. The
+    # outputs are means over the step: in the step where the mass crosses the
+    # joint F_drive_P reacts on the constant beam for part of it only.
     s = new_slave()
     s.initialize(L2e0=L2E0, xP0=XP0, v_P=1.5, v_B=0.5, theta_base=0.2, ax_base=0.7, omega_base=0.1)
+    x_before, checked = XP0, 0
     for k in range(80):
         t = k * H
         s.set(v_B=0.5 - 0.8 * t, omega_base=0.1 + 0.2 * t)
         s.fmu.doStep(t, H)
         N, F_P, F_B, x_P = s.real("N_root", "F_drive_P", "F_drive_B", "x_P")
-        omega = 0.1 + 0.2 * t
+        crossing, x_before = (x_P > L1) != (x_before > L1), x_P
+        if crossing:
+            continue
+        omega = 0.1 + 0.2 * t  # held over the step
         constant_beam = RHOA1 * L1 * (0.7 + G * math.sin(0.2) - omega ** 2 * L1 / 2)
         assert N == pytest.approx(constant_beam + F_B + (F_P if x_P <= L1 else 0.0), rel=1e-11, abs=1e-9)
+        checked += 1
+    assert checked == 79
 
 
 def test_axial_inputs_are_continuous_inputs_with_derivatives_and_the_outputs_declared(model_description):
@@ -188,13 +259,18 @@ def test_axial_outputs_change_only_in_the_next_step(new_slave):
 
 
 def test_input_derivatives_of_the_axial_inputs_ramp_them(new_slave):
-    # ax_base rising at 4 m/s3 and theta_base at 0.5 rad/s over one step: the
-    # outputs see the values at its end.
+    # ax_base rising at 4 m/s3 and theta_base at 0.5 rad/s over one step: each
+    # internal step takes the base's motion at its end (docs/model.md#base-coupling),
+    # and the output is the mean over the step's 100 internal steps of 1 ms.
     s = new_slave()
-    s.initialize()
+    s.initialize(dt=1e-3)
     s.fmu.setRealInputDerivatives([s.vr["ax_base"], s.vr["theta_base"]], [1, 1], [4.0, 0.5])
     s.fmu.doStep(0.0, 0.1)
-    assert s.real("N_root") == pytest.approx(M_BOOM * (0.4 + G * math.sin(0.05)), rel=1e-12)
+    ends = np.arange(1, 101) * 1e-3
+    assert s.real("N_root") == pytest.approx(M_BOOM * np.mean(4.0 * ends + G * np.sin(0.5 * ends)), rel=1e-12)
+    # The continuous ramp's mean, to the right-end rule's bias: the slope times dt / 2.
+    exact = 4.0 * 0.1 / 2 + G * (1 - math.cos(0.05)) / (0.5 * 0.1)
+    assert abs(s.real("N_root") - M_BOOM * exact) <= M_BOOM * (4.0 + G * 0.5) * 1e-3 / 2
 
 
 def test_pitch_beyond_a_quarter_turn_is_logged_once_as_an_event(new_slave):

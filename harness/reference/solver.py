@@ -170,6 +170,10 @@ class Run:
     a_B: float = 0.0              # the drives' accelerations of the last step (the loads' D u)
     a: float = 0.0
     a_P: float = 0.0              # the slope of v_P of the last step (the drive forces)
+    # The axial loads' impulses [N s] over the last communication step and its length [s]:
+    # N_root, F_drive_P, F_drive_B are their means (docs/model.md#axial-load); span 0: the start.
+    axial_impulse: tuple = (0.0, 0.0, 0.0)
+    axial_span: float = 0.0
 
 
 def _total_load(run, F):
@@ -261,13 +265,18 @@ def newmark_step(run, h, v_P_in, v_B_in, base_in=AT_REST):
     run.q = q_pred + 0.25 * h * h * qdd1
     run.qd = qd_pred + 0.5 * h * qdd1
     run.qdd = qdd1
+    loads = axial_loads(run.p, drive, a_B, run.a_P, base_in)
+    run.axial_impulse = tuple(J + F * h for J, F in zip(run.axial_impulse, loads))
+    run.axial_span += h
 
 
 def advance(run, H, v_P_in, v_B_in, dv_P=0.0, dv_B=0.0, base_in=AT_REST, dbase=AT_REST):
     """Cover a communication step H with internal steps of dt, the last shortened.
     The drives at the end t of each internal step are v_in + dv (t - t_c), and
     the base inputs base_in + dbase (t - t_c): the inputs set at t_c with their
-    slopes (0: held), as the FMU applies them (docs/model.md#kinematics and #base-coupling)."""
+    slopes (0: held), as the FMU applies them (docs/model.md#kinematics and #base-coupling).
+    The axial outputs become the means over H: each internal step's loads times its length."""
+    run.axial_impulse, run.axial_span = (0.0, 0.0, 0.0), 0.0
     dt = run.p["dt"]
     n = max(1, math.ceil(H / dt - 1e-9))
     t_start = run.time
@@ -300,6 +309,15 @@ def _static_and_f1(run):
     return run.cache["u_static"], run.cache["f1"]
 
 
+def axial_means(run):
+    """(N_root, F_drive_P, F_drive_B) of docs/model.md#axial-load: the means over the last
+    communication step, which a master holding them over that step passes on as the impulses
+    of the drives and end stops; at the start (no step yet) the values there."""
+    if run.axial_span > 0.0:
+        return tuple(float(J / run.axial_span) for J in run.axial_impulse)
+    return axial_loads(run.p, run.drive, run.a_B, run.a_P, run.base)
+
+
 def outputs(run):
     """docs/model.md#outputs. The tip node is the material tip point, so its DOF's
     first and second time derivatives are the total derivatives v_tip, a_tip."""
@@ -313,7 +331,7 @@ def outputs(run):
     F_root, M_root = root_loads(run.ops, run.p, run.cache["rows"], d, run.a_B, run.a, run.base,
                                run.q, run.qd, run.qdd)
     m_boom, S_root, J_root = rigid_inertia(run.p, d.L2e, d.x_P)
-    N_root, F_drive_P, F_drive_B = axial_loads(run.p, d, run.a_B, run.a_P, run.base)
+    N_root, F_drive_P, F_drive_B = axial_means(run)
     return {"F_root": F_root, "M_root": M_root, "m_boom": m_boom, "S_root": S_root, "J_root": J_root,
             "N_root": N_root, "F_drive_P": F_drive_P, "F_drive_B": F_drive_B,
             "time": run.time, "u_tip": u_tip, "v_tip": run.qd[tip], "a_tip": run.qdd[tip],
