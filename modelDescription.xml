@@ -302,17 +302,17 @@
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="N_root" valueReference="27" causality="output" variability="continuous" initial="calculated"
-      description="Axial force of the boom on the base at the root, positive along -x (tip up, the weight pushes the turret back), by the boom's axial momentum balance">
+      description="Axial force of the boom on the base at the root, positive along -x (tip up, the weight pushes the turret back), by the boom's axial momentum balance; the mean over the last communication step, so that a master holding it passes on the step's impulse">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="F_drive_P" valueReference="28" causality="output" variability="continuous" initial="calculated"
-      description="Force of the trolley's drive on the moving mass along +x (the step of its ground speed at the joint, an impulse, left out)">
+      description="Force of the trolley's drive on the moving mass along +x (the step of its ground speed at the joint, an impulse, left out); the mean over the last communication step">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="F_drive_B" valueReference="29" causality="output" variability="continuous" initial="calculated"
-      description="Force of the extension drive on the telescopic beam along +x, including the mass's drive force while the mass rides on it">
+      description="Force of the extension drive on the telescopic beam along +x, including the mass's drive force while the mass rides on it; the mean over the last communication step">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
@@ -323,8 +323,10 @@
          derivatives) that drove the step ending there, none set after it:
          F_root and M_root hold m_boom (g + a_base) and the other rigid terms
          of the a_base, omega_base, alpha_base applied at that time; N_root,
-         F_drive_P and F_drive_B the ax_base, theta_base and omega_base applied
-         then and the drive accelerations of the last internal step. -->
+         F_drive_P and F_drive_B are the means over the step (over the internal
+         steps since the last intermediate update in FMI 3.0) of the axial
+         balances, each internal step with its drive accelerations and the
+         ax_base, theta_base, omega_base applied at its end. -->
     <Outputs>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies=""/>
