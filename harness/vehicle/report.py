@@ -53,12 +53,10 @@ def _axial_text(summary):
             "its place (the chassis of before, which knew no drives); the columns are the largest "
             "differences between the two runs at the same communication points. N_root - N_x is what the "
             "drives push (m_2 a_B + m_P a_m) with the centripetal and the beyond-first-order gravity terms. "
-            "Caveat (docs/vehicle.md, communication-step limits): N_root is the value of the boom's last "
-            "internal step, so the ramps of the held drive speeds do not show in it, and an end stop shows "
-            "as the spike m_2 v_B / dt held over the communication step, or not at all. At 1 ms with 0.5 ms "
-            "internal steps the chassis gets the stop's impulse twice over (MOCB-PFM-2: 492 N s against "
-            "m_2 v_B = 246 N s), and it answers linearly: the end-stop cases' changes below are about twice "
-            "what the stop adds, the others' zero only because the ramps do not show.",
+            "N_root is the mean of the boom's axial balance over each communication step, so the chassis "
+            "holding it over the step gets the drives' ramps (the held drive speeds are reached within the "
+            "step's first internal step) and an end stop's impulse m v whatever the step: a stop shows as "
+            "m v / H over the step in which it falls (MOCB-PFM-2: m_2 v_B / H = 246 kN at H = 1 ms, 246 N s).",
             "",
             _table(["run", "max abs N_root - N_x [kN]", "max abs N_x [kN]", "largest roll change [deg]",
                     "of the roll swing", "largest far-side load change [kN]", "largest boom-side load change [kN]",
