@@ -54,11 +54,11 @@ def test_the_run_starts_in_the_static_equilibrium_of_two_springs(fmu):
 
 
 def test_the_explicit_exchange_is_stable_at_short_steps_and_not_at_long_ones(fmu):
-    """direct coupling: 20 ms keeps the roll within a fifth of its static value over 5 s, 50 ms
+    """direct coupling: 10 ms keeps the roll within a fifth of its static value over 5 s, 50 ms
     leaves 0.2 rad within them; carrying the rigid inertia on the chassis already does at 10 ms
-    (docs/vehicle.md)."""
+    (docs/vehicle.md: 10 ms is the limit of direct for runs of any length, 20 ms grows slowly)."""
     ch, motion = Chassis(), _motion(fmu)
-    stable = cosimulate(fmu, motion, ch, 2e-2, "direct", t_end=5.0)
+    stable = cosimulate(fmu, motion, ch, 1e-2, "direct", t_end=5.0)
     phi = stable.series["phi"]
     assert not stable.diverged and stable.series["time"][-1] == pytest.approx(5.0)
     assert np.max(np.abs(phi - phi[0])) < 0.2 * abs(phi[0])
