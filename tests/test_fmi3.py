@@ -514,6 +514,35 @@ def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, 
     assert rec.errors() == [] and ref.errors() == []
 
 
+def test_axial_means_follow_the_intermediate_reads(new_slave3):
+    """docs/model.md#axial-load: N_root is the mean since the outputs were last brought up to date.
+    Read after each internal step it is each step's value (the drive speed set at the communication
+    point is reached in the first: m_2 dv_B / dt there); not read, the mean over the communication
+    step. Both pass the same impulse m_2 dv_B over a step, the momentum the test commands."""
+    calls, hooks, callback = _calls()
+    recorded = []
+    rec = new_slave3(intermediate_update=callback, required=("N_root",))
+    hooks["action"] = lambda t, set_requested, get_allowed: (
+        recorded.append(rec.real("N_root")[0]) if get_allowed else None)
+    plain = new_slave3(name="plain")
+    speeds = [0.0, 0.3, 0.1]
+    m_2 = 46.0 * 10.7
+    for s in (rec, plain):
+        s.initialize(L2e0=6.3, xP0=2.0, dt=DT)
+    for k, v_B in enumerate(speeds):
+        before = len(recorded)
+        for s in (rec, plain):
+            s.set(v_B=v_B)
+            s.step(k * H, H)
+        steps = recorded[before:] + [rec.real("N_root")[0]]
+        change = m_2 * (v_B - (speeds[k - 1] if k else 0.0))
+        assert len(steps) == 10
+        assert steps[0] == pytest.approx(change / DT, rel=1e-9, abs=1e-6)
+        assert steps[1:] == pytest.approx([0.0] * 9, abs=1e-6)
+        assert plain.real("N_root")[0] * H == pytest.approx(change, rel=1e-9, abs=1e-9)
+    assert rec.errors() == [] and plain.errors() == []
+
+
 @pytest.mark.parametrize("required, when, action, message", [
     (("v_P", "u_tip"), "finished", lambda s: s.real("u_P"),
      "fmi3GetFloat64: u_P (value reference 15) is not among the requiredIntermediateVariables given to "
