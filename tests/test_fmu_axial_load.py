@@ -298,17 +298,19 @@ def test_state_with_axial_inputs_continues_bit_for_bit(new_slave):
     s.set(ax_base=0.5, theta_base=0.1, omega_base=0.05)
     s.fmu.setRealInputDerivatives([s.vr["ax_base"], s.vr["v_P"]], [1, 1], [0.2, -0.5])
     s.fmu.doStep(0.0, 0.05)
+    saved = s.real(*AXIAL_OUTPUTS)  # the means over [0, 0.05]
     state = s.fmu.getFMUstate()
     s.fmu.doStep(0.05, 0.05)
     first = s.real("u_tip", *AXIAL_OUTPUTS)
     s.fmu.setFMUstate(state)
-    assert s.real(*AXIAL_OUTPUTS) != first  # the outputs of the saved time again
+    assert s.real(*AXIAL_OUTPUTS) == saved  # the means of the saved step again, bit for bit
     s.fmu.doStep(0.05, 0.05)
     assert s.real("u_tip", *AXIAL_OUTPUTS) == first
     blob = s.fmu.serializeFMUstate(state)
     other = new_slave("other")
     other.initialize()
     other.fmu.setFMUstate(other.fmu.deSerializeFMUstate(blob))
+    assert other.real(*AXIAL_OUTPUTS) == saved
     other.fmu.doStep(0.05, 0.05)
     assert other.real("u_tip", *AXIAL_OUTPUTS) == first
     s.fmu.freeFMUstate(state)

@@ -189,6 +189,20 @@ def test_damaged_bytes_are_refused_and_the_instance_survives(any_slave, how):
     assert np.array_equal(advance(s, 30, 40), expected)
 
 
+def test_a_negative_interval_of_the_axial_means_is_refused(new_slave):
+    # The payload ends with the axial impulses and their interval (format 4): the last
+    # f64 before the checksum is the interval, which cannot be negative.
+    data = serialized(new_slave("reference"))
+    body = data[:-4]
+    (span,) = struct.unpack_from("<d", body, len(body) - 8)
+    assert span == pytest.approx(0.01)  # the step that ended where the state was taken
+    bad = with_checksum(body[:-8] + struct.pack("<d", -span))
+    s = new_slave("target")
+    with pytest.raises(FMICallException):
+        s.fmu.deSerializeFMUstate(bad)
+    assert "the axial outputs' interval = -0.010000 s is negative (allowed >= 0)" in s.text()
+
+
 def test_deserialized_state_from_instantiated_mode_is_usable(new_slave):
     # A state taken before initialization carries the parameters set so far.
     a = new_slave("a")
