@@ -132,7 +132,7 @@ def test_serialized_layout_has_magic_version_length_guid_checksum(new_slave, mod
     data = serialized(new_slave())
     magic, version, length = struct.unpack_from("<4sIQ", data, 0)
     (guid_length,) = struct.unpack_from("<I", data, 16)
-    assert magic == b"TBFS" and version == 3 and length == len(data)
+    assert magic == b"TBFS" and version == 4 and length == len(data)
     assert data[20:20 + guid_length].decode() == model_description.guid
     # CRC-32 (IEEE) of everything before it, as zlib computes it.
     assert struct.unpack_from("<I", data, len(data) - 4)[0] == zlib.crc32(data[:-4])
@@ -151,7 +151,7 @@ def damaged(data, how):
     if how == "empty":
         return b""
     if how == "other version":
-        return with_checksum(body[:4] + struct.pack("<I", 4) + body[8:])
+        return with_checksum(body[:4] + struct.pack("<I", 3) + body[8:])  # the layout before the axial means
     if how == "other GUID":
         return with_checksum(body[:21] + (b"0" if body[21:22] != b"0" else b"1") + body[22:])
     if how == "flipped bit":
@@ -164,7 +164,7 @@ def damaged(data, how):
     raise ValueError(how)
 
 
-EXPECTED_WORD = {"truncated": "truncated", "padded": "padded", "empty": "truncated", "other version": "version 4",
+EXPECTED_WORD = {"truncated": "truncated", "padded": "padded", "empty": "truncated", "other version": "version 3, this FMU reads version 4",
                  "other GUID": "GUID", "flipped bit": "checksum", "random": "magic number",
                  "another FMU's header": "magic number"}
 
@@ -187,6 +187,20 @@ def test_damaged_bytes_are_refused_and_the_instance_survives(any_slave, how):
     # Nothing was corrupted: the good state still restores and continues exactly.
     s.fmu.setFMUstate(good)
     assert np.array_equal(advance(s, 30, 40), expected)
+
+
+def test_a_negative_interval_of_the_axial_means_is_refused(new_slave):
+    # The payload ends with the axial impulses and their interval (format 4): the last
+    # f64 before the checksum is the interval, which cannot be negative.
+    data = serialized(new_slave("reference"))
+    body = data[:-4]
+    (span,) = struct.unpack_from("<d", body, len(body) - 8)
+    assert span == pytest.approx(0.01)  # the step that ended where the state was taken
+    bad = with_checksum(body[:-8] + struct.pack("<d", -span))
+    s = new_slave("target")
+    with pytest.raises(FMICallException):
+        s.fmu.deSerializeFMUstate(bad)
+    assert "the axial outputs' interval = -0.010000 s is negative (allowed >= 0)" in s.text()
 
 
 def test_deserialized_state_from_instantiated_mode_is_usable(new_slave):
