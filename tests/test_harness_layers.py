@@ -1,6 +1,6 @@
 """The harness's packages import one way only, so the folder tree is the architecture.
 
-Layers, lowest first: the foundation (errors, io); motion (geometry, kinematics,
+Layers, lowest first: the foundation (errors under io and workers); motion (geometry, kinematics,
 profiles, metrics); the two solvers' sides, reference and master, which never
 import each other; the jobs built on them, sweep and paper, which never import
 each other; the vehicle example, which runs the paper's cases on a truck;
@@ -19,7 +19,8 @@ import pytest
 HARNESS = pathlib.Path(__file__).resolve().parent.parent / "harness"
 
 LAYER = {
-    "errors": 0, "io": 0, "workers": 0,
+    "errors": -1,     # the one exception type, which every layer may raise
+    "io": 0, "workers": 0,
     "motion": 1,
     "reference": 2, "master": 2,
     "sweep": 3, "paper": 3,
