@@ -114,16 +114,10 @@ private:
                 *x = r.f64();
                 if (r.ok() && !std::isfinite(*x)) r.fail("a table entry is not finite");
             }
-        stepping = r.boolean();
-        time = r.f64();
-        if (!r.ok()) return r.error();
+        const std::string machine = read_machine_part(r, need, stepping, time, "the time");
+        if (!machine.empty()) return machine;
         if (t.n_points < 1 || t.n_points > kMaxPoints)
             return "n_points = " + std::to_string(t.n_points) + " is out of range [1, " + std::to_string(kMaxPoints) + "]";
-        if (!std::isfinite(time)) return "the time is not finite";
-        if (need == SteppingRequirement::stepping && !stepping)
-            return "the state was taken before initialization mode ended but its machine state is after it";
-        if (need == SteppingRequirement::not_stepping && stepping)
-            return "the state was taken after initialization mode ended but its machine state is before it";
         if (stepping && !table_errors(t).empty()) return "the state's table is not admissible: " + table_errors(t).front();
         if (r.remaining() != 0) return std::to_string(r.remaining()) + " unexpected bytes after the model state";
         return "";

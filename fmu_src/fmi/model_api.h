@@ -5,6 +5,7 @@
 // variability, finiteness, XML range).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -51,6 +52,19 @@ inline std::string stepping_mismatch(SteppingRequirement need, bool stepping) {
     if (need == SteppingRequirement::not_stepping && stepping)
         return "the state was taken after initialization mode ended but its machine state is before it";
     return "";
+}
+
+// The machine's part of every model's snapshot, after the model's own
+// parameters and inputs: whether it was stepping and its time (`what` names
+// that time in the message). "" when the state can be restored where `need`
+// holds, else why not.
+inline std::string read_machine_part(ByteReader& r, SteppingRequirement need, bool& stepping, double& time,
+                                     const char* what = "the start time") {
+    stepping = r.boolean();
+    time = r.f64();
+    if (!r.ok()) return r.error();
+    if (!std::isfinite(time)) return std::string(what) + " is not finite";
+    return stepping_mismatch(need, stepping);
 }
 
 class Model {

@@ -172,12 +172,8 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
 std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {
     read_parameters(r, s.params);
     read_inputs(r, s.inputs);
-    s.stepping = r.boolean();
-    s.start_time = r.f64();
-    if (!r.ok()) return r.error();
-    if (!std::isfinite(s.start_time)) return "the start time is not finite";
-    const std::string mismatch = stepping_mismatch(need, s.stepping);
-    if (!mismatch.empty()) return mismatch;
+    const std::string machine = read_machine_part(r, need, s.stepping, s.start_time);
+    if (!machine.empty()) return machine;
     if (s.stepping) {
         const std::vector<std::string> errors = tb::parameter_errors(s.params);
         if (!errors.empty()) return "the state's parameters are not admissible: " + errors.front();

@@ -86,12 +86,8 @@ std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s)
     read_all(r, parameter_values(s.params), "a parameter");
     s.params.boom_inertia_on_chassis = r.boolean();
     read_all(r, load_values(s.loads), "an input");
-    s.stepping = r.boolean();
-    s.start_time = r.f64();
-    if (!r.ok()) return r.error();
-    if (!std::isfinite(s.start_time)) return "the start time is not finite";
-    const std::string mismatch = stepping_mismatch(need, s.stepping);
-    if (!mismatch.empty()) return mismatch;
+    const std::string machine = read_machine_part(r, need, s.stepping, s.start_time);
+    if (!machine.empty()) return machine;
     if (s.stepping) {
         const std::vector<std::string> errors = truck::parameter_errors(s.params);
         if (!errors.empty()) return "the state's parameters are not admissible: " + errors.front();
