@@ -283,6 +283,10 @@ add_dependencies(fmus fmu)
 
 # ---------------------------------------------------------------- tests
 if(BUILD_TESTING)
+  # The programs ctest runs, and nothing else: what the sanitizer build (make
+  # test-sanitize) builds, which has no use for the FMU archives, the other
+  # models or the programs only pytest runs. Each tests/ folder adds its own.
+  add_custom_target(ctest_programs)
   # C++ unit tests of the core (owned by the core's author).
   if(EXISTS "${CMAKE_SOURCE_DIR}/tests/cpp/CMakeLists.txt")
     add_subdirectory(tests/cpp)

@@ -6,19 +6,21 @@
 #   make demo    build the FMUs, run the paper's Table 1, figures, sweeps, a plan and validation
 #                (results/), then print the wall time of each stage (results/stage-times.md)
 #   make test    the test-only packages too, the C++ unit tests and test drivers (ctest),
-#                pytest, then the ASan/UBSan build and the fuzzers
+#                pytest on JOBS workers, then the ASan/UBSan build and a short run of each fuzzer
+#   make fuzz    the long fuzzing campaign: each libFuzzer target for FUZZ_SECONDS (300 s here)
 #   make bench   benchmarks: results/bench.md, a row appended to bench/history.csv,
 #                its table rendered into docs/performance.md
 #
-# Variables: PYTHON (interpreter for .venv, default python3), JOBS,
-# FUZZ_SECONDS (per fuzz target, default 30).
+# Variables: PYTHON (interpreter for .venv, default python3), JOBS (compile jobs,
+# ctest jobs and pytest workers), FUZZ_SECONDS (per fuzz target: 10 in make test,
+# a smoke run over the corpus; 300 in make fuzz).
 
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
 
 PYTHON ?= python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-FUZZ_SECONDS ?= 30
+FUZZ_SECONDS ?= 10
 
 VENV := .venv
 VENV_PYTHON := $(VENV)/bin/python
@@ -39,7 +41,8 @@ TEST_PACKAGES := googletest libgtest-dev clang libclang-rt-14-dev wine64
 # table make demo prints at its end (STAGE_LOG, set by make demo only).
 timed = $(if $(STAGE_LOG),cmake/stage_times.sh run $(STAGE_LOG) "$(1)")
 
-.PHONY: all demo demo-stages test bench deps deps-test venv fmu build-all test-unit test-python test-sanitize clean
+.PHONY: all demo demo-stages test bench deps deps-test venv fmu build-all test-unit test-python test-sanitize \
+        sanitize-build fuzz clean
 
 all: fmu
 
@@ -102,22 +105,41 @@ test: test-unit test-python test-sanitize
 test-unit: build-all
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# pytest-xdist, one worker per job. --dist loadscope keeps each module on one
+# worker, so that a module's fixtures (FMPy's builds of sources/, the Wine
+# runs, the sweeps) run once. The modules go out in tests/conftest.py's order
+# (--no-loadscope-reorder): those that compile sources/ first, so that no
+# worker ends the run alone with one; conftest.py also serializes every cmake
+# --build of build/ between the workers.
 test-python: build-all
-	$(VENV_PYTHON) -m pytest tests
+	$(VENV_PYTHON) -m pytest -n $(JOBS) --dist loadscope --no-loadscope-reorder tests
 
 # The core and the wrapper under AddressSanitizer + UndefinedBehaviorSanitizer
 # (clang, in build/clang): the core's unit tests, the driver's 1000 instance
-# lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS.
+# lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS. Only
+# the programs ctest runs are built (the CMake target ctest_programs): no FMU
+# archive, no win64, no program that only pytest runs.
 $(CLANG_BUILD)/CMakeCache.txt: | deps-test venv
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) -DTB_WIN64=OFF \
 	  -DPython3_EXECUTABLE=$(abspath $(VENV_PYTHON))
 
-test-sanitize: deps-test venv $(CLANG_BUILD)/CMakeCache.txt
+sanitize-build: deps-test venv $(CLANG_BUILD)/CMakeCache.txt
 	cmake -S . -B $(CLANG_BUILD) -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
-	cmake --build $(CLANG_BUILD) -j $(JOBS)
+	cmake --build $(CLANG_BUILD) -j $(JOBS) --target ctest_programs
+
+test-sanitize: sanitize-build
 	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS)
 	@cat $(CLANG_BUILD)/tests/fuzz/*.summary 2>/dev/null || true
+
+# The long campaign, the fuzzers only (ctest's label fuzz), two at a time:
+# four targets cost about 2 x FUZZ_SECONDS of wall time. The inputs they find
+# stay in build/clang/tests/fuzz/<target>.work/corpus; a finding's input goes
+# into tests/fuzz/corpus with its fix (docs/verification.md#sanitizers-and-fuzzing).
+fuzz: FUZZ_SECONDS = 300
+fuzz: sanitize-build
+	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS) -L fuzz
+	@cat $(CLANG_BUILD)/tests/fuzz/*.summary
 
 # ------------------------------------------------------------------ benchmarks
 bench: fmu

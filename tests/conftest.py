@@ -5,6 +5,7 @@ import fcntl
 import shutil
 import subprocess
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -15,15 +16,34 @@ FMU = BUILD / "TelescopicBeam.fmu"
 CHASSIS_FMU = BUILD / "TruckChassis.fmu"
 
 
-def _build_fmu():
-    """Configure (once) and build the FMU; an up-to-date
-    build costs a second. A lock keeps concurrent pytest runs from building
-    over each other."""
-    if shutil.which("cmake") is None:
-        pytest.exit("cmake is not installed: run `make test` (it installs the Debian packages)", returncode=2)
+@contextmanager
+def build_lock():
+    """Held around every cmake of build/: pytest's workers (make test runs
+    pytest-xdist) and concurrent pytest runs never build over each other."""
     BUILD.mkdir(exist_ok=True)
     with open(BUILD / ".pytest-build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
+        yield
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "source_build: the module builds an FMU from its sources/ with FMPy "
+                                       "(a minute or more of compiling); collected first")
+
+
+def pytest_collection_modifyitems(items):
+    """The source_build modules first, the rest in their order: make test's
+    pytest-xdist workers (--dist loadscope --no-loadscope-reorder) start
+    those at once instead of ending the run with one of them alone."""
+    items.sort(key=lambda item: item.get_closest_marker("source_build") is None)
+
+
+def _build_fmu():
+    """Configure (once) and build the FMU; an up-to-date
+    build costs a second."""
+    if shutil.which("cmake") is None:
+        pytest.exit("cmake is not installed: run `make test` (it installs the Debian packages)", returncode=2)
+    with build_lock():
         if not (BUILD / "CMakeCache.txt").exists():
             _run(["cmake", "-S", str(ROOT), "-B", str(BUILD), "-DCMAKE_BUILD_TYPE=Release",
                   f"-DPython3_EXECUTABLE={sys.executable}"])

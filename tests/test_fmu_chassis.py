@@ -18,6 +18,9 @@ from test_fmu_win64 import SYSTEM_DLLS, exported_names, imported_dlls, objdump
 
 ROOT = Path(__file__).resolve().parents[1]
 
+# FMPy's build of sources/ below: collected first (tests/conftest.py)
+pytestmark = pytest.mark.source_build
+
 # docs/vehicle.md's truck, typed in here independently of the model description.
 TRUCK = {"chassis_mass": 26000.0, "roll_inertia": 33000.0, "half_track": 1.25, "spring": 1.2e6,
          "damper": 4.0e4, "turret_height": 1.2, "turret_offset": 0.5, "g": 9.81}

@@ -20,6 +20,8 @@ ROOT = Path(__file__).resolve().parents[1]
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)
 
+pytestmark = pytest.mark.source_build  # tests/conftest.py: collected first
+
 # Both binaries are built by GCC with -O3 from the same sources (FMPy's build
 # sets CMAKE_BUILD_TYPE=Release, as the project's does).
 U_TIP_TOLERANCE = 1e-9  # m

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+from conftest import build_lock
 from test_fmu_build import FMI2_CO_SIMULATION_FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -141,8 +142,9 @@ def histories(request, model_description, tmp_path_factory):
     experiment = model_description.defaultExperiment
     stop, step = f"{float(experiment.stopTime):g}", f"{float(experiment.stepSize):g}"
     assert paths["win"].is_file(), f"{paths['win']} was not built (configure without -DTB_WIN64=OFF)"
-    done = subprocess.run(["cmake", "--build", str(BUILD), "--target", paths["target"]], capture_output=True,
-                          text=True)
+    with build_lock():
+        done = subprocess.run(["cmake", "--build", str(BUILD), "--target", paths["target"]], capture_output=True,
+                              text=True)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
     out = tmp_path_factory.mktemp(f"history-{request.param}")
     unzipped = Path(extract(str(paths["fmu"]), unzipdir=str(out / "fmu")))

@@ -7,13 +7,12 @@ numpy's exact zero-order hold, not the chassis FMU) coupled to the boom FMU in e
 exchange order. Equal order gives equal numbers, so those comparisons hold to rounding.
 """
 
-import fcntl
 import zipfile
 
 import numpy as np
 import pytest
 
-from conftest import BUILD, _run
+from conftest import BUILD, _run, build_lock
 
 SSP = BUILD / "InspectionVehicle.ssp"
 CONTAINER = BUILD / "InspectionVehicle.fmu"
@@ -26,8 +25,7 @@ RTOL = 1e-9
 
 @pytest.fixture(scope="module")
 def system(fmu_path):
-    with open(BUILD / ".pytest-build.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
+    with build_lock():
         _run(["cmake", "--build", str(BUILD), "--target", "vehicle_system", "-j", "2"])
     return str(SSP)
 

@@ -48,7 +48,9 @@ add_test(NAME fmu_driver_contract COMMAND fmu_driver "${_so}" contract)
 if(TB_SANITIZE)
   # 1000 lives of an instance under AddressSanitizer + LeakSanitizer + UBSan.
   add_test(NAME fmu_driver_cycles_asan COMMAND fmu_driver "${_so}" cycles 1000)
-  set_tests_properties(fmu_driver_cycles_asan PROPERTIES
+  # The longest test of the sanitizer tree (about a minute): ctest -j starts
+  # it first (COST) rather than ending the run with it alone.
+  set_tests_properties(fmu_driver_cycles_asan PROPERTIES COST 1000
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 else()
   add_test(NAME fmu_driver_cycles COMMAND fmu_driver "${_so}" cycles 50)
@@ -64,3 +66,4 @@ target_link_libraries(fmu3_driver PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 tb_strict(fmu3_driver)
 add_test(NAME fmu3_driver_threads COMMAND fmu3_driver "$<TARGET_FILE:TelescopicBeam3>" threads 8)
 set_tests_properties(fmu3_driver_threads PROPERTIES LABELS "fmu")
+add_dependencies(ctest_programs fmu_driver fmu3_driver)

@@ -3,7 +3,11 @@
 # a copy of its corpus (tests/fuzz/corpus/<target>): fuzz_* on the FMI 2.0
 # entry points, fuzz3_* on the FMI 3.0 ones. ctest runs them in parallel
 # (make test: -j JOBS), so four targets cost about 2 x TB_FUZZ_SECONDS on two cores.
-set(TB_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target in ctest")
+# make test sets 10 s (a smoke run over the corpus and a little beyond it),
+# make fuzz the long campaign (docs/verification.md#sanitizers-and-fuzzing).
+set(TB_FUZZ_SECONDS 10 CACHE STRING "Seconds per fuzz target in ctest")
+# Start-up, the corpus's replay and the final stats on top of the fuzzing time.
+math(EXPR _fuzz_timeout "${TB_FUZZ_SECONDS} + 300")
 
 # Coverage feedback from the FMI 3.0 wrapper as from the FMI 2.0 one
 # (top-level CMakeLists.txt): the branches the fuzzers are after.
@@ -22,7 +26,9 @@ function(tb_fuzz_target target objects generated_dir headers_dir value_refs)
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh" "$<TARGET_FILE:${target}>"
             "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}" "${CMAKE_CURRENT_BINARY_DIR}/${target}.work"
             "${TB_FUZZ_SECONDS}" "${CMAKE_CURRENT_BINARY_DIR}/${target}.summary")
-  set_tests_properties(${target} PROPERTIES LABELS "fuzz" TIMEOUT 900)
+  # COST: started right after the driver's cycles, before the unit tests.
+  set_tests_properties(${target} PROPERTIES LABELS "fuzz" TIMEOUT ${_fuzz_timeout} COST ${TB_FUZZ_SECONDS})
+  add_dependencies(ctest_programs ${target})
 endfunction()
 
 foreach(target fuzz_deserialize fuzz_call_sequence)
