@@ -7,6 +7,7 @@
 #                (results/), then print the wall time of each stage (results/stage-times.md)
 #   make test    the test-only packages too, the C++ unit tests and test drivers (ctest),
 #                pytest on JOBS workers, then the ASan/UBSan build and a short run of each fuzzer
+#                (a fresh clone: about 14.5 min wall, 26 min CPU on 2 cores; docs/verification.md#what-make-test-costs)
 #   make fuzz    the long fuzzing campaign: each libFuzzer target for FUZZ_SECONDS (300 s here)
 #   make bench   benchmarks: results/bench.md, a row appended to bench/history.csv,
 #                its table rendered into docs/performance.md
