@@ -119,9 +119,13 @@ test-python: build-all
 # (clang, in build/clang): the core's unit tests, the driver's 1000 instance
 # lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS. Only
 # the programs ctest runs are built (the CMake target ctest_programs): no FMU
-# archive, no win64, no program that only pytest runs.
+# archive, no win64, no program that only pytest runs. -O1 with line tables
+# only, as the sanitizers' own documentation suggests: measured on the 2-core
+# machine, the build 20 % less CPU than -O2 -g (286 s against 358 s) and its
+# ctest no slower (112 s against 122 s wall), the reports' stacks as precise.
 $(CLANG_BUILD)/CMakeCache.txt: | deps-test venv
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
 	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) -DTB_WIN64=OFF \
 	  -DPython3_EXECUTABLE=$(abspath $(VENV_PYTHON))
 
