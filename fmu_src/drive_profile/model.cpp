@@ -15,7 +15,7 @@
 #include "model_api.h"
 #include "value_refs.h"
 
-namespace tb_fmi {
+namespace tb_fmi TB_HIDDEN {
 
 namespace {
 

@@ -1,6 +1,7 @@
+#include "hidden_symbols.h"
 #include "drive_table.h"
 
-namespace tb_drive {
+namespace tb_drive TB_HIDDEN {
 
 std::vector<std::string> table_errors(const DriveTable& t) {
     std::vector<std::string> errors;

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace tb_drive {
+#include "hidden_symbols.h"
+
+namespace tb_drive TB_HIDDEN {
 
 constexpr int kMaxPoints = 8;  // the XML's n_points max
 

@@ -1,8 +1,9 @@
+#include "hidden_symbols.h"
 #include "axial_load.h"
 
 #include <cmath>
 
-namespace tb {
+namespace tb TB_HIDDEN {
 
 AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b, double S_root) {
     // Each point feels the base's axial acceleration, gravity's axial

@@ -2,10 +2,11 @@
 // (docs/model.md#axial-load): momentum balances of the rigid bodies along x.
 #pragma once
 
+#include "hidden_symbols.h"
 #include "modal_matrices.h"
 #include "parameters.h"
 
-namespace tb {
+namespace tb TB_HIDDEN {
 
 // Where the bodies are and how the drives accelerate them, relative to the base.
 struct AxialMotion {
