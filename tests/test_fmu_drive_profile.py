@@ -4,7 +4,7 @@ parameters, as the harness samples its drive tables (numpy's interp, ends held).
 import numpy as np
 import pytest
 
-from conftest import BUILD, Slave, _build_fmu
+from conftest import BUILD, _build_fmu, _slaves
 
 TABLE = [(0.2, 1.5, 0.5), (1.0, 1.5, -0.25), (1.3, -0.5, 0.0), (2.0, 0.0, 0.0)]   # (time, v_P, v_B)
 
@@ -20,17 +20,7 @@ def drive(tmp_path_factory):
 
 @pytest.fixture
 def new_drive(drive):
-    made = []
-
-    def make():
-        s = Slave(drive[0], drive[1], name="drive")
-        made.append(s)
-        return s
-
-    yield make
-    for s in made:
-        if not s.freed:
-            s.free()
+    yield from _slaves(drive[0], drive[1], "drive")
 
 
 def table_values(rows):

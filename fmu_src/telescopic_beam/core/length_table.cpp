@@ -314,15 +314,21 @@ void LengthTable::build_grid(const std::vector<double>& h) {
     // node rows with the barycentric weights of the points.
     for (std::size_t p = 0; p < lo_.size(); ++p) {
         const GridPanel& g = grid_panels_[p];
-        Eigen::MatrixXd W(kNodes, g.cells + 1);
-        for (std::size_t c = 0; c <= g.cells; ++c)
-            barycentric_weights(lo_[p], hi_[p], std::min(g.lo + c * g.h, hi_[p]), W.col(c).data());
+        const Eigen::MatrixXd W = grid_weights(p);
         const Eigen::Map<const Eigen::MatrixXd> F(samples_.data() + p * kNodes * width_, width_, kNodes);
         const Eigen::Map<const Eigen::MatrixXd> dF(derivatives_.data() + p * kNodes * width_, width_, kNodes);
         Eigen::Map<Eigen::MatrixXd> G(grid_.data() + g.offset, 2 * width_, g.cells + 1);
         G.topRows(width_).noalias() = F * W;
         G.bottomRows(width_).noalias() = dF * W;
     }
+}
+
+Eigen::MatrixXd LengthTable::grid_weights(std::size_t p) const {
+    const GridPanel& g = grid_panels_[p];
+    Eigen::MatrixXd W(kNodes, g.cells + 1);
+    for (std::size_t c = 0; c <= g.cells; ++c)
+        barycentric_weights(lo_[p], hi_[p], std::min(g.lo + c * g.h, hi_[p]), W.col(c).data());
+    return W;
 }
 
 void LengthTable::build_load_grid() {
@@ -334,9 +340,7 @@ void LengthTable::build_load_grid() {
     load_grid_.resize(rows * 2 * lw);
     for (std::size_t p = 0; p < lo_.size(); ++p) {
         const GridPanel& g = grid_panels_[p];
-        Eigen::MatrixXd W(kNodes, g.cells + 1);
-        for (std::size_t c = 0; c <= g.cells; ++c)
-            barycentric_weights(lo_[p], hi_[p], std::min(g.lo + c * g.h, hi_[p]), W.col(c).data());
+        const Eigen::MatrixXd W = grid_weights(p);
         Eigen::MatrixXd D1, D2;
         ChebyshevPanel{lo_[p], hi_[p], kNodes}.differentiation(D1, D2);
         const Eigen::Map<const Eigen::MatrixXd> F(load_samples_.data() + p * kNodes * lw, lw, kNodes);

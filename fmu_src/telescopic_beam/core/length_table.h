@@ -108,6 +108,8 @@ private:
     std::vector<double> sample_panel(double lo, double hi, std::vector<double>* loads) const;
     void build_grid(const std::vector<double>& spacing);  // one spacing per panel
     void build_load_grid();  // the load integrals on the accepted grid
+    // Column c: the barycentric weights of panel p's nodes at its grid point c.
+    Eigen::MatrixXd grid_weights(std::size_t p) const;
     void drop_grid();
     // Largest deviation of each panel's grid from the panel at about `checks`
     // cell midpoints spread over all panels (0: every cell midpoint).
