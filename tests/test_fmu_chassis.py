@@ -82,18 +82,24 @@ def test_initial_state_is_the_static_equilibrium_under_the_boom(new_chassis):
 
 
 def test_axial_force_rolls_the_truck_at_the_turret_height_and_the_boom_gets_its_axial_motion(new_chassis):
-    """N_root pushes the turret along the boom's -x (the chassis's -y) at height h: at rest the roll
-    is h N / (2 k b^2) (no m_boom), and theta_base is that roll. Then a moment step M: at once
-    phi'' = -M / I_c, and the root, h above the centre of mass, moves along the boom at -h phi''."""
+    """N_root pushes the turret along the boom's -x (the chassis's -y) at height h. At the start it adds
+    nothing: a boom at rest pushes only its rigid part, which the stiffness holds (docs/vehicle.md#the-start).
+    Held over the run, it settles the roll at h N / (2 k b^2) (no m_boom), and theta_base is that roll.
+    Then a moment step M: at once phi'' = -M / I_c, and the root, h above the centre of mass, moves along
+    the boom at -h phi''."""
     N, M = 3.0e3, 5.0e4
     s = new_chassis()
     s.initialize(N_root=N)
+    assert s.real("phi", "theta_base") == [0.0, 0.0]
+    for k in range(400):
+        s.fmu.doStep(currentCommunicationPoint=0.05 * k, communicationStepSize=0.05)
     phi = TRUCK["turret_height"] * N / (2 * TRUCK["spring"] * TRUCK["half_track"] ** 2)
-    assert s.real("phi", "theta_base") == pytest.approx([phi, phi], rel=1e-12)
+    assert s.real("phi", "theta_base") == pytest.approx([phi, phi], rel=1e-9)
     s.fmu.setReal([s.vr["M_root"]], [M])
     alpha, ax = s.real("alpha_base", "ax_base")
-    assert alpha == pytest.approx(-M / TRUCK["roll_inertia"], rel=1e-12)
-    assert ax == pytest.approx(TRUCK["turret_height"] * M / TRUCK["roll_inertia"], rel=1e-12)
+    # at the settled roll the springs and the held N_root balance: only M accelerates
+    assert alpha == pytest.approx(-M / TRUCK["roll_inertia"], rel=1e-9)
+    assert ax == pytest.approx(TRUCK["turret_height"] * M / TRUCK["roll_inertia"], rel=1e-9)
 
 
 def xml_range(md, name):
@@ -180,3 +186,69 @@ def test_build_from_sources_has_no_warnings_and_gives_the_shipped_results(chassi
     assert shipped.shape == (101, 2)
     # the same compiler and flags (-O3 both): the same numbers to rounding
     assert abs(shipped - rebuilt).max() <= 1e-12 * abs(shipped).max()
+
+
+# The boom's start loads of MOTB-PBM-3 (rounded): what the build writes as the sets' start_* values.
+START = {"F_root": 17665.6, "M_root": 183705.2, "m_boom": 1801.7}
+
+
+def _started_from_parameters(new_chassis, **inputs):
+    s = new_chassis()
+    s.initialize(start_loads=1, start_F_root=START["F_root"], start_M_root=START["M_root"],
+                 start_m_boom=START["m_boom"], **inputs)
+    return s
+
+
+def test_the_start_from_parameters_is_the_static_roll_softened_once_whatever_the_inputs(new_chassis):
+    """docs/vehicle.md#the-start: start_loads = 1 rests the truck under the start_* values with the
+    inputs left at 0 (fmpy's SSP master) or set to anything: 2 k b^2 phi = -(M + e F) + h m_boom g phi,
+    2 k z = -F. While initialization lasts the turret is at rest in that roll."""
+    k, b, e, h, g = (TRUCK[n] for n in ("spring", "half_track", "turret_offset", "turret_height", "g"))
+    F, M, m = START["F_root"], START["M_root"], START["m_boom"]
+    phi = -(M + e * F) / (2 * k * b * b - h * m * g)
+    for inputs in ({}, {"F_root": 1.0e5, "M_root": -3.0e5, "m_boom": 10.0, "N_root": m * g * phi}):
+        s = _started_from_parameters(new_chassis, **inputs)
+        assert s.real("phi", "z") == pytest.approx([phi, -F / (2 * k)], rel=1e-12)
+        assert s.real("theta_base") == pytest.approx(phi, rel=1e-12)
+    s = new_chassis()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(start_loads=1, start_F_root=F, start_M_root=M, start_m_boom=m)
+    assert s.real("a_base", "alpha_base", "ax_base", "omega_base") == [0.0, 0.0, 0.0, 0.0]
+    s.set(F_root=0.0, M_root=0.0, N_root=-5.0e3)   # a master's zeros or anything else in between
+    assert s.real("a_base", "alpha_base", "ax_base") == [0.0, 0.0, 0.0]
+
+
+def test_over_the_first_step_the_start_loads_act_whatever_the_inputs_are(new_chassis):
+    """fmpy's SSP master sets every input to 0 for the first step: a chassis started from its
+    parameters steps exactly as one whose inputs are those loads (the harness's, the container's)."""
+    given = _started_from_parameters(new_chassis, **START)
+    zeros = _started_from_parameters(new_chassis)
+    H = 1e-3
+    for s, inputs in ((given, dict(START, N_root=0.0)), (zeros, {n: 0.0 for n in INPUTS})):
+        s.set(**inputs)
+        s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    names = ("phi", "z", "omega_base", "W_far", "W_boom")
+    assert given.real(*names) == zeros.real(*names)
+    # from the second step on the inputs act: 0 now unloads the truck
+    for s, inputs in ((given, START), (zeros, {n: 0.0 for n in INPUTS})):
+        s.set(**inputs)
+        s.fmu.doStep(currentCommunicationPoint=H, communicationStepSize=H)
+    assert zeros.real("omega_base") != given.real("omega_base")
+
+
+def test_the_state_before_the_first_step_keeps_the_start_loads_acting(new_chassis):
+    s = _started_from_parameters(new_chassis)
+    state = s.fmu.serializeFMUstate(s.fmu.getFMUstate())
+    s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    after = s.real("phi", "omega_base", "W_far")
+    s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(state))
+    s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert s.real("phi", "omega_base", "W_far") == after
+
+
+def test_a_start_loads_other_than_0_or_1_is_refused_and_named(new_chassis):
+    s = new_chassis()
+    with pytest.raises(FMICallException):
+        s.set(start_loads=2)
+    assert "start_loads = 2" in s.text() and "out of range" in s.text()

@@ -26,6 +26,7 @@ struct Snapshot {
     double start_time = 0.0;
     truck::ChassisState state;  // only when stepping
     bool lifted = false;        // only when stepping
+    bool at_start = false;      // only when stepping: no step taken yet
 };
 
 // The field of a Real parameter or input, nullptr for any other value
@@ -41,6 +42,9 @@ auto parameter_field(Parameters& p, ValueRef vr) -> decltype(&p.mass) {
         case vr::turret_height: return &p.turret_height;
         case vr::turret_offset: return &p.turret_offset;
         case vr::g: return &p.g;
+        case vr::start_F_root: return &p.start_F_root;
+        case vr::start_M_root: return &p.start_M_root;
+        case vr::start_m_boom: return &p.start_m_boom;
         default: return nullptr;
     }
 }
@@ -59,7 +63,9 @@ auto load_field(Loads& b, ValueRef vr) -> decltype(&b.F_root) {
 }
 
 std::vector<double*> parameter_values(truck::ChassisParameters& p) {
-    return {&p.mass, &p.roll_inertia, &p.half_track, &p.spring, &p.damper, &p.turret_height, &p.turret_offset, &p.g};
+    return {&p.mass,          &p.roll_inertia, &p.half_track,   &p.spring,      &p.damper,
+            &p.turret_height, &p.turret_offset, &p.g,          &p.start_F_root, &p.start_M_root,
+            &p.start_m_boom};
 }
 
 std::vector<double*> load_values(truck::BoomLoads& b) {
@@ -85,6 +91,9 @@ void read_all(ByteReader& r, const std::vector<double*>& values, const char* wha
 std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {
     read_all(r, parameter_values(s.params), "a parameter");
     s.params.boom_inertia_on_chassis = r.boolean();
+    s.params.start_loads = r.i32();
+    if (r.ok() && s.params.start_loads != truck::kStartFromInputs && s.params.start_loads != truck::kStartFromParameters)
+        r.fail("start_loads = " + std::to_string(s.params.start_loads) + " is neither 0 nor 1");
     read_all(r, load_values(s.loads), "an input");
     const std::string machine = read_machine_part(r, need, s.stepping, s.start_time);
     if (!machine.empty()) return machine;
@@ -93,6 +102,7 @@ std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s)
         if (!errors.empty()) return "the state's parameters are not admissible: " + errors.front();
         read_all(r, state_values(s.state), "the time, the roll, the heave or a rate");
         s.lifted = r.boolean();
+        s.at_start = r.boolean();
         if (!r.ok()) return r.error();
     }
     if (r.remaining() != 0) return std::to_string(r.remaining()) + " unexpected bytes after the model state";
@@ -115,8 +125,11 @@ public:
         throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
     }
 
-    void set_integer(ValueRef vr, int) override {
-        throw std::logic_error("set_integer: no Integer with value reference " + std::to_string(vr));
+    void set_integer(ValueRef vr, int value) override {
+        if (vr != vr::start_loads)
+            throw std::logic_error("set_integer: no settable Integer with value reference " + std::to_string(vr));
+        params_.start_loads = value;  // 0 or 1: the wrapper checked the XML's range
+        dirty_ = true;
     }
 
     void set_boolean(ValueRef vr, bool value) override {
@@ -148,7 +161,8 @@ public:
     }
 
     int get_integer(ValueRef vr) const override {
-        throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
+        if (vr != vr::start_loads) throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
+        return params_.start_loads;
     }
 
     bool get_boolean(ValueRef vr) const override {
@@ -168,13 +182,14 @@ public:
         if (!errors.empty()) return errors;
         chassis_.reset();
         try {
-            chassis_ = std::make_unique<truck::ChassisModel>(params_, loads_, start_time);
+            chassis_ = std::make_unique<truck::ChassisModel>(params_, truck::start_loads(params_, loads_), start_time);
         } catch (const std::invalid_argument& e) {
             return {std::string("the chassis has no static equilibrium under the boom's loads: ") + e.what()};
         }
         start_time_ = start_time;
         dirty_ = false;
         lifted_ = false;
+        at_start_ = true;
         return {};
     }
 
@@ -184,12 +199,13 @@ public:
 
     StepResult step(double t, double h, const Logger& log, IntermediateHook*) override {
         StepResult result;
-        const std::string problem = chassis_->advance_from(t, h, loads_);
+        const std::string problem = chassis_->advance_from(t, h, acting_loads());
         if (!problem.empty()) {
             result.status = StepStatus::error;
             result.message = problem;
             return result;
         }
+        at_start_ = false;
         log_lift_off(log);
         return result;
     }
@@ -200,6 +216,7 @@ public:
         s.loads = loads_;
         write_all(w, parameter_values(s.params));
         w.boolean(s.params.boom_inertia_on_chassis);
+        w.i32(s.params.start_loads);
         write_all(w, load_values(s.loads));
         w.boolean(stepping_);
         w.f64(start_time_);
@@ -207,6 +224,7 @@ public:
             s.state = chassis_->state();
             write_all(w, state_values(s.state));
             w.boolean(lifted_);
+            w.boolean(at_start_);
         }
     }
 
@@ -227,7 +245,8 @@ public:
         } else {
             std::unique_ptr<truck::ChassisModel> fresh;
             try {
-                fresh = std::make_unique<truck::ChassisModel>(s.params, s.loads, s.start_time);
+                fresh = std::make_unique<truck::ChassisModel>(s.params, truck::start_loads(s.params, s.loads),
+                                                              s.start_time);
             } catch (const std::invalid_argument& e) {
                 return std::string("the state's chassis could not be built: ") + e.what();
             }
@@ -240,11 +259,22 @@ public:
         stepping_ = s.stepping;
         start_time_ = s.start_time;
         lifted_ = s.lifted;
+        at_start_ = s.at_start;
         return "";
     }
 
 private:
-    truck::TurretMotion motion() const { return chassis_->turret_motion(loads_); }
+    // While initialization lasts the chassis rests in its start equilibrium,
+    // whatever inputs a master sets in between (docs/vehicle.md#the-start).
+    truck::TurretMotion motion() const {
+        return stepping_ ? chassis_->turret_motion(acting_loads()) : chassis_->start_motion();
+    }
+
+    // The loads that act: the inputs, except over the first step with start_loads = 1,
+    // where the start_* values are the boom's loads at the start time: every master
+    // that initializes its connections sets them as the inputs (the build computes
+    // both from the same boom), fmpy's SSP master sets 0 (docs/vehicle.md#the-start).
+    truck::BoomLoads acting_loads() const { return at_start_ ? truck::start_loads(params_, loads_) : loads_; }
 
     // A wheel load below zero is where the linear model ends (the wheel would
     // pull the road): normal operation for the master, which wants to see the
@@ -269,6 +299,7 @@ private:
     bool stepping_ = false;
     double start_time_ = 0.0;
     bool lifted_ = false;  // W_min < 0 at the last communication point
+    bool at_start_ = true;  // no step taken since the start equilibrium
 };
 
 }  // namespace

@@ -201,6 +201,26 @@
       description="Pitch of the boom's axis over the horizontal, phi with the boom sideways (tip up positive): the boom FMU's theta_base">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="start_loads" valueReference="109" causality="parameter" variability="fixed" initial="exact"
+      description="Where the loads of the start equilibrium come from: 0, the inputs F_root, M_root, m_boom when initialization ends (a master that sets the boom's loads there); 1, the parameters start_F_root, start_M_root, start_m_boom (a master that leaves the connections at 0 until the first step, as fmpy's SSP master does)">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="start_F_root" valueReference="110" causality="parameter" variability="fixed" initial="exact"
+      description="With start_loads = 1: the boom's F_root at the start (its static equilibrium), for the start equilibrium">
+      <Real unit="N" start="0" min="-1e7" max="1e7"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="start_M_root" valueReference="111" causality="parameter" variability="fixed" initial="exact"
+      description="With start_loads = 1: the boom's M_root at the start, for the start equilibrium">
+      <Real unit="N.m" start="0" min="-1e8" max="1e8"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="start_m_boom" valueReference="112" causality="parameter" variability="fixed" initial="exact"
+      description="With start_loads = 1: the boom's m_boom at the start, for the start equilibrium's roll stiffness">
+      <Real unit="kg" start="0" min="0" max="1e5"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -223,8 +243,8 @@
       <Unknown index="26" dependencies=""/>
     </Outputs>
     <!-- At initialization the chassis rests in its static equilibrium under
-         the inputs it has then, so every output depends on the inputs and
-         the parameters. -->
+         the inputs it has then (or the start_* parameters), so every output
+         depends on the inputs and the parameters. -->
     <InitialUnknowns>
       <Unknown index="6"/>
       <Unknown index="7"/>

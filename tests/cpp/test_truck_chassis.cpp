@@ -112,6 +112,54 @@ TEST(TruckChassis, TheBoomsAxialWeightGSinPhiAndADrivesThrustSetTheStaticRoll) {
     EXPECT_NEAR(bare.state().phi, -M / k_springs, 1e-12);
 }
 
+TEST(TruckChassis, TheStartIsTheStaticRollSoftenedOnceWhateverPitchTheBoomsAxialForceAnswered) {
+    // The start of docs/vehicle.md#the-start: at rest under F, M and the boom's
+    // mass, 2 k b^2 phi = -(M + e F) + h m_boom g phi, the rigid axial weight on
+    // the turret height counted once, by the stiffness. A boom that computed its
+    // N_root at the pitch phi (a master that propagates the turret's motion at
+    // initialization), at 0 (one that does not) or any other gives that start.
+    const ChassisParameters p = truck_of_the_docs();
+    const double F = 1.77e4, M = 1.9e5, m_boom = 1800.0, e = p.turret_offset, h = p.turret_height;
+    const double k_roll = 2.0 * p.spring * p.half_track * p.half_track - h * m_boom * p.g;
+    const double phi = -(M + e * F) / k_roll;
+    for (const double pitch : {0.0, phi, 2.0 * phi}) {
+        BoomLoads b = loads(F, M, m_boom);
+        b.N_root = m_boom * p.g * pitch;
+        const ChassisModel chassis(p, b, 0.0);
+        EXPECT_NEAR(chassis.state().phi, phi, 1e-15) << "pitch " << pitch;
+        EXPECT_NEAR(chassis.state().z, -F / (2.0 * p.spring), 1e-15);
+    }
+    // Counted twice it would be -(M + e F) / (k_roll - h m_boom g): 0.56 % more roll here.
+    EXPECT_GT(std::fabs(-(M + e * F) / (k_roll - h * m_boom * p.g) - phi), 5e-3 * std::fabs(phi));
+}
+
+TEST(TruckChassis, TheStartLoadsComeFromTheInputsOrFromTheStartParameters) {
+    ChassisParameters p = truck_of_the_docs();
+    p.start_F_root = 1.5e4;
+    p.start_M_root = 2.0e5;
+    p.start_m_boom = 1700.0;
+    BoomLoads inputs = loads(0.0, 0.0, 0.0);
+    inputs.S_root = 1.0e4;
+    inputs.J_root = 1.0e5;
+    inputs.N_root = 3.0e3;
+    p.start_loads = kStartFromInputs;
+    const BoomLoads given = start_loads(p, inputs);
+    EXPECT_EQ(given.F_root, 0.0);
+    EXPECT_EQ(given.N_root, 3.0e3);
+    p.start_loads = kStartFromParameters;
+    const BoomLoads start = start_loads(p, inputs);
+    EXPECT_EQ(start.F_root, 1.5e4);
+    EXPECT_EQ(start.M_root, 2.0e5);
+    EXPECT_EQ(start.m_boom, 1700.0);
+    EXPECT_EQ(start.S_root, 1.0e4);  // the inertias a master gives, for the rigid-on-chassis mass matrix
+    EXPECT_EQ(start.J_root, 1.0e5);
+    // The same start as the inputs F, M, m_boom give
+    const ChassisModel from_parameters(p, start, 0.0);
+    const ChassisModel from_inputs(p, loads(1.5e4, 2.0e5, 1700.0), 0.0);
+    EXPECT_EQ(from_parameters.state().phi, from_inputs.state().phi);
+    EXPECT_EQ(from_parameters.state().z, from_inputs.state().z);
+}
+
 TEST(TruckChassis, FreeHeaveHasTheOscillatorsFrequencyAndDampingRatio) {
     // Released at rest from the equilibrium under F with M = -e F (no roll).
     const ChassisParameters p = truck_of_the_docs();

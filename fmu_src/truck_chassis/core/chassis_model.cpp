@@ -66,6 +66,16 @@ Vector2 generalized_forces(const ChassisParameters& p, const BoomLoads& loads, c
     return vector2(-F, -(p.turret_offset * F + M) + p.turret_height * (loads.N_root - N_held));
 }
 
+BoomLoads start_loads(const ChassisParameters& p, const BoomLoads& inputs) {
+    if (p.start_loads != kStartFromParameters) return inputs;
+    BoomLoads start = inputs;
+    start.F_root = p.start_F_root;
+    start.M_root = p.start_M_root;
+    start.m_boom = p.start_m_boom;
+    start.N_root = 0.0;
+    return start;
+}
+
 std::string inertia_problem(const ChassisParameters& p, const BoomLoads& loads) {
     const Matrix2 M = mass_matrix(p, loads);
     const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
@@ -80,11 +90,24 @@ ChassisModel::ChassisModel(const ChassisParameters& p, const BoomLoads& loads, d
     const std::string problem = first_problem(p, loads);
     if (!problem.empty()) throw std::invalid_argument(problem);
     const Matrix2 K = stiffness_matrix(p, loads);
-    // The static equilibrium of the direct loads: at rest nothing is held.
-    const Vector2 x = inverse(K) * generalized_forces(p, loads, ChassisState{});
+    // The static equilibrium K x = Q of the transverse loads, at rest, nothing
+    // held. The boom's axial force adds nothing to it: its rigid part at the
+    // start roll, m_boom g phi, is the stiffness's -h m_boom g (counted once,
+    // whatever pitch the boom was given when it computed its N_root), and the
+    // drives' part is a dynamic load that sets things moving after the start
+    // (docs/vehicle.md#the-start).
+    BoomLoads transverse = loads;
+    transverse.N_root = 0.0;
+    const Vector2 x = inverse(K) * generalized_forces(p, transverse, ChassisState{});
     s_.time = start_time;
     s_.z = x(0, 0);
     s_.phi = x(1, 0);
+}
+
+TurretMotion ChassisModel::start_motion() const {
+    TurretMotion m;
+    m.theta_base = s_.phi;
+    return m;
 }
 
 Vector2 ChassisModel::accelerations(const Matrix2& M, const Matrix2& K, const Vector2& Q) const {

@@ -34,7 +34,8 @@ struct ChassisState {
     // inertia at these accelerations (zero before the first step).
     double a_base_held = 0.0, alpha_base_held = 0.0;
     // theta_base given over the last step (ax_base's is -h alpha_base_held):
-    // the boom's N_root is taken less its rigid part at them.
+    // the boom's N_root is taken less its rigid part at them. At the start,
+    // the start roll (the start pose, start_motion()).
     double theta_base_held = 0.0;
 };
 
@@ -60,14 +61,23 @@ Matrix2 stiffness_matrix(const ChassisParameters& p, const BoomLoads& loads);
 // step (the accelerations used with boom_inertia_on_chassis only).
 Vector2 generalized_forces(const ChassisParameters& p, const BoomLoads& loads, const ChassisState& held);
 
+// The loads the chassis starts from (p.start_loads): the inputs, or the
+// start_* parameters with the inputs' S_root and J_root and no axial force
+// (its rigid part is the matrices', the drives' is nil at rest).
+BoomLoads start_loads(const ChassisParameters& p, const BoomLoads& inputs);
+
 class ChassisModel {
 public:
-    // At rest in its static equilibrium K x = Q under `loads`, at start_time.
+    // At rest in its static equilibrium K x = Q under the transverse `loads`
+    // (N_root adds nothing at rest, docs/vehicle.md#the-start), at start_time.
     // Throws std::invalid_argument when the parameters or the loads admit none.
     ChassisModel(const ChassisParameters& p, const BoomLoads& loads, double start_time);
 
     // At the current state, with these loads (they act at once).
     TurretMotion turret_motion(const BoomLoads& loads) const;
+    // The turret's motion at the start, at rest in the start pose: what the
+    // outputs give while initialization lasts, whatever inputs are set then.
+    TurretMotion start_motion() const;
     WheelLoads wheel_loads() const;
 
     // Advances by h > 0 with the loads held over the step; "" or why not (the

@@ -22,7 +22,18 @@ struct ChassisParameters {
     // The harness's rigid-on-chassis coupling: the chassis's mass matrix holds
     // the boom's rigid inertia and the boom's loads are taken less it.
     bool boom_inertia_on_chassis = false;
+    // Where the loads of the start equilibrium come from (docs/vehicle.md#the-start):
+    // kStartFromInputs, the inputs at the end of initialization (a master that
+    // sets the boom's loads there); kStartFromParameters, the three start_*
+    // values (a master that leaves the connections at 0 until the first step).
+    int start_loads = 0;
+    double start_F_root = 0.0;  // [N]
+    double start_M_root = 0.0;  // [N m]
+    double start_m_boom = 0.0;  // [kg]
 };
+
+constexpr int kStartFromInputs = 0;
+constexpr int kStartFromParameters = 1;
 
 // What the chassis takes from the boom FMU at a communication point.
 struct BoomLoads {
