@@ -20,7 +20,7 @@ Usage:
 
 Exits non-zero with a one-line message when a file is missing or the source
 list does not match; the FMU is written to a temporary name and renamed, so a
-failed run never leaves a half-written file behind.
+failed run never leaves a half-written file behind, and made readable by all (0644).
 """
 
 import argparse
@@ -94,6 +94,8 @@ def write_zip_atomically(path, entries):
         with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
             for name in sorted(entries):
                 z.write(entries[name], name)
+        # mkstemp creates the file 0600: an FMU is read by every user and tool of the machine
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

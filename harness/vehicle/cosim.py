@@ -42,6 +42,7 @@ LOADS = ("F_root", "M_root", "m_boom", "S_root", "J_root", "N_root")   # boom ->
 BASE = ("a_base", "omega_base", "alpha_base", "ax_base", "theta_base")  # chassis -> boom, by the same names
 AT_REST = (0.0,) * len(BASE)
 TRUCK = ("phi", "z", "W_far", "W_boom")
+START_LOADS = ("F_root", "M_root", "m_boom")   # the chassis's start_* parameters (docs/vehicle.md#the-start)
 CHASSIS_FMU = "TruckChassis.fmu"
 DIVERGED_ROLL = 0.2   # rad: far beyond the small angles of docs/model.md#base-coupling; the run stops there
 SERIES = ("time", "z", "phi", "phi_rate", "a_base", "omega_base", "alpha_base", "wheel_far", "wheel_boom",
@@ -104,11 +105,16 @@ class _Instance:
 class _Truck(_Instance):
     """The chassis FMU's instance."""
 
-    def __init__(self, fmu, chassis, coupling):
+    def __init__(self, fmu, chassis, coupling, start=None):
+        """start: the boom's loads at the start (F_root, M_root, m_boom) as the chassis's start_*
+        parameters; None: the chassis starts from its inputs when initialization ends."""
         super().__init__(fmu, "chassis", LOADS + BASE + TRUCK, "it is not the chassis FMU")
         names = list(chassis.fmu_parameters())
         self.slave.setReal([self.vr[n] for n in names], list(chassis.fmu_parameters().values()))
         self.slave.setBoolean([self.vr["boom_inertia_on_chassis"]], [coupling == "rigid-on-chassis"])
+        if start is not None:
+            self.slave.setInteger([self.vr["start_loads"]], [1])
+            self.slave.setReal([self.vr[f"start_{n}"] for n in START_LOADS], [float(start[n]) for n in START_LOADS])
         self.loads = [self.vr[n] for n in LOADS]
         self.outputs = [self.vr[n] for n in BASE + TRUCK]
 
@@ -144,6 +150,26 @@ class _Boom(_Instance):
         return dict(zip(OUTPUTS, self.slave.getReal(self.outputs)))
 
 
+def start_boom(boom, v_P0, v_B0):
+    """The boom's loads when its initialization ends, as every start of the vehicle takes them
+    (docs/vehicle.md#the-start): the FMU in its static equilibrium with the drives at their speeds
+    of t = 0 and the turret at rest."""
+    boom.set_inputs(v_P0, v_B0, AT_REST)
+    boom.start()
+    return boom.read()
+
+
+def boom_start_loads(fmu, parameters, v_P0, v_B0):
+    """start_boom's loads for the boom FMU `fmu` with these start values (a dict of its
+    parameters): what the build writes into each parameter set's start_* values of the chassis."""
+    from types import SimpleNamespace
+    boom = _Boom(fmu, SimpleNamespace(parameters=dict(parameters)), 0.0)
+    try:
+        return start_boom(boom, v_P0, v_B0)
+    finally:
+        boom.close()
+
+
 def rigid_axial_force(chassis, m_boom, u):
     """The boom's axial force on the turret as a rigid body at the base motion u (BASE's order),
     N_x = m_boom (g theta_base + ax_base), positive along the boom's -x (docs/vehicle.md)."""
@@ -169,18 +195,19 @@ def cosimulate(fmu, motion, chassis, step=1e-3, coupling="direct", t_end=None, c
     v_P, v_B = sample_drives(drive_table(motion), times)
     rows = {k: [] for k in SERIES}
     diverged = False
-    boom = _Boom(fmu, motion, step)
+    # The start (docs/vehicle.md#the-start), as the container makes it: the chassis rests in its
+    # equilibrium under the boom's start loads (its start_* parameters, from a boom started with
+    # the turret at rest, as the build writes them into every parameter set); the boom starts in
+    # its static equilibrium with the drives at speed and the turret at rest, level.
+    start = boom_start_loads(fmu, motion.parameters, v_P[0], v_B[0])
+    truck = _Truck(chassis_fmu, chassis, coupling, start)
     try:
-        truck = _Truck(chassis_fmu, chassis, coupling)
+        boom = _Boom(fmu, motion, step)
     except BaseException:
-        boom.close()
+        truck.close()
         raise
     try:
-        # Start: the boom's static loads on a chassis that rests in its static equilibrium under
-        # them (set in its initialization mode), the base at rest over the first step.
-        boom.set_inputs(v_P[0], v_B[0], AT_REST)
-        boom.start()
-        y = boom.read()
+        y = start_boom(boom, v_P[0], v_B[0])
         held = AT_REST   # the base motion the boom's loads y answer
         N_rigid = rigid_axial_force(chassis, y["m_boom"], held)
         truck.set_loads(y, y["N_root"] if axial == "fmu" else N_rigid)

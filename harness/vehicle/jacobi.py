@@ -4,22 +4,25 @@ at equal order (docs/vehicle.md#the-exchange-order-of-each-master).
 
 fmpy's order, a Jacobi exchange:
 
-- every connection starts at 0 and no input is set before initialization: the chassis
-  starts in its equilibrium without the boom (inputs 0), the boom in its static equilibrium
-  with the drives at rest (v_P = v_B = 0 at its start);
+- every connection starts at 0; before initialization fmpy sets the names of the parameter set
+  it is given: the chassis starts in its equilibrium under the boom's start loads (its start_*
+  parameters), the boom in its static equilibrium with the drives at their start values in the
+  set (their speeds at t = 0) and the turret at rest, level;
+- in the first step every input is 0: the chassis steps under its start loads (start_loads = 1
+  holds them over that step), the boom with its drives stopped;
 - each step, every FMU steps on the others' outputs of the end of the previous step (zeros
   in the first step), then all connections are copied;
 - the chassis's turret motion, which answers its loads at once, is read after its step with
   the loads it stepped on: the boom gets the accelerations of t_k from the loads of t_(k-1).
 
-harness.vehicle.cosim instead starts the chassis in equilibrium under the boom's static loads
-and gives the boom the accelerations of t_k from the loads of t_k.
+harness.vehicle.cosim starts the same chassis, gives the boom its start motion at its start, the
+boom's loads to the chassis from the first step, and the accelerations of t_k from the loads of t_k.
 """
 
 import numpy as np
 
 from harness.motion.profiles import drive_table, sample_drives
-from harness.vehicle.cosim import AT_REST, BASE, LOADS, _Boom, _Truck, chassis_fmu_path
+from harness.vehicle.cosim import AT_REST, BASE, LOADS, _Boom, _Truck, boom_start_loads, chassis_fmu_path
 
 
 def cosimulate_jacobi(fmu, motion, chassis, step, t_end, chassis_fmu=None):
@@ -31,14 +34,18 @@ def cosimulate_jacobi(fmu, motion, chassis, step, t_end, chassis_fmu=None):
     n = int(round(t_end / step))
     v_P, v_B = sample_drives(drive_table(motion), np.arange(n + 1) * step)
     rows = {k: [] for k in ("time", "u_tip", "W_far", "W_boom", "phi")}
+    # the chassis's start_* parameters, as every parameter set of the SSP carries them
+    start = boom_start_loads(fmu, motion.parameters, v_P[0], v_B[0])
     boom = _Boom(fmu, motion, step)
     try:
-        truck = _Truck(chassis_fmu, chassis, "direct")
+        truck = _Truck(chassis_fmu, chassis, "direct", start)
     except BaseException:
         boom.close()
         raise
     try:
-        # no input set before initialization: the FMUs start from their inputs' start values (0)
+        # before initialization fmpy sets the set's names only: the boom's drives from their start
+        # values in the set, the chassis's start_* values; every other input keeps its start value 0
+        boom.set_inputs(v_P[0], v_B[0], AT_REST)
         boom.start()
         truck.start()
         loads = {name: 0.0 for name in LOADS}   # the connections' zeros

@@ -1,17 +1,26 @@
 """The inspection vehicle as an SSP 1.0 package: the chassis, the boom and the drive profile
 as FMU components, their connections, and one parameter set per run (docs/vehicle.md#the-system-as-ssp).
 
-Everything here is plain SSP 1.0, no tool-specific annotation: the ssd declares each
-component's connectors (the connected inputs and outputs, the results a user reads, and
-every parameter a set binds) with their types, connects them one to one without
-transformations, and binds the default parameter set at the system level, where the names
-are <component>.<variable>. The parameter sets bind Real and Integer values only: fmpy's SSP
-master sets an ssv Boolean as `value != 0.0` on its text, which is true for "false" too, so
-the one Boolean a run could set (the chassis's boom_inertia_on_chassis) stays at the FMU's
-default (false: the boom's loads as they are, the harness's "direct" coupling).
+The ssd declares each component's connectors (the connected inputs and outputs, the results
+a user reads, and every parameter a set binds) with their types and connects them one to one
+without transformations. Each run's values are bound at component level, one .ssv per
+component with names relative to it (libcosim reads bindings there only; OMSimulator reads
+them there too); the same values as one system-level set, names <component>.<variable>, are
+the resource a user hands to fmpy's simulate_ssp, which applies no binding. The system and
+its default experiment carry the vendor annotations that OMSimulator (its fixed-step master,
+without which it cannot create the system) and libcosim (its fixed-step algorithm) read;
+the SSP 1.0 schema allows them and other masters ignore them.
+
+Every set starts the chassis from the boom's start loads given as its start_* parameters
+(start_loads = 1), so that every master starts the truck in the same equilibrium, also one
+that leaves the connections at 0 until its first step (docs/vehicle.md#the-start). The sets
+bind Real and Integer values only: fmpy's SSP master sets an ssv Boolean as `value != 0.0` on
+its text, which is true for "false" too, so the one Boolean a run could set (the chassis's
+boom_inertia_on_chassis) stays at the FMU's default (false: the boom's loads as they are,
+the harness's "direct" coupling).
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
 from harness.motion.profiles import drive_table, plan_motion
@@ -21,7 +30,10 @@ from harness.vehicle.chassis import Chassis
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+OSP_NS = "http://opensimulationplatform.com/SSP/OSPAnnotations"
 FMU_TYPE = "application/x-fmu-sharedlibrary"
+SET_TYPE = "application/x-ssp-parameter-set"
 SYSTEM = "InspectionVehicle"
 DEFAULT_SET = "default"
 
@@ -46,18 +58,37 @@ RESULTS = {"chassis": ("phi", "z", "W_far", "W_boom", "W_min", "lift_off"),
 # drives the boom's highest modes.
 VEHICLE_ZETA = 0.02
 DRIVE_POINTS = 8  # the drive-profile FMU's table size (fmu_src/drive_profile/modelDescription.xml)
+# The communication step the masters' annotations give (OMSimulator's fixed-step master,
+# libcosim's fixed-step algorithm): the container's and the tests' 1 ms, inside every
+# master's stable range (docs/vehicle.md#the-masters-side-by-side).
+MASTER_STEP = 1e-3
+START_LOADS = ("F_root", "M_root", "m_boom")   # the chassis's start_* parameters
 
 
 @dataclass(frozen=True)
 class ParameterSet:
     name: str
     description: str
-    values: dict      # "<component>.<variable>" -> int (Integer) or float (Real)
+    values: dict      # "<component>.<variable>" -> int (Integer) or float (Real): the parameters
     stop_time: float  # s, the run's end (the variant's DefaultExperiment)
+    # Start values of connected inputs, in the system-level set only: fmpy's simulate_ssp sets
+    # every name of the set it is given before initialization and starts no connection, so the
+    # boom gets its drives' speeds at t = 0 there only from these (docs/vehicle.md#the-start).
+    input_starts: dict = field(default_factory=dict)
+
+    @property
+    def fmpy_values(self):
+        """The system-level set handed to fmpy: the parameters and the inputs' start values."""
+        return dict(self.values, **self.input_starts)
 
 
-def chassis_values(chassis):
-    return {f"chassis.{name}": value for name, value in chassis.fmu_parameters().items()}
+def chassis_values(chassis, start):
+    """The chassis's parameters of a set; start: the boom's loads at the start (F_root, M_root,
+    m_boom), which the chassis starts from (start_loads = 1)."""
+    values = {f"chassis.{name}": value for name, value in chassis.fmu_parameters().items()}
+    values["chassis.start_loads"] = 1
+    values.update({f"chassis.start_{name}": float(start[name]) for name in START_LOADS})
+    return values
 
 
 def drive_values(table):
@@ -79,41 +110,93 @@ def case_motions(boom_defaults):
     return [plan_motion(c.name, c.v_P, c.v_B, c.z_P0, c.z_a, c.tip0, geometry, overrides=overrides) for c in CASES]
 
 
-def case_set(motion, chassis=Chassis()):
-    values = chassis_values(chassis)
-    values.update({f"boom.{k}": float(v) for k, v in motion.parameters.items()})
-    values.update(drive_values(drive_table(motion)))
+def drives_at_start(table):
+    """(v_P, v_B) at t = 0 of a drive table, as the drive profile and the harness give them."""
+    from harness.motion.profiles import sample_drives
+    v_P, v_B = sample_drives(table, [0.0])
+    return float(v_P[0]), float(v_B[0])
+
+
+def case_set(motion, start_loads, chassis=Chassis()):
+    """start_loads(boom parameters, v_P0, v_B0) -> the boom's loads at the start (a dict)."""
+    table = drive_table(motion)
+    boom = {f"boom.{k}": float(v) for k, v in motion.parameters.items()}
+    values = chassis_values(chassis, start_loads(dict(motion.parameters), *drives_at_start(table)))
+    values.update(boom)
+    values.update(drive_values(table))
+    v_P0, v_B0 = drives_at_start(table)
     return ParameterSet(motion.name, f"Table 1 case {motion.name}: v_P = {motion.v_P:g} m/s, "
                         f"v_B = {motion.v_B:g} m/s, mass from {motion.start:g} m to {motion.dest:g} m, "
-                        f"tip at {motion.tip0:g} m; the default truck", values, motion.t_end)
+                        f"tip at {motion.tip0:g} m; the default truck", values, motion.t_end,
+                        {"boom.v_P": v_P0, "boom.v_B": v_B0})
 
 
-def default_set(boom_defaults, chassis=Chassis()):
+def default_set(boom_defaults, start_loads, chassis=Chassis()):
     """The paper's boom in its default start configuration, at rest, on the default truck."""
-    values = chassis_values(chassis)
-    values.update({"boom.L2e0": float(boom_defaults["L2e0"]), "boom.xP0": float(boom_defaults["xP0"]),
-                   "boom.zeta": VEHICLE_ZETA})
-    values.update(drive_values([{"time": 0.0, "v_P": 0.0, "v_B": 0.0}]))
+    boom = {"L2e0": float(boom_defaults["L2e0"]), "xP0": float(boom_defaults["xP0"]), "zeta": VEHICLE_ZETA}
+    table = [{"time": 0.0, "v_P": 0.0, "v_B": 0.0}]
+    values = chassis_values(chassis, start_loads(boom, 0.0, 0.0))
+    values.update({f"boom.{k}": v for k, v in boom.items()})
+    values.update(drive_values(table))
     return ParameterSet(DEFAULT_SET, "The paper's boom in the boom FMU's start configuration, drives at rest, "
-                        "on the default truck", values, 5.0)
+                        "on the default truck", values, 5.0, {"boom.v_P": 0.0, "boom.v_B": 0.0})
 
 
-def parameter_sets(boom_defaults, chassis=Chassis()):
-    return [default_set(boom_defaults, chassis)] + [case_set(m, chassis) for m in case_motions(boom_defaults)]
+def parameter_sets(boom_defaults, start_loads, chassis=Chassis()):
+    """start_loads(boom parameters, v_P0, v_B0) -> the boom's loads when its initialization ends
+    (harness.vehicle.cosim.boom_start_loads on the boom FMU)."""
+    return [default_set(boom_defaults, start_loads, chassis)] + \
+        [case_set(m, start_loads, chassis) for m in case_motions(boom_defaults)]
 
 
-def ssv_text(pset, types):
-    """The parameter set as an .ssv; `types` maps each name to 'Real' or 'Integer'."""
+def component_values(pset, element):
+    """The set's values of one component, by the names of its FMU's variables."""
+    prefix = element + "."
+    return {full[len(prefix):]: v for full, v in pset.values.items() if full.startswith(prefix)}
+
+
+def component_ssv(pset, element):
+    """The archive name of the set's values of one component."""
+    return f"resources/{pset.name}/{element}.ssv"
+
+
+def ssv_text(name, description, values, types):
+    """A parameter set as an .ssv: values name -> value, types name -> 'Real' or 'Integer'."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name={quoteattr(pset.name)} '
-             f'description={quoteattr(pset.description)}>',
+             f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name={quoteattr(name)} '
+             f'description={quoteattr(description)}>',
              '  <ssv:Parameters>']
-    for name, value in pset.values.items():
-        kind = types[name]
+    for key, value in values.items():
+        kind = types[key]
         text = str(int(value)) if kind == "Integer" else repr(float(value))
-        lines.append(f'    <ssv:Parameter name={quoteattr(name)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
+        lines.append(f'    <ssv:Parameter name={quoteattr(key)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
     lines += ['  </ssv:Parameters>', '</ssv:ParameterSet>', '']
     return "\n".join(lines)
+
+
+def oms_annotation(indent):
+    """OMSimulator's annotation: a co-simulation system on its fixed-step master at MASTER_STEP."""
+    pad = " " * indent
+    return [f'{pad}<ssd:Annotations>',
+            f'{pad}  <ssc:Annotation type="org.openmodelica">',
+            f'{pad}    <oms:Annotations>',
+            f'{pad}      <oms:SimulationInformation>',
+            f'{pad}        <oms:FixedStepMaster description="oms-ma" stepSize="{MASTER_STEP!r}" relativeTolerance="1e-06"/>',
+            f'{pad}      </oms:SimulationInformation>',
+            f'{pad}    </oms:Annotations>',
+            f'{pad}  </ssc:Annotation>']
+
+
+def osp_annotation(indent):
+    """libcosim's annotation of the default experiment: its fixed-step algorithm at MASTER_STEP.
+    libcosim reads the ssd with boost's property tree, which takes an attribute for a child: the
+    namespaces are declared on the root, and osp:Algorithm has no attribute."""
+    pad = " " * indent
+    return [f'{pad}  <ssc:Annotation type="com.opensimulationplatform">',
+            f'{pad}    <osp:Algorithm>',
+            f'{pad}      <osp:FixedStepAlgorithm baseStepSize="{MASTER_STEP!r}"/>',
+            f'{pad}    </osp:Algorithm>',
+            f'{pad}  </ssc:Annotation>']
 
 
 def _connector(name, kind, variable):
@@ -153,32 +236,36 @@ def units_lines(units):
 
 
 def ssd_text(models, units, pset, parameter_names):
-    """SystemStructure.ssd (or a variant) binding `pset`. models: element -> {name: ModelVariable};
-    units: name -> fmpy Unit;
-    parameter_names: element -> the parameters some set binds (each a parameter connector)."""
+    """SystemStructure.ssd (or a variant) binding `pset` at component level. models: element ->
+    {name: ModelVariable}; units: name -> fmpy Unit; parameter_names: element -> the parameters
+    some set binds (each a parameter connector)."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" version="1.0" '
+             f'<ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" xmlns:oms="{OMS_NS}" '
+             f'xmlns:osp="{OSP_NS}" version="1.0" '
              f'name="{SYSTEM}" description={quoteattr("The telescopic boom on its truck, with its drives: " + pset.description)}>',
              f'  <ssd:System name="{SYSTEM}">',
-             # the schema's order: a system's ParameterBindings before its Elements
-             '    <ssd:ParameterBindings>',
-             f'      <ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/{pset.name}.ssv"/>',
-             '    </ssd:ParameterBindings>',
              '    <ssd:Elements>']
     for element, fmu in COMPONENTS:
         lines.append(f'      <ssd:Component name="{element}" type="{FMU_TYPE}" source="resources/{fmu}">')
         lines.append('        <ssd:Connectors>')
         for name, kind in component_connectors(element, models[element], parameter_names.get(element, ())):
             lines.append(_connector(name, kind, models[element][name]))
-        lines += ['        </ssd:Connectors>', '      </ssd:Component>']
+        lines.append('        </ssd:Connectors>')
+        if component_values(pset, element):
+            lines += ['        <ssd:ParameterBindings>',
+                      f'          <ssd:ParameterBinding type="{SET_TYPE}" source="{component_ssv(pset, element)}"/>',
+                      '        </ssd:ParameterBindings>']
+        lines.append('      </ssd:Component>')
     lines.append('    </ssd:Elements>')
     lines.append('    <ssd:Connections>')
     for a, ac, b, bc in CONNECTIONS:
         lines.append(f'      <ssd:Connection startElement="{a}" startConnector="{ac}" endElement="{b}" '
                      f'endConnector="{bc}"/>')
     lines.append('    </ssd:Connections>')
+    lines += oms_annotation(4) + ['    </ssd:Annotations>']
     lines.append('  </ssd:System>')
     lines += units_lines(units)
-    lines += [f'  <ssd:DefaultExperiment startTime="0" stopTime="{pset.stop_time!r}"/>',
-              '</ssd:SystemStructureDescription>', '']
+    lines += [f'  <ssd:DefaultExperiment startTime="0" stopTime="{pset.stop_time!r}">']
+    lines += oms_annotation(4) + osp_annotation(4) + ['    </ssd:Annotations>']
+    lines += ['  </ssd:DefaultExperiment>', '</ssd:SystemStructureDescription>', '']
     return "\n".join(lines)
