@@ -129,3 +129,66 @@ def run_masters(boom_fmu, ssp, container, motion, step, t_end):
     """The case `motion` in every master of MASTERS, in that order."""
     return [run_harness(boom_fmu, motion, step, t_end), run_container(container, ssp, motion.name, step, t_end),
             run_fmpy_ssp(ssp, motion.name, step, t_end), run_libcosim(ssp, motion.name, step, t_end)]
+
+
+# --------------------------------------------------------------------- agreement
+# Every master here exchanges explicitly at the communication step H: the harness and the container
+# in one order (the chassis's turret motion answers the boom's loads of the same point), fmpy and
+# libcosim in Jacobi order (it answers the loads of one step before), fmpy with every input at 0
+# over its first step. Each order is first-order in H: a result y_X(H) = y + C_X H + O(H^2), y the
+# coupled system's own. Run again at H / 2, y_X(H) - y_X(H / 2) = C_X H / 2 + O(H^2), so each
+# master's own exchange error is e_X = 2 |y_X(H) - y_X(H / 2)| to first order (Richardson), and two
+# masters agree within e_A + e_B. The same order gives the same numbers: the container is the
+# harness to rounding, and its internal step is fixed at 1 ms, so its e is the harness's.
+COMPARED = ("u_tip", "W_min")
+SAME_ORDER = {"container (fmpy)": "harness"}
+
+
+def on_grid(run, H, n):
+    """The run's series at t = k H, k = 1..n (fmpy's SSP series starts at H)."""
+    s = run.series
+    first = int(round(s["time"][0] / run.step))
+    stride = int(round(H / run.step))
+    index = [k * stride - first for k in range(1, n + 1)]
+    return {q: np.asarray(s[q])[index] for q in COMPARED}
+
+
+def exchange_errors(runs, halves, H, n):
+    """master -> {quantity: e_X}, the first-order exchange error over the run (module note above);
+    halves: master -> its run at H / 2 (the container's is the harness's)."""
+    errors = {}
+    for run in runs:
+        half = halves[SAME_ORDER.get(run.master, run.master)]
+        a, b = on_grid(run, H, n), on_grid(half, H, n)
+        errors[run.master] = {q: 2.0 * float(np.max(np.abs(a[q] - b[q]))) for q in COMPARED}
+    return errors
+
+
+def agreement(runs, halves, H, t_end):
+    """One row per master: its W_min and final u_tip, its exchange error e, and its largest
+    difference from the harness over the run with the tolerance e_master + e_harness."""
+    n = int(round(t_end / H))
+    errors = exchange_errors(runs, halves, H, n)
+    reference = next(r for r in runs if r.master == "harness")
+    ref = on_grid(reference, H, n)
+    rows = []
+    for run in runs:
+        grid = on_grid(run, H, n)
+        row = {"master": run.master, "case": run.case, "step": H, "W_min": float(np.min(run.series["W_min"])),
+               "u_tip_end": float(run.series["u_tip"][-1]), "W_start": float(run.series["W_min"][0]),
+               "start_time": float(run.series["time"][0])}
+        for q in COMPARED:
+            row[f"e_{q}"] = errors[run.master][q]
+            row[f"d_{q}"] = float(np.max(np.abs(grid[q] - ref[q])))
+            row[f"tol_{q}"] = errors[run.master][q] + errors["harness"][q] if run.master != "harness" else 0.0
+        rows.append(row)
+    return rows
+
+
+def compare_masters(boom_fmu, ssp, container, motion, H):
+    """Every master on `motion` over its whole run at H, and each order again at H / 2."""
+    runs = run_masters(boom_fmu, ssp, container, motion, H, motion.t_end)
+    halves = {"harness": run_harness(boom_fmu, motion, H / 2, motion.t_end),
+              "SSP (fmpy)": run_fmpy_ssp(ssp, motion.name, H / 2, motion.t_end),
+              "SSP (libcosim)": run_libcosim(ssp, motion.name, H / 2, motion.t_end)}
+    return runs, agreement(runs, halves, H, motion.t_end)
