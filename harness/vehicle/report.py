@@ -65,6 +65,38 @@ def _axial_text(summary):
             f"{max(wheel['d_wheel_far'], wheel['d_wheel_boom']) / 1e3:.3f} kN ({wheel['name']}).", ""]
 
 
+def _masters_text(summary):
+    """The table of masters (harness.vehicle.masters): each case in each master at one step."""
+    rows = summary.get("masters")
+    if not rows:
+        return ["### The system in each master", "",
+                "(not run: the comparison needs build/InspectionVehicle.ssp and build/InspectionVehicle.fmu "
+                "beside the boom FMU, the default truck and the sets' boom damping; `make fmu` builds them)", ""]
+    step = rows[0]["step"]
+    table = []
+    for r in rows:
+        reference = r["master"] == "harness"
+        table.append([r["case"], r["master"], f"{r['W_start'] / 1e3:.3f} (t = {r['start_time'] * 1e3:g} ms)",
+                      f"{r['W_min'] / 1e3:.3f}", f"{r['u_tip_end']:.4f}",
+                      f"{r['e_W_min']:.0f}", f"{r['e_u_tip'] * 1e3:.2f}",
+                      "-" if reference else f"{r['d_W_min']:.0f} / {r['tol_W_min']:.0f}",
+                      "-" if reference else f"{r['d_u_tip'] * 1e3:.2f} / {r['tol_u_tip'] * 1e3:.2f}"])
+    return ["### The system in each master", "",
+            f"The SSP's cases on the default truck at a {step * 1e3:g} ms communication step, each over its "
+            "whole run: the harness's own exchange (`harness.vehicle.cosim`), the container FMU "
+            "build/InspectionVehicle.fmu through fmpy, build/InspectionVehicle.ssp through fmpy's "
+            "`simulate_ssp` with the case's set, and the case's variant of the same package in libcosim "
+            "(libcosimpy), which applies its component-level bindings itself (docs/vehicle.md#the-masters-side-by-side). "
+            "Start: the smallest wheel load at the first point the master reports (fmpy's first row is at "
+            "t = H). Exchange error e: each master's own first-order error, 2 |y(H) - y(H/2)| over the run "
+            "(its order run again at half the step; the container's is the harness's, its order being the "
+            "same and its internal step fixed at 1 ms). Two masters agree within the sum of their e: the last "
+            "two columns give the largest difference from the harness over the run against that sum.", "",
+            _table(["case", "master", "W_min at the start [kN]", "smallest W_min [kN]", "final u_tip [m]",
+                    "e of W_min [N]", "e of u_tip [mm]", "W_min vs harness: largest difference / tolerance [N]",
+                    "u_tip vs harness [mm]"], table), ""]
+
+
 def vehicle_section(out):
     """Markdown lines of the coupled vehicle example, or a pointer when it has not run."""
     folder = os.path.join(out, VEHICLE_DIR)
@@ -104,6 +136,7 @@ def vehicle_section(out):
                       "max roll swing [deg]", "max abs F_root change [kN]", "max abs M_root change [kN m]",
                       "diverged"], rows), ""]
     lines += _axial_text(s)
+    lines += _masters_text(s)
     for name in s["figures"]:
         if name != STEP_FIGURE:
             lines += [f"![{name}]({VEHICLE_DIR}/{name})", ""]

@@ -84,6 +84,30 @@ def axial_change_row(run, rigid):
             "d_min_wheel_far": run.min_wheel - rigid.min_wheel}
 
 
+# The masters' comparison (harness.vehicle.masters, docs/vehicle.md#the-masters-side-by-side): the SSP's
+# own cases on the default truck, when the build has made the system beside the boom FMU.
+MASTER_CASES = ("MOCB-PFM-2", "MOTB-PFM-4", "MOTB-PBM-3")
+SSP_NAME, CONTAINER_NAME = "InspectionVehicle.ssp", "InspectionVehicle.fmu"
+
+
+def _masters_job(args):
+    fmu_path, ssp, container, motion, step = args
+    from harness.vehicle.masters import compare_masters
+    return compare_masters(load_fmu(fmu_path), ssp, container, motion, step)[1]
+
+
+def masters_jobs(fmu_path, chassis, zeta):
+    """The comparison's jobs, or [] when the system is not built or the run is not the SSP's
+    (another truck or boom damping than its parameter sets')."""
+    from harness.vehicle.ssp import MASTER_STEP, VEHICLE_ZETA, case_motions
+    folder = os.path.dirname(os.path.abspath(fmu_path))
+    ssp, container = os.path.join(folder, SSP_NAME), os.path.join(folder, CONTAINER_NAME)
+    if not (os.path.isfile(ssp) and os.path.isfile(container)) or chassis != Chassis() or zeta != VEHICLE_ZETA:
+        return []
+    motions = {m.name: m for m in case_motions(dict(load_fmu(fmu_path).defaults))}
+    return [(fmu_path, ssp, container, motions[c], MASTER_STEP) for c in MASTER_CASES]
+
+
 def _job(args):
     fmu_path, truck_path, motion, chassis, step, coupling, t_end, axial = args
     return cosimulate(load_fmu(fmu_path), motion, chassis, step, coupling, t_end, load_fmu(truck_path, LOADS),
@@ -144,6 +168,9 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
         all_jobs = jobs + rigid_jobs + study_jobs
         results = list(tqdm(pool.imap(_job, all_jobs), total=len(all_jobs),
                             desc="vehicle", unit="run", disable=not progress))
+        comparison = masters_jobs(fmu_path, chassis, zeta)
+        masters = [row for rows in tqdm(pool.imap(_masters_job, comparison), total=len(comparison),
+                                        desc="masters", unit="case", disable=not progress) for row in rows]
     runs, rigid_runs = results[:len(jobs)], results[len(jobs):len(jobs) + len(rigid_jobs)]
     study = results[len(jobs) + len(rigid_jobs):]
     runs_by_name = {r.name: r for r in runs}
@@ -162,6 +189,7 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
                "axial_rows": [axial_change_row(runs_by_name[r.name], r) for r in rigid_runs],
                "step_study_case": STEP_STUDY_CASE, "step_study_end": STEP_STUDY_END,
                "step_study": step_study({(r.coupling, r.step): r for r in study}, ratios),
+               "masters": masters,
                "figures": draw_runs(runs, out) + [draw_step_study(study, out)]}
     write_text(os.path.join(out, SUMMARY), json.dumps(summary, indent=2) + "\n")
     return summary
