@@ -2,7 +2,9 @@
 # a fresh Debian machine (as root): Debian packages, .venv, the FMU build.
 #
 #   make fmu     the FMUs only: build/TelescopicBeam.fmu (FMI 2.0) and build/TelescopicBeam-fmi3.fmu,
-#                linux64 + win64 binaries, sources/, documentation/
+#                linux64 + win64 binaries, sources/, documentation/; the truck and drive FMUs, and
+#                the vehicle system made of them: build/InspectionVehicle.ssp, its per-case packages
+#                build/InspectionVehicle-cases/<case>.ssp and the container build/InspectionVehicle.fmu
 #   make demo    build the FMUs, run the paper's Table 1, figures, sweeps, a plan and validation
 #                (results/), then print the wall time of each stage (results/stage-times.md)
 #   make test    the test-only packages too, the C++ unit tests and test drivers (ctest),
@@ -69,7 +71,8 @@ $(BUILD)/CMakeCache.txt: | venv
 	$(call timed,configure) cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
 	  -DPython3_EXECUTABLE=$(abspath $(VENV_PYTHON))
 
-# The FMUs only (the CMake target fmus: each shipped FMU, for both platforms).
+# The FMUs only (the CMake target fmus: each shipped FMU, for both platforms, and the vehicle
+# system of cmake/vehicle_system.cmake).
 fmu: venv $(BUILD)/CMakeCache.txt
 	$(call timed,build) cmake --build $(BUILD) -j $(JOBS) --target fmus
 

@@ -283,7 +283,7 @@ def test_an_out_of_range_value_in_a_parameter_set_ends_the_ssp_run_with_the_fmus
 
 @pytest.mark.parametrize("step, diverges", [(5e-3, False), (1e-2, True)])
 def test_fmpys_ssp_run_is_stable_at_5_ms_and_not_at_10_ms(system, step, diverges):
-    """docs/vehicle.md#communication-step-limits-of-fmpys-ssp-run: the measured limit of fmpy's Jacobi
+    """docs/vehicle.md#communication-step-limits-of-the-masters: the measured limit of fmpy's Jacobi
     exchange, one step either side of it: the step study's case over 8 s (the drives at rest after
     its end), whose roll stays within 0.05 rad at 5 ms; at 10 ms it runs away until a roll beyond
     harness.vehicle.cosim's DIVERGED_ROLL, or the boom's N_root beyond the chassis's input range,

@@ -7,7 +7,7 @@ at the default set's values), so a user picks a Table 1 case by setting that cas
 values as start values; its outputs are the SSP's result connectors. The runtime copies
 every connection, in the SSP's order, at the start of each step and then steps the FMUs on
 them: the boom's loads reach the chassis first, so the turret motion the boom gets is that
-of the current loads (docs/vehicle.md#the-exchange-order-of-each-master).
+of the current loads (docs/vehicle.md#the-masters-side-by-side).
 """
 
 import copy

@@ -1,6 +1,6 @@
 """The harness's boom and truck FMUs exchanged in the order of fmpy's SSP master
 (fmpy.ssp.simulation.simulate_ssp), so that the SSP run can be checked against the harness
-at equal order (docs/vehicle.md#the-exchange-order-of-each-master).
+at equal order (docs/vehicle.md#the-masters-side-by-side).
 
 fmpy's order, a Jacobi exchange:
 

@@ -10,7 +10,7 @@
 
 Each gives the series of the SSP's results on the grid t_k = k H it reports: u_tip, the wheel
 loads, W_min and the roll. fmpy's SSP rows hold the values at the end of the step that starts
-at their time (docs/vehicle.md#the-exchange-order-of-each-master): here they carry that end
+at their time (docs/vehicle.md#the-masters-side-by-side): here they carry that end
 time, so fmpy's series starts at t = H.
 """
 
