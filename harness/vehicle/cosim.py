@@ -195,19 +195,18 @@ def cosimulate(fmu, motion, chassis, step=1e-3, coupling="direct", t_end=None, c
     v_P, v_B = sample_drives(drive_table(motion), times)
     rows = {k: [] for k in SERIES}
     diverged = False
-    # The start (docs/vehicle.md#the-start), as the container makes it: the chassis rests in its
-    # equilibrium under the boom's start loads (its start_* parameters, from a boom started with
-    # the turret at rest, as the build writes them into every parameter set); the boom starts in
-    # its static equilibrium with the drives at speed and the turret at rest, level.
-    start = boom_start_loads(fmu, motion.parameters, v_P[0], v_B[0])
-    truck = _Truck(chassis_fmu, chassis, coupling, start)
-    try:
-        boom = _Boom(fmu, motion, step)
-    except BaseException:
-        truck.close()
-        raise
+    # The start (docs/vehicle.md#the-start), as the container makes it: the boom starts in its
+    # static equilibrium with the drives at speed and the turret at rest, level; the chassis rests
+    # in its equilibrium under the boom's start loads given as its start_* parameters (the values
+    # the build writes into every parameter set: boom_start_loads, this same start).
+    boom = _Boom(fmu, motion, step)
     try:
         y = start_boom(boom, v_P[0], v_B[0])
+        truck = _Truck(chassis_fmu, chassis, coupling, y)
+    except BaseException:
+        boom.close()
+        raise
+    try:
         held = AT_REST   # the base motion the boom's loads y answer
         N_rigid = rigid_axial_force(chassis, y["m_boom"], held)
         truck.set_loads(y, y["N_root"] if axial == "fmu" else N_rigid)

@@ -22,7 +22,7 @@ boom's loads to the chassis from the first step, and the accelerations of t_k fr
 import numpy as np
 
 from harness.motion.profiles import drive_table, sample_drives
-from harness.vehicle.cosim import AT_REST, BASE, LOADS, _Boom, _Truck, boom_start_loads, chassis_fmu_path
+from harness.vehicle.cosim import AT_REST, BASE, LOADS, _Boom, _Truck, chassis_fmu_path, start_boom
 
 
 def cosimulate_jacobi(fmu, motion, chassis, step, t_end, chassis_fmu=None):
@@ -34,19 +34,17 @@ def cosimulate_jacobi(fmu, motion, chassis, step, t_end, chassis_fmu=None):
     n = int(round(t_end / step))
     v_P, v_B = sample_drives(drive_table(motion), np.arange(n + 1) * step)
     rows = {k: [] for k in ("time", "u_tip", "W_far", "W_boom", "phi")}
-    # the chassis's start_* parameters, as every parameter set of the SSP carries them
-    start = boom_start_loads(fmu, motion.parameters, v_P[0], v_B[0])
+    # Before initialization fmpy sets the set's names only: the boom's drives from their start
+    # values in the set, the chassis's start_* values (the boom's loads at this same start, as the
+    # build computes them); every other input keeps its start value 0.
     boom = _Boom(fmu, motion, step)
     try:
+        start = start_boom(boom, v_P[0], v_B[0])
         truck = _Truck(chassis_fmu, chassis, "direct", start)
     except BaseException:
         boom.close()
         raise
     try:
-        # before initialization fmpy sets the set's names only: the boom's drives from their start
-        # values in the set, the chassis's start_* values; every other input keeps its start value 0
-        boom.set_inputs(v_P[0], v_B[0], AT_REST)
-        boom.start()
         truck.start()
         loads = {name: 0.0 for name in LOADS}   # the connections' zeros
         turret, drives = AT_REST, (0.0, 0.0)

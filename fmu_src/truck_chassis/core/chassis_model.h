@@ -34,8 +34,10 @@ struct ChassisState {
     // inertia at these accelerations (zero before the first step).
     double a_base_held = 0.0, alpha_base_held = 0.0;
     // theta_base given over the last step (ax_base's is -h alpha_base_held):
-    // the boom's N_root is taken less its rigid part at them. At the start,
-    // the start roll (the start pose, start_motion()).
+    // the boom's N_root is taken less its rigid part at them. Nothing is held
+    // at the start: the boom's start is level (theta_base = 0), as the harness,
+    // the container and fmpy give it; with start_loads = 1 the first step takes
+    // no N_root at all (start_loads()).
     double theta_base_held = 0.0;
 };
 
