@@ -8,6 +8,8 @@ it is driven by.
 
 from dataclasses import dataclass
 
+from harness.motion import stages
+
 
 # docs/model.md#end-stops: an extension within 1e-10 of L2e_max (relative) of a stop has
 # reached it, so that a stop reached at a step's end does not hang on the trapezoid sums'
@@ -16,25 +18,24 @@ STOP_TOLERANCE = 1e-10
 
 
 def overlap_start(p, L2e):
-    """a = L1 - L2 + L2e: where the hidden part of the telescopic beam begins."""
-    return p["L1"] - p["L2"] + L2e
+    """a = L1 - L2 + L2e: where the hidden part of the telescopic beam (stage 2) begins."""
+    return stages.hidden_starts(p, L2e)[0]
 
 
 def overlap_mass(p, L2e):
-    """Paper Eq. 4: the overlap lumped as a point mass at x = L1."""
-    L1, a = p["L1"], overlap_start(p, L2e)
-    return p["rhoA2"] * (3 * L1 ** 4 - 4 * L1 * a ** 3 + a ** 4) / (8 * L1 ** 3)
+    """Paper Eq. 4: stage 2's overlap lumped as a point mass at x = L1."""
+    return stages.lumped_masses(p, L2e)[0]
 
 
 def overlap_mass_rate(p, L2e):
-    """d m_e / d L2e (da/dL2e = 1)."""
-    L1, a = p["L1"], overlap_start(p, L2e)
-    return p["rhoA2"] * (-12 * L1 * a ** 2 + 4 * a ** 3) / (8 * L1 ** 3)
+    """d m_e / d L2e (da/dL2e = 1) of stage 2's overlap."""
+    return stages.lumped_mass_rates(p, L2e)[0]
 
 
 def extension_limits(p):
-    """[L2e_min, L2e_max] with L2e_max = min(L2, L_max - L1)."""
-    return p["L2e_min"], min(p["L2"], p["L_max"] - p["L1"])
+    """[lo, hi] of L2e, the first limit of any stage (harness.motion.stages.extension_limits);
+    at N = 2 [L2e_min, min(L2, L_max - L1)] while stage 2 cannot leave the root (L2 - L1 <= L2e_min)."""
+    return stages.extension_limits(p)
 
 
 @dataclass(frozen=True)
@@ -53,9 +54,15 @@ def on_telescopic(p, x_P):
     return x_P > p["L1"]
 
 
-def ground_speed(p, x_P, v_P, v_B):
-    """v = v_P on the constant beam, v_P + v_B on the telescopic beam (paper Eq. 2-3)."""
-    return v_P + v_B if on_telescopic(p, x_P) else v_P
+def stage_speed(k, v_P, v_B):
+    """The ground speed of the mass on stage k: v_P + (k - 1) v_B (paper Eq. 2-3:
+    v_P on the constant beam, v_P + v_B on stage 2; docs/model.md#more-stages)."""
+    return v_P + stages.material_speed_factor(k) * v_B if k > 1 else v_P
+
+
+def ground_speed(p, x_P, v_P, v_B, L2e=None):
+    """The mass's ground speed at x_P (configuration L2e, default the start's)."""
+    return stage_speed(stages.stage_of(p, x_P, p["L2e0"] if L2e is None else L2e), v_P, v_B)
 
 
 def _blocked_extension_velocity(p, L2e, v_B):
@@ -72,12 +79,12 @@ def initial_drive_state(p, v_P0, v_B0):
     them as to any later step."""
     L2e, x = p["L2e0"], p["xP0"]
     v_B, ext_held = _blocked_extension_velocity(p, L2e, v_B0)
-    v = ground_speed(p, x, v_P0, v_B)
+    v = ground_speed(p, x, v_P0, v_B, L2e)
     mass_held = False
     if x <= 0.0 and v_P0 < 0:
         v, mass_held = 0.0, True
-    elif x >= p["L1"] + L2e and v_P0 > 0:
-        v, mass_held = v_B, True
+    elif x >= stages.joints(p, L2e)[-1] and v_P0 > 0:
+        v, mass_held = stage_speed(stages.n_stages(p), 0.0, v_B), True
     return DriveState(L2e, v_B, x, v, ext_held, mass_held, 0.0 if mass_held else v_P0)
 
 
@@ -103,23 +110,27 @@ def kinematic_step(p, s, h, v_P_in, v_B_in):
     elif L2e1 < lo - tol or (L2e1 <= lo + tol and v_B1 < 0):
         L2e1, v_B1, ext_held = lo, 0.0, True
 
-    # Rule 3: predict on the current side; on a crossing redo with the new side.
-    L1 = p["L1"]
-    old_tele = s.x_P > L1
-    v1 = v_P_in + (v_B1 if old_tele else 0.0)
+    # Rule 3: predict on the current stage; on a crossing redo with the new stage's speed
+    # (docs/model.md#more-stages: any joint, either direction; the joints at t_{n+1}).
+    X1 = stages.joints(p, L2e1)
+    old = stages.stage_of(p, s.x_P, s.L2e)
+    v1 = stage_speed(old, v_P_in, v_B1)
     x1 = s.x_P + 0.5 * h * (s.v + v1)
-    if (x1 > L1) != old_tele:
-        v1 = v_P_in + (v_B1 if not old_tele else 0.0)
+    new = stages.stage_of(p, x1, L2e1)
+    if new != old:
+        v1 = stage_speed(new, v_P_in, v_B1)
         x1 = s.x_P + 0.5 * h * (s.v + v1)
-        if (x1 > L1) == old_tele:
-            # The drives push the mass against the joint from both sides.
-            x1, v1 = L1, 0.0
+        if stages.stage_of(p, x1, L2e1) == old:
+            # The drives push the mass against the joint from both sides: it is held
+            # there, on the inner stage, riding with the joint X_j at (j - 1) v_B.
+            j = min(old, new)
+            x1, v1 = X1[j - 1], stage_speed(j, 0.0, v_B1)
     mass_held = False
-    tip1 = L1 + L2e1
+    tip1 = X1[-1]
     if x1 <= 0.0 and v_P_in < 0:
         v1, mass_held = 0.0, True
     elif x1 >= tip1 and v_P_in > 0:
-        v1, mass_held = v_B1, True          # it rides with the telescopic beam
+        v1, mass_held = stage_speed(len(X1), 0.0, v_B1), True   # it rides with the last stage
     x1 = min(max(x1, 0.0), tip1)
     stop_hit = (ext_held and not s.extension_held) or (mass_held and not s.mass_held)
 

@@ -24,23 +24,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.motion import stages
 from harness.reference.hermite import LENGTH_POWER, hermite_reference
 from harness.reference.matrices import N_GAUSS, point_basis, stretch_derivatives
-from harness.motion.kinematics import overlap_start
+from harness.reference.mesh import mesh_joints, node_positions, segment_lengths
 
 LOAD_KEYS = ("F_root", "M_root", "m_boom", "S_root", "J_root")
 AXIAL_KEYS = ("N_root", "F_drive_P", "F_drive_B")
 
 
+def _stages(p, L2e):
+    """(k, rhoA_k, L_k, a_k, X_k) of every telescopic stage: it spans [a_k, X_k]."""
+    X, a = stages.joints(p, L2e), stages.hidden_starts(p, L2e)
+    return [(k, stages.stage_value(p, "rhoA", k), stages.stage_value(p, "L", k), a[k - 2], X[k - 1])
+            for k in range(2, stages.n_stages(p) + 1)]
+
+
 def rigid_inertia(p, L2e, x_P):
     """m_boom [kg], S_root [kg m], J_root [kg m2] of docs/model.md#base-coupling: mass, first
-    and second moment about the root of the real distribution (overlap where it is)."""
-    L1, L2, tip, a = p["L1"], p["L2"], p["L1"] + L2e, overlap_start(p, L2e)
-    r1, r2, m = p["rhoA1"], p["rhoA2"], p["m_P"]
-    m_boom = r1 * L1 + r2 * L2 + m
-    S = r1 * L1 ** 2 / 2 + r2 * (tip ** 2 - a ** 2) / 2 + m * x_P
-    J = r1 * L1 ** 3 / 3 + r2 * (tip ** 3 - a ** 3) / 3 + m * x_P ** 2
-    return m_boom, S, J
+    and second moment about the root of the real distribution (overlaps where they are;
+    every stage k over [a_k, X_k], docs/model.md#more-stages)."""
+    L1, r1, m = p["L1"], p["rhoA1"], p["m_P"]
+    m_boom, S, J = r1 * L1, r1 * L1 ** 2 / 2, r1 * L1 ** 3 / 3
+    for _, rho, L, a, tip in _stages(p, L2e):
+        m_boom = m_boom + rho * L
+        S = S + rho * (tip ** 2 - a ** 2) / 2
+        J = J + rho * (tip ** 3 - a ** 3) / 3
+    return m_boom + m, S + m * x_P, J + m * x_P ** 2
 
 
 @dataclass(frozen=True)
@@ -76,20 +86,28 @@ def _integrate(target, dofs, values, weights):
     np.add.at(target, dofs[keep], local[keep])
 
 
+def _kinds(N, N1, N2, N_L, N1_L, N_LL, m):
+    """The rows' integrands for material moving at w = m v_B over shape functions with
+    stretch derivatives N_L, ...: N, N_L + m N', N_LL + 2 m N'_L + m^2 N'' (module docstring)."""
+    return N, N_L + m * N1, N_LL + (2.0 * m) * N1_L + (m * m) * N2
+
+
 @dataclass(frozen=True)
 class _FixedRows:
     """The parts of the rows that do not move with L2e: the constant beam's own material and
-    the exposed telescopic part at L2e = 1 (in s), scaled per L2e as the operators are."""
+    each stage's own exposed part at L_ke = 1 (in s), scaled per L2e as the operators are."""
     const: np.ndarray       # (2, n): int rhoA1 N (1, x) over [0, L1]
-    tele: np.ndarray        # (3 kinds, 2 moments s^0, s^1, n) at L2e = 1: N, N_L + N', N_LL + 2 N'_L + N''
+    tele: tuple             # per stage 2..N, (3 kinds, 2 moments s^0, s^1, n) at L = 1:
+                            # N, N_L + m N', N_LL + 2 m N'_L + m^2 N'' (m = k - 1)
 
 
 def _fixed_rows(ops, p):
     memo = ops.mesh.point_memo
-    key = ("load_rows", p["rhoA1"], p["rhoA2"])
+    mesh = ops.mesh
+    rhos = tuple(stages.stage_value(p, "rhoA", k) for k in range(2, mesh.n_stages + 1))
+    key = ("load_rows", p["rhoA1"]) + rhos
     if memo.get("fixed_rows_key") == key:
         return memo["fixed_rows"]
-    mesh = ops.mesh
     n = mesh.n_dof
     x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
     x, w = _gauss(x0, x1)
@@ -98,18 +116,21 @@ def _fixed_rows(ops, p):
     dofs = mesh.dofs[:mesh.n_const]
     for j, moment in enumerate((w, w * x)):
         _integrate(const[j], dofs, p["rhoA1"] * N[0], moment)
-    s0, s1 = mesh.s_tele[:-1], mesh.s_tele[1:]
-    s, ws = _gauss(s0, s1)
-    H = _hermite_on(s0, s1 - s0, s)
     k = LENGTH_POWER[:, None, None]
-    N_L, N1_L, N_LL = stretch_derivatives(H[0], H[1], H[2], k, s, 1.0)
-    kinds = (H[0], N_L + H[1], N_LL + 2.0 * N1_L + H[2])
-    tele = np.zeros((3, 2, n))
-    dofs = mesh.dofs[mesh.n_const:]
-    for i, values in enumerate(kinds):
-        for j, moment in enumerate((ws, ws * s)):
-            _integrate(tele[i, j], dofs, p["rhoA2"] * values, moment)
-    rows = _FixedRows(const, tele)
+    tele_rows = []
+    for seg, (s_ref, rho) in enumerate(zip(mesh.segments, rhos)):
+        s0, s1 = s_ref[:-1], s_ref[1:]
+        s, ws = _gauss(s0, s1)
+        H = _hermite_on(s0, s1 - s0, s)
+        N_L, N1_L, N_LL = stretch_derivatives(H[0], H[1], H[2], k, s + seg, 1.0)
+        kinds = _kinds(H[0], H[1], H[2], N_L, N1_L, N_LL, stages.material_speed_factor(seg + 2))
+        tele = np.zeros((3, 2, n))
+        dofs = mesh.dofs[mesh.segment_start[seg]:mesh.segment_start[seg + 1]]
+        for i, values in enumerate(kinds):
+            for j, moment in enumerate((ws, ws * s)):
+                _integrate(tele[i, j], dofs, rho * values, moment)
+        tele_rows.append(tele)
+    rows = _FixedRows(const, tuple(tele_rows))
     memo["fixed_rows_key"], memo["fixed_rows"] = key, rows
     return rows
 
@@ -117,21 +138,34 @@ def _fixed_rows(ops, p):
 def load_rows(ops, p, L2e):
     """The LoadRows of the real mass distribution at L2e.
 
-    The exposed part is the L2e = 1 integral scaled: at fixed s = (x - L1) / L2e the slope
-    DOFs' shape functions carry L2e^k, and N, N_L + N', N_LL + 2 N'_L + N'' scale as L2e^k,
-    L2e^(k-1), L2e^(k-2) (matrices.stretch_derivatives), times dx = L2e ds; x = L1 + L2e s.
-    The overlap [a, L1] cuts the constant beam's elements where a falls and is integrated there."""
+    Each stage's exposed part is the L = 1 integral scaled: at fixed s = (x - X_(k-1)) / L_ke
+    the slope DOFs' shape functions carry L_ke^k, and the kinds scale as L_ke^k,
+    L_ke^(k-1), L_ke^(k-2) (matrices.stretch_derivatives), times dx = L_ke ds; x = X_(k-1) + L_ke s.
+    The hidden part [a_k, X_(k-1)] of stage k cuts the elements behind its joint where a_k falls
+    and is integrated there, with stage k's material speed over those elements' own basis."""
     mesh = ops.mesh
     fixed = _fixed_rows(ops, p)
-    d = L2e ** ops.length_power
-    L1 = mesh.L1
+    X = mesh_joints(mesh, L2e)
     acc, conv1, conv2 = fixed.const.copy(), np.zeros_like(fixed.const), np.zeros_like(fixed.const)
-    for row, kind, power in ((acc, 0, 1), (conv1, 1, 0), (conv2, 2, -1)):
-        scale = d * L2e ** power
-        base, first = fixed.tele[kind]
-        row[0] += scale * base
-        row[1] += scale * (L1 * base + L2e * first)
-    a = overlap_start(p, L2e)
+    for seg, L in zip(ops.segments, segment_lengths(mesh, L2e)):
+        d = L ** seg.length_power
+        for row, kind, power in ((acc, 0, 1), (conv1, 1, 0), (conv2, 2, -1)):
+            scale = d * L ** power
+            base, first = fixed.tele[seg.j][kind]
+            row[0] += scale * base
+            row[1] += scale * (X[seg.j] * base + L * first)
+    starts = stages.hidden_starts(p, L2e)
+    for k in range(2, mesh.n_stages + 1):
+        _hidden_rows((acc, conv1, conv2), ops, p, L2e, k, starts[k - 2])
+    return LoadRows(acc, conv1, conv2)
+
+
+def _hidden_rows(rows, ops, p, L2e, k, a):
+    """Add stage k's hidden part [a, X_(k-1)] (material at (k - 1) v_B) to the rows, element by
+    element of the boom behind the joint X_(k-1): the constant beam's (fixed nodes: no stretch
+    terms) and the exposed parts of stages 2..k-1 (their own stretch derivatives)."""
+    mesh = ops.mesh
+    rho, m = stages.stage_value(p, "rhoA", k), stages.material_speed_factor(k)
     x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
     cut = x1 > a
     if np.any(cut):
@@ -139,12 +173,27 @@ def load_rows(ops, p, L2e):
         x, w = _gauss(lo, x1[cut])
         N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
         dofs = mesh.dofs[:mesh.n_const][cut]
-        r2 = p["rhoA2"]
+        zero = np.zeros_like(N[0])
         for j, moment in enumerate((w, w * x)):
-            _integrate(acc[j], dofs, r2 * N[0], moment)
-            _integrate(conv1[j], dofs, r2 * N[1], moment)
-            _integrate(conv2[j], dofs, r2 * N[2], moment)
-    return LoadRows(acc, conv1, conv2)
+            for row, values in zip(rows, _kinds(N[0], N[1], N[2], zero, zero, zero, m)):
+                _integrate(row[j], dofs, rho * values, moment)
+    nodes = node_positions(mesh, L2e)
+    X, lengths = mesh_joints(mesh, L2e), segment_lengths(mesh, L2e)
+    kp = LENGTH_POWER[:, None, None]
+    for seg in range(k - 2):        # the exposed parts of stages 2..k-1
+        first, last = mesh.segment_start[seg], mesh.segment_start[seg + 1]
+        x0, x1 = nodes[first:last], nodes[first + 1:last + 1]
+        cut = x1 > a
+        if not np.any(cut):
+            continue
+        x, w = _gauss(np.maximum(x0[cut], a), x1[cut])
+        N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
+        r = (x - X[seg]) + seg * lengths[seg]
+        N_L, N1_L, N_LL = stretch_derivatives(N[0], N[1], N[2], kp, r, lengths[seg])
+        dofs = mesh.dofs[first:last][cut]
+        for j, moment in enumerate((w, w * x)):
+            for row, values in zip(rows, _kinds(N[0], N[1], N[2], N_L, N1_L, N_LL, m)):
+                _integrate(row[j], dofs, rho * values, moment)
 
 
 def axial_loads(p, drive, a_B, a_P, base):
@@ -157,13 +206,18 @@ def axial_loads(p, drive, a_B, a_P, base):
     ax_base + g sin(theta_base) and the centripetal -omega_base^2 x at its centre
     of mass. a_P: the slope of the mass's drive velocity v_P; the step of its
     ground speed at the joint is an impulse and not part of it."""
-    L1, L2, m_P = p["L1"], p["L2"], p["m_P"]
+    L1, m_P = p["L1"], p["m_P"]
     along = base.ax + p["g"] * np.sin(base.theta)
     w2 = base.omega ** 2
-    riding = drive.x_P > L1
-    F_P = m_P * (along - w2 * drive.x_P + a_P + (a_B if riding else 0.0))
-    m_2, centre_2 = p["rhoA2"] * L2, L1 + drive.L2e - L2 / 2
-    F_B = m_2 * (along - w2 * centre_2 + a_B) + (F_P if riding else 0.0)
+    stage_P = stages.stage_of(p, drive.x_P, drive.L2e)
+    riding = stage_P > 1
+    # the mass accelerates at a_P + (k_P - 1) a_B on its stage k_P (docs/model.md#more-stages)
+    F_P = m_P * (along - w2 * drive.x_P + a_P + (stages.material_speed_factor(stage_P) * a_B if riding else 0.0))
+    F_B = 0.0
+    for k, rho, L, _, tip in _stages(p, drive.L2e):
+        # stage k's mass at its centre X_k - L_k / 2, accelerating at (k - 1) a_B
+        F_B = F_B + rho * L * (along - w2 * (tip - L / 2) + stages.material_speed_factor(k) * a_B)
+    F_B = F_B + (F_P if riding else 0.0)
     m_1 = p["rhoA1"] * L1
     N = m_1 * (along - w2 * L1 / 2) + F_B + (0.0 if riding else F_P)
     return float(N), float(F_P), float(F_B)
@@ -176,11 +230,16 @@ def root_loads(ops, p, rows, drive, a_B, a, base, q, qd, qdd):
     of the last step; base: BaseState; rows: load_rows at drive.L2e."""
     L2e, x_P, v_B, v = drive.L2e, drive.x_P, drive.v_B, drive.v
     m_boom, S, J = rigid_inertia(p, L2e, x_P)
-    tip, a0 = p["L1"] + L2e, overlap_start(p, L2e)
     g_a = p["g"] + base.a
-    F = g_a * m_boom + base.alpha * S + 2.0 * base.omega * (p["rhoA2"] * p["L2"] * v_B + p["m_P"] * v)
+    # the Coriolis part: stage k's momentum along the boom, rhoA_k L_k (k - 1) v_B, and its moment
+    momentum, moment = 0.0, 0.0
+    for k, rho, L, a0, tip in _stages(p, L2e):
+        w = stages.material_speed_factor(k) * v_B
+        momentum = momentum + rho * L * w
+        moment = moment + rho * w * (tip ** 2 - a0 ** 2) / 2
+    F = g_a * m_boom + base.alpha * S + 2.0 * base.omega * (momentum + p["m_P"] * v)
     M = (g_a * S + base.alpha * J
-         + 2.0 * base.omega * (p["rhoA2"] * v_B * (tip ** 2 - a0 ** 2) / 2 + p["m_P"] * v * x_P))
+         + 2.0 * base.omega * (moment + p["m_P"] * v * x_P))
     flexible = rows.acc @ qdd + 2.0 * v_B * (rows.conv1 @ qd) + (v_B * v_B * rows.conv2 + a_B * rows.conv1) @ q
     # the mass: D_v u = u_tt + 2 v u_xt + v^2 u_xx + a u_x at x_P
     dofs, N, N1, N2, N_L, N1_L, N_LL = point_basis(ops.mesh, L2e, x_P)

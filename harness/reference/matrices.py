@@ -27,8 +27,9 @@ import scipy.linalg
 import scipy.linalg.lapack
 
 from harness.reference.hermite import LENGTH_POWER, hermite_element, hermite_reference
-from harness.reference.mesh import displacement_dof, locate, node_positions
-from harness.motion.kinematics import overlap_mass, overlap_mass_rate
+from harness.motion import stages
+from harness.reference.mesh import (displacement_dof, locate, mesh_joints, node_positions, segment_frame,
+                                    segment_lengths, segment_of_element)
 
 # 4 Gauss points integrate degree 7 exactly: every product of the basis and
 # its stretch derivatives here is at most degree 6.
@@ -53,6 +54,30 @@ def stretch_derivatives(N, N1, N2, k, r, L2e):
 
 
 @dataclass(frozen=True)
+class Segment:
+    """The L2e-independent blocks of one telescopic stage's exposed part (stage k = j + 2),
+    computed at L_ke = 1 with slope DOFs unscaled; multiply by outer(d, d),
+    d = L_ke**length_power, and the power of L_ke noted. At L_ke = 1 the constant
+    r of the stretch derivatives is s + c (mesh.segment_frame)."""
+    j: int
+    length_power: np.ndarray  # 1 for slope DOFs of the segment's nodes (its start joint included)
+    A_tele: np.ndarray      # int rhoA U U^T            * L
+    B_L: np.ndarray         # int rhoA U U_L^T          * 1
+    B_LL: np.ndarray        # int rhoA U U_LL^T         / L
+    B_x: np.ndarray         # int rhoA U U'^T           * 1
+    B_xL: np.ndarray        # int rhoA U U'_L^T         / L
+    B_xx: np.ndarray        # int rhoA U U''^T          / L
+    K_tele: np.ndarray      # int EI U'' U''^T          / L^3
+    F_tele: np.ndarray      # int rhoA U                * L (times d)
+    F_tele_s: np.ndarray    # int rhoA s U              * L (times d); x = X_(k-1) + L s
+
+    @property
+    def material(self):
+        """Stage k's material moves at (k - 1) v_B (docs/model.md#more-stages)."""
+        return stages.material_speed_factor(self.j + 2)
+
+
+@dataclass(frozen=True)
 class Operators:
     """The L2e-independent building blocks of the matrices on one mesh."""
     mesh: object
@@ -60,18 +85,7 @@ class Operators:
     K_const: np.ndarray     # int_0^L1 EI1 U'' U''^T
     F_const: np.ndarray     # int_0^L1 rhoA1 U
     F_const_x: np.ndarray   # int_0^L1 rhoA1 x U (the base's pitch acceleration, docs/model.md#base-coupling)
-    length_power: np.ndarray  # 1 for slope DOFs of the telescopic part's nodes (joint included)
-    # Telescopic part at L2e = 1 with slope DOFs unscaled; multiply by
-    # outer(d, d), d = L2e**length_power, and the power of L2e noted.
-    A_tele: np.ndarray      # int rhoA2 U U^T            * L2e
-    B_L: np.ndarray         # int rhoA2 U U_L^T          * 1
-    B_LL: np.ndarray        # int rhoA2 U U_LL^T         / L2e
-    B_x: np.ndarray         # int rhoA2 U U'^T           * 1
-    B_xL: np.ndarray        # int rhoA2 U U'_L^T         / L2e
-    B_xx: np.ndarray        # int rhoA2 U U''^T          / L2e
-    K_tele: np.ndarray      # int EI2 U'' U''^T          / L2e^3
-    F_tele: np.ndarray      # int rhoA2 U                * L2e (times d)
-    F_tele_s: np.ndarray    # int rhoA2 s U              * L2e (times d); x = L1 + L2e s
+    segments: tuple         # one Segment per telescopic stage, 2..N
 
 
 def _scatter(target, dofs, local):
@@ -91,8 +105,6 @@ def build_operators(p, mesh):
     dofs = mesh.dofs
     zeros = lambda: np.zeros((n, n))
     M1, K1, F1, F1x = zeros(), zeros(), np.zeros(n), np.zeros(n)
-    A, BL, BLL, Bx, BxL, Bxx, K2, F2 = zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), np.zeros(n)
-    F2s = np.zeros(n)
     kcol = LENGTH_POWER[:, None]
     for e in range(mesh.n_const):
         h = mesh.x_const[e + 1] - mesh.x_const[e]
@@ -102,28 +114,34 @@ def build_operators(p, mesh):
         _scatter(K1, dofs[e], p["EI1"] * (N[2] * wq) @ N[2].T)
         _scatter(F1, dofs[e], p["rhoA1"] * N[0] @ wq)
         _scatter(F1x, dofs[e], p["rhoA1"] * N[0] @ (wq * (mesh.x_const[e] + h * xi)))
-    for k in range(mesh.n_tele):
-        e = mesh.n_const + k
-        sa, ds = mesh.s_tele[k], mesh.s_tele[k + 1] - mesh.s_tele[k]
-        N = hermite_element(xi, ds)     # derivatives with respect to s at L2e = 1
-        s = sa + ds * xi                # r = s at L2e = 1
-        N_L, N1_L, N_LL = stretch_derivatives(N[0], N[1], N[2], kcol, s, 1.0)
-        wq = w * ds
-        Nw = N[0] * wq
-        r2 = p["rhoA2"]
-        _scatter(A, dofs[e], r2 * Nw @ N[0].T)
-        _scatter(BL, dofs[e], r2 * Nw @ N_L.T)
-        _scatter(BLL, dofs[e], r2 * Nw @ N_LL.T)
-        _scatter(Bx, dofs[e], r2 * Nw @ N[1].T)
-        _scatter(BxL, dofs[e], r2 * Nw @ N1_L.T)
-        _scatter(Bxx, dofs[e], r2 * Nw @ N[2].T)
-        _scatter(K2, dofs[e], p["EI2"] * (N[2] * wq) @ N[2].T)
-        _scatter(F2, dofs[e], r2 * N[0] @ wq)
-        _scatter(F2s, dofs[e], r2 * N[0] @ (wq * s))
-    power = np.zeros(n)
-    for node in range(mesh.joint_node, mesh.tip_node + 1):
-        power[displacement_dof(node) + 1] = 1.0
-    return Operators(mesh, M1, K1, F1, F1x, power, A, BL, BLL, Bx, BxL, Bxx, K2, F2, F2s)
+    segments = []
+    for j, s_ref in enumerate(mesh.segments):
+        stage = j + 2
+        rho, EI = stages.stage_value(p, "rhoA", stage), stages.stage_value(p, "EI", stage)
+        A, BL, BLL, Bx, BxL, Bxx, K2, F2 = zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), np.zeros(n)
+        F2s = np.zeros(n)
+        for k in range(len(s_ref) - 1):
+            e = mesh.segment_start[j] + k
+            sa, ds = s_ref[k], s_ref[k + 1] - s_ref[k]
+            N = hermite_element(xi, ds)     # derivatives with respect to s at L = 1
+            s = sa + ds * xi                # r = s + c at L = 1 (mesh.segment_frame)
+            N_L, N1_L, N_LL = stretch_derivatives(N[0], N[1], N[2], kcol, s + j, 1.0)
+            wq = w * ds
+            Nw = N[0] * wq
+            _scatter(A, dofs[e], rho * Nw @ N[0].T)
+            _scatter(BL, dofs[e], rho * Nw @ N_L.T)
+            _scatter(BLL, dofs[e], rho * Nw @ N_LL.T)
+            _scatter(Bx, dofs[e], rho * Nw @ N[1].T)
+            _scatter(BxL, dofs[e], rho * Nw @ N1_L.T)
+            _scatter(Bxx, dofs[e], rho * Nw @ N[2].T)
+            _scatter(K2, dofs[e], EI * (N[2] * wq) @ N[2].T)
+            _scatter(F2, dofs[e], rho * N[0] @ wq)
+            _scatter(F2s, dofs[e], rho * N[0] @ (wq * s))
+        power = np.zeros(n)
+        for node in range(mesh.segment_start[j], mesh.segment_start[j + 1] + 1):
+            power[displacement_dof(node) + 1] = 1.0
+        segments.append(Segment(j, power, A, BL, BLL, Bx, BxL, Bxx, K2, F2, F2s))
+    return Operators(mesh, M1, K1, F1, F1x, tuple(segments))
 
 
 def point_basis(mesh, L2e, x):
@@ -155,29 +173,57 @@ def _point_basis(mesh, L2e, x):
     else:
         k = LENGTH_POWER
     if e >= mesh.n_const:
-        N_L, N1_L, N_LL = stretch_derivatives(N, N1, N2, k, x - mesh.L1, L2e)
+        start, length, c = segment_frame(mesh, segment_of_element(mesh, e), L2e)
+        N_L, N1_L, N_LL = stretch_derivatives(N, N1, N2, k, (x - start) + c * length, length)
     else:
         N_L = N1_L = N_LL = np.zeros_like(N)
     return dofs, N, N1, N2, N_L, N1_L, N_LL
 
 
-def _scale(ops, L2e):
-    d = L2e ** ops.length_power
+def _scale(seg, length):
+    d = length ** seg.length_power
     return d, np.outer(d, d)
+
+
+def _segment_scales(ops, L2e):
+    """(segment, L_ke, d, outer(d, d)) for every telescopic stage."""
+    out = []
+    for seg, length in zip(ops.segments, segment_lengths(ops.mesh, L2e)):
+        d, S = _scale(seg, length)
+        out.append((seg, length, d, S))
+    return out
+
+
+def _summed(terms):
+    """The sum of the terms, the first one as it is (at N = 2 the one segment's term exactly)."""
+    total = None
+    for term in terms:
+        total = term if total is None else total + term
+    return total
+
+
+def _add_lumped(target, ops, p, L2e, factors=None):
+    """Each stage's hidden part m_e,k on the value DOF of its joint node, times factors[k-2]."""
+    for i, (node, m_e) in enumerate(zip(ops.mesh.joint_nodes, stages.lumped_masses(p, L2e))):
+        dof = displacement_dof(node)
+        if target.ndim == 2:
+            target[dof, dof] += m_e
+        else:
+            target[dof] += m_e if factors is None else m_e * factors[i]
 
 
 def bending_stiffness(ops, L2e):
     """K_bend = int EI U'' U''^T (the part that sets statics and frequencies)."""
-    _, S = _scale(ops, L2e)
-    return ops.K_const + S * ops.K_tele / L2e ** 3
+    return ops.K_const + _summed(S * seg.K_tele / L ** 3 for seg, L, _, S in _segment_scales(ops, L2e))
 
 
 def mass_matrix(ops, p, L2e, x_P=None):
-    """M with m_e at L1 and, when x_P is given, m_P at x_P."""
-    _, S = _scale(ops, L2e)
-    M = ops.M_const + S * ops.A_tele * L2e
-    joint = displacement_dof(ops.mesh.joint_node)
-    M[joint, joint] += overlap_mass(p, L2e)
+    """M with every m_e,k at its joint and, when x_P is given, m_P at x_P.
+
+    Each m_e,k rides on its joint, a node of this mesh that moves with the joint: the
+    point terms of a moving mass there (U_t + c U', ...) vanish, so it enters M and F only."""
+    M = ops.M_const + _summed(S * seg.A_tele * L for seg, L, _, S in _segment_scales(ops, L2e))
+    _add_lumped(M, ops, p, L2e)
     if x_P is not None:
         dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
         M[np.ix_(dofs, dofs)] += p["m_P"] * np.outer(N, N)
@@ -185,14 +231,19 @@ def mass_matrix(ops, p, L2e, x_P=None):
 
 
 def gravity_load(ops, p, L2e, x_P=None):
-    """F = -g (int rhoA U + m_e U(L1) + m_P U(x_P)); m_P only when x_P is given."""
-    d, _ = _scale(ops, L2e)
-    F = ops.F_const + L2e * d * ops.F_tele
-    F[displacement_dof(ops.mesh.joint_node)] += overlap_mass(p, L2e)
+    """F = -g (int rhoA U + sum_k m_e,k U(X_(k-1)) + m_P U(x_P)); m_P only when x_P is given."""
+    F = ops.F_const + _summed(L * d * seg.F_tele for seg, L, d, _ in _segment_scales(ops, L2e))
+    _add_lumped(F, ops, p, L2e)
     if x_P is not None:
         dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
         F[dofs] += p["m_P"] * N
     return -p["g"] * F
+
+
+def _add_lumped_rates(target, ops, p, L2e, scale, factors):
+    """target[joint] += scale * (d m_e,k / dL2e) * factors[k-2] on each stage's joint."""
+    for node, rate, factor in zip(ops.mesh.joint_nodes, stages.lumped_mass_rates(p, L2e), factors):
+        target[displacement_dof(node)] += scale * rate * factor
 
 
 def static_deflection_rate(ops, p, L2e, x_P, v_B, v, base=None):
@@ -201,20 +252,21 @@ def static_deflection_rate(ops, p, L2e, x_P, v_B, v, base=None):
 
     u = U q_s with this rate is the static deflection field following the
     configuration, a physical velocity field independent of the basis (unlike
-    q' = 0 when v_B != 0, see start_run). With a base motion (held) F includes its load."""
+    q' = 0 when v_B != 0, see start_run). With a base motion (held) F includes its load.
+    Every L_ke moves at v_B (synchronous telescoping, docs/model.md#more-stages)."""
     Kb = bending_stiffness(ops, L2e)
     factor = cholesky_banded(Kb)
     F = gravity_load(ops, p, L2e, x_P)
     if base is not None:
         F = F + base_load(ops, p, L2e, x_P, v_B, v, base)
     qs = cholesky_solve(factor, F)
-    d, S = _scale(ops, L2e)
-    k = ops.length_power
-    # entries scale as L2e^(k_i + k_j - 3)
-    dK_dL = S * ops.K_tele * ((k[:, None] + k[None, :] - 3.0) / L2e ** 4)
-    joint = displacement_dof(ops.mesh.joint_node)
-    dF_dL = (1.0 + k) * d * ops.F_tele          # d/dL2e of L2e * L2e^k
-    dF_dL[joint] += overlap_mass_rate(p, L2e)
+    scales = _segment_scales(ops, L2e)
+    # entries scale as L^(k_i + k_j - 3)
+    dK_dL = _summed(S * seg.K_tele * ((seg.length_power[:, None] + seg.length_power[None, :] - 3.0) / L ** 4)
+                    for seg, L, _, S in scales)
+    dF_dL = _summed((1.0 + seg.length_power) * d * seg.F_tele for seg, L, d, _ in scales)   # d/dL of L * L^k
+    for node, rate in zip(ops.mesh.joint_nodes, stages.lumped_mass_rates(p, L2e)):
+        dF_dL[displacement_dof(node)] += rate
     dofs, N, N1, N2, N_L = point_basis(ops.mesh, L2e, x_P)[:5]
     dF_dL[dofs] += p["m_P"] * N_L
     dF_dt = -p["g"] * v_B * dF_dL
@@ -228,25 +280,29 @@ def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
     """M, C, K, F of docs/model.md#galerkin at one time level.
 
     v, a: ground speed and acceleration of the mass; v_B, a_B: of the
-    extension. formulation 1 = consistent, 2 = as printed in the paper.
+    extension. formulation 1 = consistent, 2 = as printed in the paper (two stages only).
     base: the base's motion (a BaseState; None = at rest), which adds to F
-    only (docs/model.md#base-coupling), with the mass's real speed v in either formulation."""
+    only (docs/model.md#base-coupling), with the mass's real speed v in either formulation.
+    Segment k's material moves at w = m v_B, m = k - 1, and accelerates at m a_B
+    (docs/model.md#more-stages); the stretch terms U_t = U_L v_B are the same for all."""
     f = FACTORS[int(formulation)]
-    d, S = _scale(ops, L2e)
-    joint = displacement_dof(ops.mesh.joint_node)
-    m_e, m_P, g = overlap_mass(p, L2e), p["m_P"], p["g"]
+    m_P, g = p["m_P"], p["g"]
+    scales = _segment_scales(ops, L2e)
 
-    M = ops.M_const + S * (L2e * ops.A_tele)
-    M[joint, joint] += m_e
-    # 2 int rhoA U U_t^T + 2 v_B int_seg2 rhoA2 U U'^T
-    C = S * (v_B * (2.0 * ops.B_L + f["C_convective"] * ops.B_x))
-    # int EI U''U''^T + int rhoA U U_tt^T + int_seg2 rhoA2 U (2 v_B U'_t + v_B^2 U'' + a_B U')^T
-    K = ops.K_const + S * (ops.K_tele / L2e ** 3
-                           + (v_B * v_B / L2e) * (ops.B_LL + f["K_coriolis"] * ops.B_xL
-                                                  + f["K_centripetal"] * ops.B_xx)
-                           + a_B * (ops.B_L + ops.B_x))
-    F = ops.F_const + L2e * d * ops.F_tele
-    F[joint] += m_e
+    M = ops.M_const + _summed(S * (L * seg.A_tele) for seg, L, _, S in scales)
+    _add_lumped(M, ops, p, L2e)
+    # 2 int rhoA U U_t^T + 2 w int_seg rhoA U U'^T
+    C = _summed(S * (v_B * (2.0 * seg.B_L + (f["C_convective"] * seg.material) * seg.B_x))
+                for seg, L, _, S in scales)
+    # int EI U''U''^T + int rhoA U U_tt^T + int_seg rhoA U (2 w U'_t + w^2 U'' + m a_B U')^T
+    K = ops.K_const + _summed(
+        S * (seg.K_tele / L ** 3
+             + (v_B * v_B / L) * (seg.B_LL + (f["K_coriolis"] * seg.material) * seg.B_xL
+                                  + (f["K_centripetal"] * seg.material * seg.material) * seg.B_xx)
+             + a_B * (seg.B_L + seg.material * seg.B_x))
+        for seg, L, _, S in scales)
+    F = ops.F_const + _summed(L * d * seg.F_tele for seg, L, d, _ in scales)
+    _add_lumped(F, ops, p, L2e)
 
     dofs, N, N1, N2, N_L, N1_L, N_LL = point_basis(ops.mesh, L2e, x_P)
     tele = x_P > ops.mesh.L1
@@ -263,10 +319,22 @@ def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
 
 
 def _telescopic_loads(ops, p, L2e):
-    """int_seg2 rhoA2 U and int_seg2 rhoA2 x U on the exposed part (x = L1 + L2e s)."""
-    d, _ = _scale(ops, L2e)
-    tele = L2e * d * ops.F_tele
-    return tele, p["L1"] * tele + L2e * L2e * d * ops.F_tele_s
+    """Per telescopic stage: int_seg rhoA U and int_seg rhoA x U on its exposed part
+    (x = X_(k-1) + L_ke s), with the segment's material factor and scales."""
+    X = mesh_joints(ops.mesh, L2e)
+    out = []
+    for seg, L, d, _ in _segment_scales(ops, L2e):
+        tele = L * d * seg.F_tele
+        out.append((seg, L, d, tele, X[seg.j] * tele + L * L * d * seg.F_tele_s))
+    return out
+
+
+def _joint_accelerations(ops, L2e, base):
+    """The base's transverse acceleration A(X, c v_B) at each joint needs v_B: factors per joint
+    as (a_base + alpha X_(k-1), 2 omega c) with c = k - 2 the joint's speed factor."""
+    X = mesh_joints(ops.mesh, L2e)
+    return [(base.a + base.alpha * X[k - 2], 2.0 * base.omega * stages.joint_speed_factor(k))
+            for k in range(2, ops.mesh.n_stages + 1)]
 
 
 def base_load(ops, p, L2e, x_P, v_B, v, base):
@@ -274,11 +342,16 @@ def base_load(ops, p, L2e, x_P, v_B, v, base):
     acceleration A(x, w) = a_base + alpha_base x + 2 omega_base w of each
     material point, w its speed along the boom relative to the base:
 
-        -(int_seg1 rhoA1 U A(x,0) + int_seg2 rhoA2 U A(x,v_B) + m_e U|L1 A(L1,0) + m_P U|xP A(x_P,v))"""
-    tele, tele_x = _telescopic_loads(ops, p, L2e)
-    F = (base.a * (ops.F_const + tele) + base.alpha * (ops.F_const_x + tele_x)
-         + 2.0 * base.omega * v_B * tele)
-    F[displacement_dof(ops.mesh.joint_node)] += overlap_mass(p, L2e) * (base.a + base.alpha * p["L1"])
+        -(int_seg1 rhoA1 U A(x,0) + sum_k int_segk rhoA_k U A(x,w_k) + sum_k m_e,k U|X_(k-1) A(X_(k-1),c_k v_B)
+          + m_P U|xP A(x_P,v))
+
+    with w_k = (k - 1) v_B and c_k = k - 2 (docs/model.md#more-stages)."""
+    parts = _telescopic_loads(ops, p, L2e)
+    tele = _summed(t for _, _, _, t, _ in parts)
+    tele_x = _summed(tx for _, _, _, _, tx in parts)
+    coriolis = _summed(2.0 * base.omega * (seg.material * v_B) * t for seg, _, _, t, _ in parts)
+    F = base.a * (ops.F_const + tele) + base.alpha * (ops.F_const_x + tele_x) + coriolis
+    _add_lumped(F, ops, p, L2e, [A + cor * v_B for A, cor in _joint_accelerations(ops, L2e, base)])
     dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
     F[dofs] += p["m_P"] * N * (base.a + base.alpha * x_P + 2.0 * base.omega * v)
     return -F
@@ -287,14 +360,23 @@ def base_load(ops, p, L2e, x_P, v_B, v, base):
 def base_load_rate(ops, p, L2e, x_P, v_B, v, base):
     """d/dt of base_load along the drives' motion (L2e' = v_B, x_P' = v) with the
     base inputs and the drive speeds held: the start follows the drives only
-    (docs/model.md#base-coupling, Start)."""
-    d, _ = _scale(ops, L2e)
-    k = ops.length_power
-    L1, m_P = p["L1"], p["m_P"]
-    tele_L = (1.0 + k) * d * ops.F_tele                                      # d/dL2e int_seg2 rhoA2 U
-    tele_x_L = L1 * tele_L + (2.0 + k) * L2e * d * ops.F_tele_s              # d/dL2e int_seg2 rhoA2 x U
-    dF = v_B * (base.a * tele_L + base.alpha * tele_x_L + 2.0 * base.omega * v_B * tele_L)
-    dF[displacement_dof(ops.mesh.joint_node)] += v_B * overlap_mass_rate(p, L2e) * (base.a + base.alpha * L1)
+    (docs/model.md#base-coupling, Start). The joint X_(k-1) moves at c v_B."""
+    m_P = p["m_P"]
+    parts = _telescopic_loads(ops, p, L2e)
+    X = mesh_joints(ops.mesh, L2e)
+    terms = []
+    for seg, L, d, tele, _ in parts:
+        k = seg.length_power
+        tele_L = (1.0 + k) * d * seg.F_tele                                          # d/dL int_seg rhoA U
+        tele_x_L = X[seg.j] * tele_L + (2.0 + k) * L * d * seg.F_tele_s + seg.j * tele   # d/dL int_seg rhoA x U
+        terms.append(v_B * (base.a * tele_L + base.alpha * tele_x_L
+                            + 2.0 * base.omega * (seg.material * v_B) * tele_L))
+    dF = _summed(terms)
+    joints = _joint_accelerations(ops, L2e, base)
+    _add_lumped_rates(dF, ops, p, L2e, v_B, [A + cor * v_B for A, cor in joints])
+    # a moving joint carries its lumped mass through the pitch acceleration's lever arm
+    _add_lumped(dF, ops, p, L2e, [base.alpha * stages.joint_speed_factor(k) * v_B
+                               for k in range(2, ops.mesh.n_stages + 1)])
     dofs, N, N1, _, N_L = point_basis(ops.mesh, L2e, x_P)[:5]
     A_P = base.a + base.alpha * x_P + 2.0 * base.omega * v
     dF[dofs] += m_P * ((v_B * N_L + v * N1) * A_P + N * base.alpha * v)
@@ -310,8 +392,7 @@ def modal_damping(ops, p, L2e, zeta, n_modes):
     This equals the FMU's modal damping while L2e is constant; with v_B != 0 the
     FMU damps q' of its moving eigenfunctions and this damps q' of the stretching
     mesh, which are not the same velocity field (see start_run)."""
-    _, S = _scale(ops, L2e)
-    Mb = ops.M_const + S * ops.A_tele * L2e
+    Mb = ops.M_const + _summed(S * seg.A_tele * L for seg, L, _, S in _segment_scales(ops, L2e))
     lam, phi = scipy.linalg.eigh(bending_stiffness(ops, L2e), Mb, subset_by_index=[0, int(n_modes) - 1])
     MP = Mb @ phi
     return (MP * (2.0 * zeta * np.sqrt(lam))) @ MP.T

@@ -36,10 +36,12 @@ from harness.reference.matrices import (base_load, bending_stiffness, build_oper
                                  cholesky_solve, gravity_load, lowest_eigenpair, mass_matrix, modal_damping,
                                  point_basis, project_load, solve_banded, static_deflection_rate,
                                  system_matrices)
+from harness.errors import ParameterError
+from harness.motion import stages
 from harness.motion.base import AT_REST, BaseState
 from harness.reference.mesh import displacement_dof, uniform_mesh
 from harness.motion.kinematics import (DriveState, extension_limits, initial_drive_state, kinematic_step,
-                                on_telescopic, overlap_start)
+                                on_telescopic)
 
 # Elements on EACH beam (constant beam and exposed telescopic part). Static
 # sags are nodally exact on any Hermite mesh; 10 + 10 puts f1 within 1e-6 of
@@ -56,63 +58,122 @@ DEFAULTS = {
     "dt": 1e-3, "zeta": 0.0, "formulation": 1, "initial_state": 1,
     # with zeta > 0: how many of the bare beam's lowest modes are damped (the FMU's basis size)
     "n_modes": 6,
+    # docs/model.md#more-stages: the number of stages (2: the paper's boom) and the parameters of
+    # stages 3 and 4, accepted and ignored when the stage does not exist
+    "n_stages": 2,
+    "L3": 6.9, "rhoA3": 35.0, "EI3": 1.3e7, "L3e0": 0.5, "L3e_min": 0.5,
+    "L4": 6.0, "rhoA4": 25.0, "EI4": 0.8e7, "L4e0": 0.5, "L4e_min": 0.5,
 }
+UPPER_STAGE_PARAMETERS = frozenset(f"{name}{k}" for k in (3, 4) for name in ("L", "rhoA", "EI"))
+UPPER_STAGE_PARAMETERS |= frozenset(f"L{k}{suffix}" for k in (3, 4) for suffix in ("e0", "e_min"))
 # FMU parameters that only concern its own basis; the reference accepts and ignores them.
 FMU_ONLY = {"tabulate"}
 
 OUTPUT_KEYS = ("time", "u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e",
-               "L_tip", "f1", "on_telescopic", "at_end_stop") + LOAD_KEYS + AXIAL_KEYS
+               "L_tip", "f1", "on_telescopic", "at_end_stop") + LOAD_KEYS + AXIAL_KEYS + ("L3e", "L4e", "stage_P")
 
 
 def resolve_parameters(params=None):
-    """Defaults overlaid with params; raises ValueError naming a bad entry."""
+    """Defaults overlaid with params; raises ParameterError (a ValueError) naming a bad entry,
+    its value and the rule."""
     p = dict(DEFAULTS)
-    for name, value in (params or {}).items():
+    params = params or {}
+    for name, value in params.items():
         if name in FMU_ONLY:
             continue
         if name not in DEFAULTS:
-            raise ValueError(f"unknown parameter {name!r} (known: {', '.join(sorted(DEFAULTS))})")
+            raise ParameterError(f"unknown parameter {name!r} (known: {', '.join(sorted(DEFAULTS))})")
+        if name in UPPER_STAGE_PARAMETERS and "n_stages" not in params:
+            # a stage 3 or 4 parameter of a boom that does not say how many stages it has would be
+            # ignored without a word: with n_stages given (as the FMU's parameter set gives it),
+            # the parameters of stages that do not exist are accepted and ignored
+            raise ParameterError(f"unknown parameter {name!r} for the two-stage boom: stages 3 and 4 "
+                                 f"need n_stages (2 to 4) set too")
         try:
             p[name] = float(value)
         except (TypeError, ValueError):
-            raise ValueError(f"parameter {name} = {value!r} is not a number") from None
+            raise ParameterError(f"parameter {name} = {value!r} is not a number") from None
         if not math.isfinite(p[name]):
-            raise ValueError(f"parameter {name} = {value!r} is not finite")
-    for name in ("L1", "L2", "rhoA1", "rhoA2", "EI1", "EI2", "L_max", "L2e_min", "dt"):
+            raise ParameterError(f"parameter {name} = {value!r} is not finite")
+    N = p["n_stages"]
+    if N != int(N) or not stages.MIN_STAGES <= N <= stages.MAX_STAGES:
+        raise ParameterError(f"parameter n_stages = {N:g} must be a whole number from {stages.MIN_STAGES} "
+                             f"to {stages.MAX_STAGES}")
+    N = p["n_stages"] = int(N)
+    stage_names = [name for k in range(3, N + 1) for name in (f"L{k}", f"rhoA{k}", f"EI{k}", f"L{k}e_min")]
+    for name in ["L1", "L2", "rhoA1", "rhoA2", "EI1", "EI2", "L_max", "L2e_min", "dt"] + stage_names:
         if p[name] <= 0:
-            raise ValueError(f"parameter {name} = {p[name]:g} must be > 0")
+            raise ParameterError(f"parameter {name} = {p[name]:g} must be > 0")
     for name in ("m_P", "g"):
         if p[name] < 0:
-            raise ValueError(f"parameter {name} = {p[name]:g} must be >= 0")
+            raise ParameterError(f"parameter {name} = {p[name]:g} must be >= 0")
     if not 0 <= p["zeta"] < 1:
-        raise ValueError(f"parameter zeta = {p['zeta']:g} must be in [0, 1)")
+        raise ParameterError(f"parameter zeta = {p['zeta']:g} must be in [0, 1)")
     if p["n_modes"] != int(p["n_modes"]) or p["n_modes"] < 1:
-        raise ValueError(f"parameter n_modes = {p['n_modes']:g} must be a whole number >= 1")
+        raise ParameterError(f"parameter n_modes = {p['n_modes']:g} must be a whole number >= 1")
     p["n_modes"] = int(p["n_modes"])
     for name in ("formulation", "initial_state"):
         if p[name] not in (1.0, 2.0):
-            raise ValueError(f"parameter {name} = {p[name]:g} must be 1 or 2")
+            raise ParameterError(f"parameter {name} = {p[name]:g} must be 1 or 2")
         p[name] = int(p[name])
+    if p["formulation"] == 2 and N > 2:
+        raise ParameterError(f"parameter formulation = 2 (the paper's printed coefficients) exists for two "
+                             f"stages only, not n_stages = {N}")
+    check_start(p)
     lo, hi = extension_limits(p)
     if not lo < hi:
-        raise ValueError(f"L2e_min = {lo:g} must be below L2e_max = min(L2, L_max - L1) = {hi:g}")
+        raise ParameterError(f"L2e_min = {lo:g} must be below L2e_max = min(L2, L_max - L1) = {hi:g}"
+                             if N == 2 else
+                             f"the stages leave no extension: L2e from {lo:g} to {hi:g} m "
+                             f"(every L_ke in [L_ke_min, L_k], a_k >= a_(k-1), tip <= L_max)")
     check_configuration(p, p["L2e0"], p["xP0"], "L2e0", "xP0")
     return p
 
 
+def check_start(p):
+    """The start configuration against the rules of docs/model.md#more-stages: L_ke0 in
+    [L_ke_min, L_k] for k >= 3 (stage 2's L2e0 in check_configuration), a_k >= a_(k-1) for
+    every stage (a_1 = 0), and the start tip within L_max."""
+    N = p["n_stages"]
+    X, a = stages.joints(p, p["L2e0"]), (0.0,) + stages.hidden_starts(p, p["L2e0"])
+    for k in range(3, N + 1):
+        value, lo, hi = p[f"L{k}e0"], p[f"L{k}e_min"], p[f"L{k}"]
+        if not lo <= value <= hi:
+            raise ParameterError(f"parameter L{k}e0 = {value:g} outside [L{k}e_min, L{k}] = [{lo:g}, {hi:g}]")
+    for k in range(2, N + 1):
+        if a[k - 1] < a[k - 2]:
+            raise ParameterError(f"overlap start a_{k} = X_{k - 1} - L{k} + L{k}e = {a[k - 1]:g} is below "
+                                 f"a_{k - 1} = {a[k - 2]:g}: stage {k} would leave stage {k - 1} "
+                                 f"(rule a_{k} >= a_{k - 1})")
+    if X[-1] > p["L_max"] * (1 + CONFIGURATION_SLACK):
+        sum_names = " + ".join(["L1"] + [f"L{k}e0" for k in range(2, N + 1)])
+        raise ParameterError(f"start tip {sum_names} = {X[-1]:g} m is beyond L_max = {p['L_max']:g} m")
+
+
+# Relative slack of the configuration checks: a start the table writes as 6.7 + 5.8 = 12.5 m of
+# exposed length may come out a few ulp past a limit computed from other sums.
+CONFIGURATION_SLACK = 1e-12
+
+
 def check_configuration(p, L2e, x_P, L2e_name="L2e", x_name="x_P"):
     lo, hi = extension_limits(p)
-    if not lo <= L2e <= hi:
-        raise ValueError(f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}] (L2e_min, min(L2, L_max - L1))")
-    a = overlap_start(p, L2e)
+    slack = CONFIGURATION_SLACK * max(1.0, abs(hi))
+    if not lo - slack <= L2e <= hi + slack:
+        raise ParameterError(f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}] (L2e_min, min(L2, L_max - L1))"
+                             if p["n_stages"] == 2 else
+                             f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}], the range the stages allow "
+                             f"(every L_ke in [L_ke_min, L_k], a_k >= a_(k-1), tip <= L_max)")
+    a = stages.hidden_starts(p, L2e)[0]
     if not 0 <= a <= p["L1"]:
-        raise ValueError(f"overlap start a = L1 - L2 + {L2e_name} = {a:g} outside [0, L1 = {p['L1']:g}]")
-    if x_P is not None and not 0 <= x_P <= p["L1"] + L2e:
-        raise ValueError(f"{x_name} = {x_P:g} is off the boom [0, {p['L1'] + L2e:g}]")
+        raise ParameterError(f"overlap start a = L1 - L2 + {L2e_name} = {a:g} outside [0, L1 = {p['L1']:g}]")
+    tip = stages.joints(p, L2e)[-1]
+    if x_P is not None and not 0 <= x_P <= tip:
+        raise ParameterError(f"{x_name} = {x_P:g} is off the boom [0, {tip:g}]")
 
 
 def make_operators(p, n_elements=DEFAULT_ELEMENTS):
-    return build_operators(p, uniform_mesh(p["L1"], n_elements, n_elements))
+    """The operators on n_elements elements per beam (constant beam and each exposed part)."""
+    return build_operators(p, uniform_mesh(p["L1"], n_elements, n_elements, stages.offsets(p)))
 
 
 # ---------------------------------------------------------------- statics and modes
@@ -332,11 +393,13 @@ def outputs(run):
                                run.q, run.qd, run.qdd)
     m_boom, S_root, J_root = rigid_inertia(run.p, d.L2e, d.x_P)
     N_root, F_drive_P, F_drive_B = axial_means(run)
-    return {"F_root": F_root, "M_root": M_root, "m_boom": m_boom, "S_root": S_root, "J_root": J_root,
+    exposed = stages.exposed_lengths(run.p, d.L2e) + (0.0, 0.0)
+    return {"L3e": exposed[1], "L4e": exposed[2], "stage_P": stages.stage_of(run.p, d.x_P, d.L2e),
+            "F_root": F_root, "M_root": M_root, "m_boom": m_boom, "S_root": S_root, "J_root": J_root,
             "N_root": N_root, "F_drive_P": F_drive_P, "F_drive_B": F_drive_B,
             "time": run.time, "u_tip": u_tip, "v_tip": run.qd[tip], "a_tip": run.qdd[tip],
             "u_static": u_static, "u_dyn": u_tip - u_static, "u_P": float(N @ run.q[dofs]),
-            "x_P": d.x_P, "L2e": d.L2e, "L_tip": run.p["L1"] + d.L2e, "f1": f1,
+            "x_P": d.x_P, "L2e": d.L2e, "L_tip": stages.joints(run.p, d.L2e)[-1], "f1": f1,
             "on_telescopic": on_telescopic(run.p, d.x_P),
             "at_end_stop": d.extension_held or d.mass_held}
 
