@@ -61,3 +61,25 @@ def case_by_name(name):
 
 def cases_of_figure(figure):
     return [c for c in CASES if c.figure == figure]
+
+
+# Named booms, as FMU parameter values over the defaults (which are the paper's two-stage boom).
+# "three-stage" is the illustrative boom of docs/model.md#more-stages (the same 20 m reach, not from
+# the paper), started at the table's second configuration (tip at 16 m), on whose synchronous path
+# the tips 13 m and 19 m lie too; the extension runs from L2e = 1.0 (L3e at its minimum) to 6.5 m
+# (the tip at 20 m).
+BOOMS = {
+    "paper": {},
+    "three-stage": {"n_stages": 3, "L1": 7.5, "L2": 7.2, "L3": 6.9,
+                    "rhoA1": 85.0, "rhoA2": 55.0, "rhoA3": 35.0,
+                    "EI1": 3.5e7, "EI2": 2.2e7, "EI3": 1.3e7,
+                    "m_P": 400.0, "L_max": 20.0, "L2e0": 4.5, "L3e0": 4.0,
+                    "L2e_min": 0.5, "L3e_min": 0.5, "xP0": 2.0},
+}
+
+
+def boom_preset(name):
+    """The parameter values of a named boom (a copy, to be overlaid on the defaults)."""
+    if name not in BOOMS:
+        raise HarnessError(f"unknown boom '{name}' (known: {', '.join(BOOMS)})")
+    return dict(BOOMS[name])
