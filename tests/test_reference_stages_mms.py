@@ -17,32 +17,14 @@ import pytest
 
 from harness.reference import solver as R
 from harness.reference.mesh import node_positions
+# the two-stage test's manufactured shapes (clamped at 0, free at 1) and amplitudes
+from test_reference_mms import amplitudes, shape_functions
 
 EI = 2.2e7
 BASE = dict(n_stages=3, L1=7.5, L2=7.2, L3=6.9, rhoA1=85.0, rhoA2=55.0, rhoA3=35.0, EI1=EI, EI2=EI, EI3=EI,
             m_P=400.0, g=9.81, L_max=20.0, L2e_min=0.5, L3e_min=0.5, L2e0=3.0, L3e0=2.5)
 OFFSET = BASE["L3e0"] - BASE["L2e0"]
 V_B0, A_B, V_P0, A_P = 1.2, 0.8, 0.5, -0.6     # extension and relative mass drive: v0 + a t
-W1, W2 = 6.0, 11.0
-
-
-def shape_functions(xi):
-    """phi_j(xi) and xi-derivatives 0..4, phi(0) = phi'(0) = 0 and phi''(1) = phi'''(1) = 0."""
-    y = 1.0 - xi
-    phi1 = [xi ** 2 * (6 - 4 * xi + xi ** 2) / 3, (12 * xi - 12 * xi ** 2 + 4 * xi ** 3) / 3,
-            4 * y ** 2, -8 * y, 8 + 0 * xi]
-    phi2 = [xi ** 2 * y ** 4, 2 * xi * y ** 4 - 4 * xi ** 2 * y ** 3,
-            2 * y ** 4 - 16 * xi * y ** 3 + 12 * xi ** 2 * y ** 2,
-            -24 * y ** 3 + 72 * xi * y ** 2 - 24 * xi ** 2 * y,
-            144 * y ** 2 - 192 * xi * y + 24 * xi ** 2]
-    return np.array([phi1, [16 * f for f in phi2]])
-
-
-def amplitudes(t):
-    A = np.array([-0.2 + 0.03 * math.sin(W1 * t), 0.02 * math.sin(W2 * t + 0.3)])
-    A1 = np.array([0.03 * W1 * math.cos(W1 * t), 0.02 * W2 * math.cos(W2 * t + 0.3)])
-    A2 = np.array([-0.03 * W1 ** 2 * math.sin(W1 * t), -0.02 * W2 ** 2 * math.sin(W2 * t + 0.3)])
-    return A, A1, A2
 
 
 def extension(t):
@@ -119,21 +101,20 @@ def residual_load(stage, xP0):
 
 
 def test_manufactured_derivatives_are_right():
+    """Central differences of u* itself (so that the load is the residual of u*), the fourth
+    x-derivative from the second, and the boundary conditions on the moving domain."""
     x, t, d = np.array([3.0, 9.5, 12.2]), 0.37, 1e-5
     U = u_star(x, t)
-    central = lambda f: (f(d) - f(-d)) / (2 * d)
-    assert np.allclose(central(lambda e: u_star(x + e, t)["u"]), U["ux"], rtol=0, atol=1e-9)
-    assert np.allclose(central(lambda e: u_star(x + e, t)["ux"]), U["uxx"], rtol=0, atol=1e-9)
-    assert np.allclose(central(lambda e: u_star(x, t + e)["u"]), U["ut"], rtol=0, atol=1e-8)
-    assert np.allclose(central(lambda e: u_star(x, t + e)["ut"]), U["utt"], rtol=0, atol=1e-7)
-    assert np.allclose(central(lambda e: u_star(x, t + e)["ux"]), U["uxt"], rtol=0, atol=1e-8)
+    for value, derivative, along, tol in (("u", "ux", "x", 1e-9), ("ux", "uxx", "x", 1e-9), ("u", "ut", "t", 1e-8),
+                                          ("ut", "utt", "t", 1e-7), ("ux", "uxt", "t", 1e-8)):
+        shifted = [u_star(x + e, t) if along == "x" else u_star(x, t + e) for e in (d, -d)]
+        assert np.allclose((shifted[0][value] - shifted[1][value]) / (2 * d), U[derivative], rtol=0, atol=tol)
     h = 1e-2
-    fourth = (u_star(x + 2 * h, t)["uxx"] - 2 * U["uxx"] + u_star(x - 2 * h, t)["uxx"]) / (4 * h * h)
-    assert np.allclose(fourth, U["uxxxx"], rtol=0, atol=5e-9)
+    second = [u_star(x + e, t)["uxx"] for e in (2 * h, -2 * h)]
+    assert np.allclose((second[0] - 2 * U["uxx"] + second[1]) / (4 * h * h), U["uxxxx"], rtol=0, atol=5e-9)
     for tt in (0.0, 0.6):
-        tip = joints(tt)[2]
-        assert abs(u_star(0.0, tt)["u"]) < 1e-15 and abs(u_star(0.0, tt)["ux"]) < 1e-15
-        assert abs(u_star(tip, tt)["uxx"]) < 1e-15
+        root, tip = u_star(0.0, tt), u_star(joints(tt)[2], tt)
+        assert max(abs(root["u"]), abs(root["ux"]), abs(tip["uxx"])) < 1e-15
 
 
 def max_nodal_error(stage, xP0, dt, n_elements=6, T=1.0):
