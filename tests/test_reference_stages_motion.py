@@ -216,3 +216,90 @@ def test_a_heave_step_rings_down_onto_the_new_static_shape():
     assert sag[0] == pytest.approx(SAG_16M, rel=4e-6) and sag[1] == pytest.approx(SAG_16M, rel=4e-6)
     assert SAG_16M + increment < sag.max() <= SAG_16M + 2 * increment * (1 + 1e-3)
     assert sag[-1] == pytest.approx(SAG_16M + increment, rel=2e-4)
+
+
+# ------------------------------------------------------------ loads and rates with moving joints
+
+def _transverse_momentum(run):
+    """int rho (u_t + w u_x) dx + m_P (u_t + v u_x)|xP relative to the base, from the state: on each
+    element the velocity at fixed x is u_t = N q' + v_B N_s q, with N_s the shape functions' rate
+    at fixed x (zero on the constant beam; on the segment of stage k the nodes at X_(k-1) + L_ke s
+    move at (k - 2 + s) v_B, so N_s = -(k - 2 + s) N' plus the growth of the slope shape functions),
+    and every stage's material present there counts at its own speed (k - 1) v_B: the element's own
+    stage and the hidden parts [a_k, X_(k-1)] of the stages beyond it. Cubics of x times x-linear
+    weights: 4 Gauss points per piece are exact."""
+    from harness.motion import stages
+    from harness.reference.hermite import hermite_element
+    from harness.reference.matrices import point_basis
+    from harness.reference.mesh import node_positions
+    p, d, mesh = run.p, run.drive, run.ops.mesh
+    X = stages.joints(p, d.L2e)
+    a = (0.0,) + stages.hidden_starts(p, d.L2e)
+    xi, wg = np.polynomial.legendre.leggauss(4)
+    xi, wg = (xi + 1) / 2, wg / 2
+    nodes = node_positions(mesh, d.L2e)
+    N_stages = len(X)
+    P = 0.0
+    for e in range(mesh.n_elements):
+        x0, x1 = nodes[e], nodes[e + 1]
+        own = 1 + sum(1 for j in range(N_stages - 1) if x0 >= X[j] - 1e-12)      # stage of the element
+        dofs = mesh.dofs[e]
+        keep = dofs >= 0
+        q, qd = np.zeros(4), np.zeros(4)
+        q[keep], qd[keep] = run.q[dofs[keep]], run.qd[dofs[keep]]
+        pieces = [(x0, x1, own)] + [(max(x0, a[k - 1]), x1, k) for k in range(own + 1, N_stages + 1)
+                                    if a[k - 1] < x1]
+        h = x1 - x0
+        for lo, hi, k in pieces:
+            x = lo + (hi - lo) * xi
+            s_local = (x - x0) / h
+            N = hermite_element(s_local, h)
+            u_t = qd @ N[0]
+            if own >= 2:
+                length = X[own - 1] - X[own - 2]
+                sigma = (x - X[own - 2]) / length
+                growth = np.array([0.0, 1.0, 0.0, 1.0])[:, None] * N[0] / length
+                u_t = u_t + d.v_B * (q @ (growth - (own - 2 + sigma) * N[1]))
+            rho = p["rhoA1"] if k == 1 else p[f"rhoA{k}"]
+            P += rho * ((hi - lo) * wg) @ (u_t + (k - 1) * d.v_B * (q @ N[1]))
+    dofs, N, N1, _, N_L = point_basis(mesh, d.L2e, d.x_P)[:5]
+    return P + p["m_P"] * (N @ run.qd[dofs] + (d.v_B * N_L + d.v * N1) @ run.q[dofs])
+
+
+def test_the_force_on_the_base_is_the_weight_plus_the_momentum_rate():
+    """F_root - (g + a_base) m_boom = dP/dt with the stages extending, the mass on stage 3 and the
+    base heaving (3 Hz, 1 m/s2); stage 3's hidden part [6.1, 10.5] lies across the constant beam
+    and the moving segment of stage 2. Newmark's trapezoid in q' makes the central difference of P
+    over a step meet the mean of the two loads up to the moving basis's O(h^2)."""
+    from harness.motion.base import BaseState
+    h, steps = 1e-3, 150
+    run = R.start_run(dict(THREE, L2e0=3.0, L3e0=2.5, xP0=11.5), 1.5, 0.5, 4)
+    assert R.outputs(run)["stage_P"] == 3
+    momenta, flexible = [_transverse_momentum(run)], [R.outputs(run)["F_root"] - G * M_BOOM]
+    for k in range(steps):
+        a_base = math.sin(2 * math.pi * 3 * k * h)
+        R.advance(run, h, 1.5, 0.5, base_in=BaseState(a=a_base))
+        o = R.outputs(run)
+        momenta.append(_transverse_momentum(run))
+        flexible.append(o["F_root"] - o["m_boom"] * (G + a_base))
+    assert R.outputs(run)["stage_P"] == 3
+    rate = np.diff(momenta) / h
+    mean = 0.5 * (np.array(flexible[1:]) + np.array(flexible[:-1]))
+    assert np.max(np.abs(mean)) > 500.0
+    assert np.max(np.abs(rate - mean)) < 1e-4 * np.max(np.abs(mean))
+
+
+def test_the_moving_static_start_is_the_rate_of_the_static_shape():
+    """q'0 = d/dt K_bend^-1 F along the drives (L2e' = v_B, x_P' = v) with a held base load, three
+    stages, the mass on stage 3: against central differences of the static solution."""
+    from harness.motion.base import BaseState
+    from harness.reference.matrices import static_deflection_rate
+    p = R.resolve_parameters(dict(THREE, L2e0=3.0, L3e0=2.5, xP0=11.5))
+    ops = R.make_operators(p, 4)
+    base = BaseState(a=0.7, omega=0.2, alpha=0.3)
+    L2e, x, v_B, v, d = 3.3, 12.0, 0.5, 1.5 + 2 * 0.5, 1e-5
+    qs, rate = static_deflection_rate(ops, p, L2e, x, v_B, v, base)
+    fd = (static_deflection_rate(ops, p, L2e + d * v_B, x + d * v, v_B, v, base)[0]
+          - static_deflection_rate(ops, p, L2e - d * v_B, x - d * v, v_B, v, base)[0]) / (2 * d)
+    assert np.abs(rate).max() > 1e-3
+    assert np.allclose(rate, fd, rtol=0, atol=1e-6 * np.abs(rate).max())
