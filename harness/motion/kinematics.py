@@ -116,11 +116,11 @@ def kinematic_step(p, s, h, v_P_in, v_B_in):
     old = stages.stage_of(p, s.x_P, s.L2e)
     v1 = stage_speed(old, v_P_in, v_B1)
     x1 = s.x_P + 0.5 * h * (s.v + v1)
-    new = stages.stage_of(p, x1, L2e1)
+    new = stages.stage_at(X1, x1)
     if new != old:
         v1 = stage_speed(new, v_P_in, v_B1)
         x1 = s.x_P + 0.5 * h * (s.v + v1)
-        if stages.stage_of(p, x1, L2e1) == old:
+        if stages.stage_at(X1, x1) == old:
             # The drives push the mass against the joint from both sides: it is held
             # there, on the inner stage, riding with the joint X_j at (j - 1) v_B.
             j = min(old, new)

@@ -35,9 +35,9 @@ AXIAL_KEYS = ("N_root", "F_drive_P", "F_drive_B")
 
 def _stages(p, L2e):
     """(k, rhoA_k, L_k, a_k, X_k) of every telescopic stage: it spans [a_k, X_k]."""
-    X, a = stages.joints(p, L2e), stages.hidden_starts(p, L2e)
-    return [(k, stages.stage_value(p, "rhoA", k), stages.stage_value(p, "L", k), a[k - 2], X[k - 1])
-            for k in range(2, stages.n_stages(p) + 1)]
+    geo = stages.geometry(p)
+    X, a = geo.joints(L2e), geo.hidden_starts(L2e)
+    return [(k, geo.rhoA[k - 2], geo.lengths[k - 1], a[k - 2], X[k - 1]) for k in range(2, geo.n + 1)]
 
 
 def rigid_inertia(p, L2e, x_P):
@@ -173,10 +173,12 @@ def _hidden_rows(rows, ops, p, L2e, k, a):
         x, w = _gauss(lo, x1[cut])
         N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
         dofs = mesh.dofs[:mesh.n_const][cut]
-        zero = np.zeros_like(N[0])
+        kinds = (N[0], m * N[1], (m * m) * N[2])       # _kinds without stretch terms (fixed nodes)
         for j, moment in enumerate((w, w * x)):
-            for row, values in zip(rows, _kinds(N[0], N[1], N[2], zero, zero, zero, m)):
+            for row, values in zip(rows, kinds):
                 _integrate(row[j], dofs, rho * values, moment)
+    if k <= 2:
+        return
     nodes = node_positions(mesh, L2e)
     X, lengths = mesh_joints(mesh, L2e), segment_lengths(mesh, L2e)
     kp = LENGTH_POWER[:, None, None]
@@ -209,13 +211,16 @@ def axial_loads(p, drive, a_B, a_P, base):
     L1, m_P = p["L1"], p["m_P"]
     along = base.ax + p["g"] * np.sin(base.theta)
     w2 = base.omega ** 2
-    stage_P = stages.stage_of(p, drive.x_P, drive.L2e)
+    geo = stages.geometry(p)
+    X = geo.joints(drive.L2e)
+    stage_P = stages.stage_at(X, drive.x_P)
     riding = stage_P > 1
     # the mass accelerates at a_P + (k_P - 1) a_B on its stage k_P (docs/model.md#more-stages)
     F_P = m_P * (along - w2 * drive.x_P + a_P + (stages.material_speed_factor(stage_P) * a_B if riding else 0.0))
     F_B = 0.0
-    for k, rho, L, _, tip in _stages(p, drive.L2e):
+    for k in range(2, geo.n + 1):
         # stage k's mass at its centre X_k - L_k / 2, accelerating at (k - 1) a_B
+        rho, L, tip = geo.rhoA[k - 2], geo.lengths[k - 1], X[k - 1]
         F_B = F_B + rho * L * (along - w2 * (tip - L / 2) + stages.material_speed_factor(k) * a_B)
     F_B = F_B + (F_P if riding else 0.0)
     m_1 = p["rhoA1"] * L1

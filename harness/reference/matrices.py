@@ -28,6 +28,7 @@ import scipy.linalg.lapack
 
 from harness.reference.hermite import LENGTH_POWER, hermite_element, hermite_reference
 from harness.motion import stages
+from harness.motion.base import AT_REST
 from harness.reference.mesh import (displacement_dof, locate, mesh_joints, node_positions, segment_frame,
                                     segment_lengths, segment_of_element)
 
@@ -186,12 +187,30 @@ def _scale(seg, length):
 
 
 def _segment_scales(ops, L2e):
-    """(segment, L_ke, d, outer(d, d)) for every telescopic stage."""
+    """(segment, L_ke, d, outer(d, d)) for every telescopic stage (the last L2e's are kept:
+    a step evaluates them in every matrix and load)."""
+    memo = ops.mesh.point_memo
+    if memo.get("scales_L2e") == L2e:
+        return memo["scales"]
     out = []
     for seg, length in zip(ops.segments, segment_lengths(ops.mesh, L2e)):
         d, S = _scale(seg, length)
+        d.flags.writeable = S.flags.writeable = False
         out.append((seg, length, d, S))
+    memo["scales_L2e"], memo["scales"] = L2e, out
     return out
+
+
+def _lumped(p, L2e, rates=False):
+    """The lumped masses m_e,k (or their rates d/dL2e) at L2e. The last ones are kept for the
+    same parameter set (the same dict: a resolved parameter set is not changed in place)."""
+    memo = _LUMPED.setdefault(rates, {})
+    if memo.get("p") is not p or memo.get("L2e") != L2e:
+        memo.update(p=p, L2e=L2e, value=(stages.lumped_mass_rates if rates else stages.lumped_masses)(p, L2e))
+    return memo["value"]
+
+
+_LUMPED = {}
 
 
 def _summed(terms):
@@ -204,8 +223,7 @@ def _summed(terms):
 
 def _add_lumped(target, ops, p, L2e, factors=None):
     """Each stage's hidden part m_e,k on the value DOF of its joint node, times factors[k-2]."""
-    for i, (node, m_e) in enumerate(zip(ops.mesh.joint_nodes, stages.lumped_masses(p, L2e))):
-        dof = displacement_dof(node)
+    for i, (dof, m_e) in enumerate(zip(ops.mesh.joint_dofs, _lumped(p, L2e))):
         if target.ndim == 2:
             target[dof, dof] += m_e
         else:
@@ -242,7 +260,7 @@ def gravity_load(ops, p, L2e, x_P=None):
 
 def _add_lumped_rates(target, ops, p, L2e, scale, factors):
     """target[joint] += scale * (d m_e,k / dL2e) * factors[k-2] on each stage's joint."""
-    for node, rate, factor in zip(ops.mesh.joint_nodes, stages.lumped_mass_rates(p, L2e), factors):
+    for node, rate, factor in zip(ops.mesh.joint_nodes, _lumped(p, L2e, rates=True), factors):
         target[displacement_dof(node)] += scale * rate * factor
 
 
@@ -265,7 +283,7 @@ def static_deflection_rate(ops, p, L2e, x_P, v_B, v, base=None):
     dK_dL = _summed(S * seg.K_tele * ((seg.length_power[:, None] + seg.length_power[None, :] - 3.0) / L ** 4)
                     for seg, L, _, S in scales)
     dF_dL = _summed((1.0 + seg.length_power) * d * seg.F_tele for seg, L, d, _ in scales)   # d/dL of L * L^k
-    for node, rate in zip(ops.mesh.joint_nodes, stages.lumped_mass_rates(p, L2e)):
+    for node, rate in zip(ops.mesh.joint_nodes, _lumped(p, L2e, rates=True)):
         dF_dL[displacement_dof(node)] += rate
     dofs, N, N1, N2, N_L = point_basis(ops.mesh, L2e, x_P)[:5]
     dF_dL[dofs] += p["m_P"] * N_L
@@ -313,7 +331,7 @@ def system_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
     K[ix] += m_P * np.outer(N, v_B * v_B * N_LL + a_B * N_L + 2.0 * w * v_B * N1_L + w * w * N2 + a * N1)
     F[dofs] += m_P * N
     F = -g * F
-    if base is not None:
+    if base is not None and base != AT_REST:     # a base at rest adds exact zeros
         F += base_load(ops, p, L2e, x_P, v_B, v, base)
     return M, C, K, F
 

@@ -39,6 +39,7 @@ class Mesh:
             first.append(first[-1] + len(s_ref) - 1)
         # first element of each telescopic segment, and one past the last
         object.__setattr__(self, "segment_start", tuple(first))
+        object.__setattr__(self, "joint_dofs", tuple(displacement_dof(node) for node in first[:-1]))
         object.__setattr__(self, "dofs", element_dofs(self))
         object.__setattr__(self, "point_memo", {})   # fe_matrices.point_basis's last point
 
