@@ -10,8 +10,6 @@ error that falls at second order in dt: a wrong material speed, a wrong joint mo
 of segment 3 leaves an O(1) floor.
 """
 
-import math
-
 import numpy as np
 import pytest
 

@@ -3,7 +3,10 @@
 The FMU and the reference solver implement exactly these rules (numbered as
 there) for one internal step n -> n+1 of length h, so that a difference
 between the two is a difference of the structural model, not of the motion
-it is driven by.
+it is driven by. The rules here are general in the number of stages
+(docs/model.md#more-stages: synchronous telescoping, a mass crossing or held
+at any joint, the first limit of any stage stopping the extension); at two
+stages they are the FMU's to the last bit, and the FMU does not take more yet.
 """
 
 from dataclasses import dataclass

@@ -124,8 +124,8 @@ def resolve_parameters(params=None):
     if not lo < hi:
         raise ParameterError(f"L2e_min = {lo:g} must be below L2e_max = min(L2, L_max - L1) = {hi:g}"
                              if N == 2 else
-                             f"the stages leave no extension: L2e from {lo:g} to {hi:g} m "
-                             f"(every L_ke in [L_ke_min, L_k], a_k >= a_(k-1), tip <= L_max)")
+                             f"the stages leave no extension: L2e from {lo:g} m ({_binding_rules(p)[0]}) "
+                             f"to {hi:g} m ({_binding_rules(p)[1]})")
     check_configuration(p, p["L2e0"], p["xP0"], "L2e0", "xP0")
     return p
 
@@ -150,6 +150,12 @@ def check_start(p):
         raise ParameterError(f"start tip {sum_names} = {X[-1]:g} m is beyond L_max = {p['L_max']:g} m")
 
 
+def _binding_rules(p):
+    """The rules that set the lower and the upper end of the extension (harness.motion.stages)."""
+    lower, upper = stages.extension_bounds(p)
+    return max(lower)[1], min(upper)[1]
+
+
 # Relative slack of the configuration checks: a start the table writes as 6.7 + 5.8 = 12.5 m of
 # exposed length may come out a few ulp past a limit computed from other sums.
 CONFIGURATION_SLACK = 1e-12
@@ -162,7 +168,7 @@ def check_configuration(p, L2e, x_P, L2e_name="L2e", x_name="x_P"):
         raise ParameterError(f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}] (L2e_min, min(L2, L_max - L1))"
                              if p["n_stages"] == 2 else
                              f"{L2e_name} = {L2e:g} outside [{lo:g}, {hi:g}], the range the stages allow "
-                             f"(every L_ke in [L_ke_min, L_k], a_k >= a_(k-1), tip <= L_max)")
+                             f"(from {_binding_rules(p)[0]} to {_binding_rules(p)[1]})")
     a = stages.hidden_starts(p, L2e)[0]
     if not 0 <= a <= p["L1"]:
         raise ParameterError(f"overlap start a = L1 - L2 + {L2e_name} = {a:g} outside [0, L1 = {p['L1']:g}]")
