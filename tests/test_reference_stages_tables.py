@@ -188,3 +188,25 @@ def test_stage_parameters_without_n_stages_are_refused():
 def test_unknown_preset():
     with pytest.raises(HarnessError, match="unknown boom 'five-stage'"):
         boom_preset("five-stage")
+
+
+@pytest.mark.parametrize("n", [3, 4])
+def test_f1_of_equal_stages_with_the_mass_at_the_tip_is_the_tip_mass_cantilever(n):
+    """f1 with m_P: the uniform cantilever with a tip mass M, whose lowest root b = beta L of
+    1 + cos b cosh b + (M / (rhoA L)) b (cos b sinh b - sin b cosh b) = 0 (the classical frequency
+    equation), found here by bisection; f1 = b^2 / (2 pi) sqrt(EI / (rhoA L^4))."""
+    p, length = uniform(n), n * STAGE
+    ratio = 400.0 / (RHO_A * length)
+
+    def equation(b):
+        return (1 + math.cos(b) * math.cosh(b)
+                + ratio * b * (math.cos(b) * math.sinh(b) - math.sin(b) * math.cosh(b)))
+
+    lo, hi = 0.5, 1.875104    # the mass lowers the root below the bare cantilever's
+    assert equation(lo) * equation(hi) < 0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if equation(lo) * equation(mid) > 0 else (lo, mid)
+    expected = lo ** 2 / (2 * math.pi) * math.sqrt(EI / (RHO_A * length ** 4))
+    f1 = R.natural_frequencies(p, STAGE, x_P=length, n=1, n_elements=16)[0]
+    assert f1 == pytest.approx(expected, rel=1e-7)
