@@ -84,9 +84,24 @@ if(TB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TB_FUZZ needs clang (CXX=clang++); this is ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
+# ---------------------------------------------------------------- value references
+set(TB_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
+set(TB_VALUE_REFS "${TB_GENERATED_DIR}/value_refs.h")
+# The Integer variables' ranges for the core (n_modes' sizes its arrays), beside
+# its copy of hidden_symbols.h.
+set(TB_XML_RANGES "${CMAKE_BINARY_DIR}/core_include/xml_ranges.h")
+add_custom_command(
+  OUTPUT "${TB_VALUE_REFS}" "${TB_XML_RANGES}"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
+          "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_VALUE_REFS}" --ranges "${TB_XML_RANGES}"
+  DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
+  COMMENT "Generating value_refs.h from modelDescription.xml"
+  VERBATIM)
+add_custom_target(tb_value_refs DEPENDS "${TB_VALUE_REFS}" "${TB_XML_RANGES}")
+
 # ---------------------------------------------------------------- physics core
 # The boom is a model folder as the others (fmu_src/telescopic_beam: core/,
-# model.cpp, fmi2_model.cpp, fmi3/station_model.cpp) over the shared wrapper;
+# model.cpp) over the shared wrapper;
 # its interface is the top-level modelDescription.xml.
 set(TB_MODEL_DIR "${CMAKE_SOURCE_DIR}/fmu_src/telescopic_beam")
 file(GLOB TB_CORE_SOURCES CONFIGURE_DEPENDS "${TB_MODEL_DIR}/core/*.cpp")
@@ -97,26 +112,15 @@ configure_file("${CMAKE_SOURCE_DIR}/fmu_src/fmi/hidden_symbols.h" "${CMAKE_BINAR
                COPYONLY)
 target_include_directories(tb_core PUBLIC "${TB_MODEL_DIR}/core" "${CMAKE_BINARY_DIR}/core_include")
 target_link_libraries(tb_core PUBLIC Eigen3::Eigen)
+add_dependencies(tb_core tb_value_refs)
 tb_strict(tb_core)
-
-# ---------------------------------------------------------------- value references
-set(TB_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
-set(TB_VALUE_REFS "${TB_GENERATED_DIR}/value_refs.h")
-add_custom_command(
-  OUTPUT "${TB_VALUE_REFS}"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-          "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_VALUE_REFS}"
-  DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-  COMMENT "Generating value_refs.h from modelDescription.xml"
-  VERBATIM)
-add_custom_target(tb_value_refs DEPENDS "${TB_VALUE_REFS}")
 
 # ---------------------------------------------------------------- FMI wrapper + adapter
 # An object library, so the shared library, the fuzz targets and anything else
 # link the very same objects (and fmi2* stay exportable: they come from objects,
 # not from an archive that --exclude-libs hides).
-file(GLOB TB_FMI_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
-set(TB_MODEL_SOURCES "${TB_MODEL_DIR}/model.cpp" "${TB_MODEL_DIR}/fmi2_model.cpp")
+file(GLOB TB_FMI_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp" "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
+set(TB_MODEL_SOURCES "${TB_MODEL_DIR}/model.cpp")
 add_library(tb_fmi OBJECT ${TB_FMI_SOURCES} ${TB_MODEL_SOURCES} "${TB_VALUE_REFS}")
 add_dependencies(tb_fmi tb_value_refs)
 target_include_directories(tb_fmi PUBLIC "${TB_MODEL_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
@@ -153,7 +157,7 @@ if(TB_WIN64_TREE)
   endif()
   return()
 endif()
-set(TB_EXPORTS_MAP "${CMAKE_SOURCE_DIR}/fmu_src/fmi/exports.map")
+set(TB_EXPORTS_MAP "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/exports.map")
 set_property(TARGET TelescopicBeam APPEND PROPERTY LINK_DEPENDS "${TB_EXPORTS_MAP}")
 # Only fmi2* leave the library (version script; libstdc++, libgcc and tb_core
 # symbols hidden by --exclude-libs), and the C++ runtime is linked in so that
@@ -264,10 +268,10 @@ add_custom_command(
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
           --model-description "${CMAKE_SOURCE_DIR}/modelDescription.xml" --out "${TB_FMU}"
           --binary "linux64=$<TARGET_FILE:TelescopicBeam>" ${TB_FMU_WIN64}
-          ${_compiled_args} --header "${TB_VALUE_REFS}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
+          ${_compiled_args} --header "${TB_VALUE_REFS}" --header "${TB_XML_RANGES}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
           --documentation "${TB_DOC_DIR}"
   DEPENDS TelescopicBeam "${CMAKE_SOURCE_DIR}/modelDescription.xml"
-          "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py" "${TB_VALUE_REFS}" "${TB_DOC_INDEX}" ${TB_DOC_LICENSES} "${TB_DOC_MODEL}"
+          "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py" "${TB_VALUE_REFS}" "${TB_XML_RANGES}" "${TB_DOC_INDEX}" ${TB_DOC_LICENSES} "${TB_DOC_MODEL}"
           ${TB_COMPILED_SOURCES} ${TB_SOURCE_HEADERS} ${TB_WIN64_DEPENDS}
   COMMENT "Packaging TelescopicBeam.fmu"
   VERBATIM)

@@ -29,7 +29,6 @@
          #error that says so. -->
     <SourceFiles>
       <File name="fmi2_functions.cpp"/>
-      <File name="fmi2_model.cpp"/>
       <File name="byte_stream.cpp"/>
       <File name="call_sequence.cpp"/>
       <File name="fmu_state.cpp"/>

@@ -42,13 +42,11 @@ add_custom_command(
 add_custom_target(tb3_value_refs DEPENDS "${TB3_VALUE_REFS}")
 
 # ---------------------------------------------------------------- wrapper + adapter
-# The shared wrapper sources, without the FMI 2.0-only ones (fmi2_*.cpp), and
-# the boom's adapter with its FMI 3.0 model (telescopic_beam/fmi3).
+# The shared wrapper sources (fmu_src/fmi), the FMI 3.0 entry points
+# (fmu_src/fmi3) and the boom's adapter (its FMI 3.0 part under TB_FMI_VERSION == 3).
 file(GLOB TB3_SHARED_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
-list(FILTER TB3_SHARED_SOURCES EXCLUDE REGEX "/fmi2_[^/]*\\.cpp$")
 file(GLOB TB3_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.cpp")
-set(TB3_COMPILED_SOURCES ${TB3_SOURCES} ${TB3_SHARED_SOURCES} "${TB_MODEL_DIR}/model.cpp"
-                          "${TB_MODEL_DIR}/fmi3/station_model.cpp")
+set(TB3_COMPILED_SOURCES ${TB3_SOURCES} ${TB3_SHARED_SOURCES} "${TB_MODEL_DIR}/model.cpp")
 add_library(tb_fmi3 OBJECT ${TB3_COMPILED_SOURCES} "${TB3_VALUE_REFS}")
 add_dependencies(tb_fmi3 tb3_value_refs)
 # generated3 first: the shared sources see the FMI 3.0 variable table.
@@ -116,7 +114,7 @@ function(tb3_package)
   foreach(_f IN LISTS TB3_COMPILED_SOURCES TB_CORE_SOURCES)
     list(APPEND _compiled_args --compiled "${_f}")
   endforeach()
-  file(GLOB _headers CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.h" "${TB_MODEL_DIR}/fmi3/*.h")
+  file(GLOB _headers CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.h")
   # documentation/ as for the FMI 2.0 FMU, from the FMI 3.0 model description.
   set(_doc "${CMAKE_BINARY_DIR}/documentation3")
   set(_licenses "${_doc}/licenses/LICENSE.txt" "${_doc}/licenses/Eigen-copyright.txt")
@@ -143,9 +141,9 @@ function(tb3_package)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
             --model-description "${TB3_MODEL_DESCRIPTION}" --build-description "${TB3_BUILD_DESCRIPTION}"
             --out "${TB3_FMU}" ${_binaries}
-            ${_compiled_args} --header "${TB3_VALUE_REFS}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
+            ${_compiled_args} --header "${TB3_VALUE_REFS}" --header "${TB_XML_RANGES}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
             --documentation "${_doc}"
-    DEPENDS ${_depends} "${TB3_MODEL_DESCRIPTION}" "${TB3_BUILD_DESCRIPTION}" "${TB3_VALUE_REFS}"
+    DEPENDS ${_depends} "${TB3_MODEL_DESCRIPTION}" "${TB3_BUILD_DESCRIPTION}" "${TB3_VALUE_REFS}" "${TB_XML_RANGES}"
             "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py" "${_doc}/index.html" ${_licenses} "${_model_page}"
             ${TB3_COMPILED_SOURCES} ${TB_CORE_SOURCES} ${_headers} ${TB_SOURCE_HEADERS}
     COMMENT "Packaging TelescopicBeam-fmi3.fmu"

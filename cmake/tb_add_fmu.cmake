@@ -46,7 +46,7 @@ function(tb_add_fmu)
   add_custom_target(${ARG_NAME}_value_refs DEPENDS "${_value_refs}")
 
   # The shared wrapper; make_model is the model's (model.cpp).
-  file(GLOB _wrapper CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
+  file(GLOB _wrapper CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp" "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
   add_library(${ARG_NAME}_fmi OBJECT ${_wrapper} "${_src}/model.cpp" "${_value_refs}")
   add_dependencies(${ARG_NAME}_fmi ${ARG_NAME}_value_refs)
   # generated first: the wrapper sees this model's variable table.
@@ -64,7 +64,7 @@ function(tb_add_fmu)
     target_link_options(${ARG_NAME} PRIVATE -static -s "-Wl,--exclude-all-symbols")
     return()
   endif()
-  set(_exports "${CMAKE_SOURCE_DIR}/fmu_src/fmi/exports.map")
+  set(_exports "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/exports.map")
   set_property(TARGET ${ARG_NAME} APPEND PROPERTY LINK_DEPENDS "${_exports}")
   target_link_options(${ARG_NAME} PRIVATE "-Wl,--version-script=${_exports}" "-Wl,--exclude-libs,ALL")
   if(NOT TB_SANITIZE AND NOT TB_FUZZ)

@@ -10,7 +10,12 @@ references, causalities, variabilities, start values and integer ranges; the
 wrapper's checks and the adapter's switch statements use what this script
 writes, so the binary cannot drift from the XML.
 
-Usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER
+Usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER [--ranges RANGES_HEADER]
+
+--ranges also writes the Integer variables' ranges as plain constants
+(xml_range::<name>_min, _max) for the model's core, which includes no header
+of the FMI wrapper: a core that sizes its arrays by such a range takes it from
+the model description instead of repeating it.
 
 Exits non-zero with a one-line message when the XML is unusable (duplicate
 names or value references, a name that is not a C++ identifier, a type the
@@ -155,6 +160,7 @@ def read_model_description(path):
             raise XmlError(f"variable {v['name']}: its Dimension {d} is not a UInt64 structural parameter")
     categories = [c.get("name") for c in root.findall("LogCategories/Category")]
     return {
+        "fmi_version": 3 if fmi3 else 2,
         "model_identifier": cs.get("modelIdentifier"),
         "guid": guid,
         "variables": variables,
@@ -196,6 +202,10 @@ def render(md, source_name):
         "",
         '#include "variable_table.h"',
         "",
+        "// The standard of the model description: a model's adapter compiles the",
+        "// variables only one standard's interface has under #if TB_FMI_VERSION == 3.",
+        f"#define TB_FMI_VERSION {md['fmi_version']}",
+        "",
         "namespace tb_fmi {",
         "",
         f"constexpr const char* kModelIdentifier = {c_string(md['model_identifier'])};",
@@ -227,6 +237,23 @@ def render(md, source_name):
     return "\n".join(lines)
 
 
+def render_ranges(md, source_name):
+    lines = [
+        f"// Generated from {source_name} by fmu_src/gen_value_refs.py at build time. Do not edit.",
+        "// The ranges the model description gives its Integer variables, for the model's core.",
+        "#pragma once",
+        "",
+        "namespace xml_range {",
+        "",
+    ]
+    for v in md["variables"]:
+        if v["type"] == "Integer" and v["min"] is not None and v["max"] is not None:
+            lines.append(f"constexpr int {v['name']}_min = {int(v['min'])};")
+            lines.append(f"constexpr int {v['name']}_max = {int(v['max'])};")
+    lines += ["", "}  // namespace xml_range", ""]
+    return "\n".join(lines)
+
+
 def write_atomically(path, text):
     """Write `text` to `path` under a temporary name in the same folder and rename
     it over the target, so that no reader (the build, a test) sees half a file.
@@ -247,8 +274,11 @@ def write_atomically(path, text):
 
 
 def main(argv):
-    if len(argv) != 3:
-        print("usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER", file=sys.stderr)
+    ranges = None
+    if len(argv) == 5 and argv[3] == "--ranges":
+        ranges = argv[4]
+    elif len(argv) != 3:
+        print("usage: gen_value_refs.py MODEL_DESCRIPTION OUTPUT_HEADER [--ranges RANGES_HEADER]", file=sys.stderr)
         return 2
     try:
         md = read_model_description(argv[1])
@@ -256,6 +286,8 @@ def main(argv):
         print(f"gen_value_refs.py: error: {e}", file=sys.stderr)
         return 1
     write_atomically(argv[2], render(md, os.path.basename(argv[1])))
+    if ranges is not None:
+        write_atomically(ranges, render_ranges(md, os.path.basename(argv[1])))
     return 0
 
 

@@ -1,8 +1,7 @@
 // What the generic FMI wrapper needs from a model (the per-model part of the
-// Reference-FMUs layout). fmu_src/telescopic_beam/model.cpp implements it for the telescopic
-// beam, fmu_src/truck_chassis/model.cpp for the truck; the wrapper calls it
-// only after its own checks (state machine, value reference, type, causality,
-// variability, finiteness, XML range).
+// Reference-FMUs layout): each model folder's model.cpp implements it. The
+// wrapper calls it only after its own checks (state machine, value
+// reference, type, causality, variability, finiteness, XML range).
 #pragma once
 
 #include <cmath>
@@ -97,15 +96,10 @@ public:
     // model's clock follows the master's instead of summing the step sizes.
     virtual StepResult step(double t, double h, const Logger& log, IntermediateHook* hook = nullptr) = 0;
 
-    // The boom's FMI 3.0 FMU only: the deflection at n >= 2 stations evenly
-    // spaced from the root to the tip of the current configuration (the last
-    // is u_tip), and their positions. Zeros before the model is built.
-    virtual void deflection_line(std::size_t, double[], double[]) const {
-        throw std::logic_error("deflection_line: this model has no deflection line");
-    }
-
-    // FMI 3.0 only: UInt64 variables and Real arrays (the model of the FMI 2.0
-    // FMU has neither, and the wrapper never asks it for them).
+    // Capabilities only some models have; the wrapper asks for them only
+    // where the model description declares such variables. UInt64 variables
+    // (FMI 3.0: structural parameters, the lengths of arrays) and Real arrays
+    // (whose length is the UInt64 their <Dimension> names).
     virtual void set_uint64(ValueRef vr, std::uint64_t) {
         throw std::logic_error("set_uint64: no UInt64 with value reference " + std::to_string(vr));
     }
@@ -124,11 +118,8 @@ public:
     virtual std::string restore(ByteReader& r, SteppingRequirement need) = 0;
 };
 
-// The telescopic beam (fmu_src/telescopic_beam/model.cpp).
-std::unique_ptr<Model> make_beam_model();
-// The model an instance of this FMU wraps, one definition per FMU: the beam
-// itself for FMI 2.0 (telescopic_beam/fmi2_model.cpp), the beam with its deflection
-// line for FMI 3.0 (telescopic_beam/fmi3/station_model.cpp), the chassis (truck_chassis/model.cpp).
+// The model an instance of this FMU wraps: each model folder's adapter
+// defines it (fmu_src/<model>/model.cpp).
 std::unique_ptr<Model> make_model();
 
 }  // namespace tb_fmi

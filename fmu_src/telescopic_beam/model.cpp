@@ -1,16 +1,20 @@
 // The adapter between the FMI wrapper and the physics core: value references
 // of modelDescription.xml onto tb::Parameters, tb::DriveInputs, tb::Outputs
-// and tb::BeamModel, and the model part of the FMU state.
+// and tb::BeamModel, and the model part of the FMU state. The FMI 3.0 FMU's
+// model description (generated from the FMI 2.0 one) adds the deflection
+// line, which StationModel shows.
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "hidden_symbols.h"
 #include "beam_model.h"
+#include "field_table.h"
 #include "model_api.h"
 #include "parameters.h"
 #include "value_refs.h"
@@ -29,135 +33,121 @@ struct Snapshot {
     tb::IntegratorState integrator;  // only when stepping
 };
 
+// The boom's parameters, once, in the order of the FMU state's bytes: get,
+// set, save, load, compare and the loaded values' ranges follow from this
+// list (field_table.h).
+struct ParameterTable {
+    template <class P, class F>
+    static void visit(P& p, F&& f) {
+        f(vr::L1, p.L1);
+        f(vr::L2, p.L2);
+        f(vr::rhoA1, p.rhoA1);
+        f(vr::rhoA2, p.rhoA2);
+        f(vr::EI1, p.EI1);
+        f(vr::EI2, p.EI2);
+        f(vr::m_P, p.m_P);
+        f(vr::g, p.g);
+        f(vr::L_max, p.L_max);
+        f(vr::L2e_min, p.L2e_min);
+        f(vr::L2e0, p.L2e0);
+        f(vr::xP0, p.xP0);
+        f(vr::dt, p.dt);
+        f(vr::zeta, p.zeta);
+        f(vr::n_modes, p.n_modes);
+        f(vr::formulation, p.formulation);
+        f(vr::initial_state, p.initial_state);
+        f(vr::tabulate, p.tabulate);
+    }
+};
+
+// The inputs: f(vr, value, its time derivative) for each (docs/model.md#kinematics:
+// the derivatives of v_P and v_B are the drive accelerations; those of the
+// base's motion, docs/model.md#base-coupling, its jerk and angular acceleration;
+// ax_base's its jerk and theta_base's its pitch rate, docs/model.md#axial-load).
+template <class Inputs, class F>
+void visit_inputs(Inputs& in, F&& f) {
+    f(vr::v_P, in.v_P, in.dv_P);
+    f(vr::v_B, in.v_B, in.dv_B);
+    f(vr::a_base, in.base.a, in.dbase.a);
+    f(vr::omega_base, in.base.omega, in.dbase.omega);
+    f(vr::alpha_base, in.base.alpha, in.dbase.alpha);
+    f(vr::ax_base, in.base.ax, in.dbase.ax);
+    f(vr::theta_base, in.base.theta, in.dbase.theta);
+}
+
+// The outputs: f(vr, value) for each.
+template <class F>
+void visit_outputs(const tb::Outputs& o, F&& f) {
+    f(vr::u_tip, o.u_tip);
+    f(vr::v_tip, o.v_tip);
+    f(vr::a_tip, o.a_tip);
+    f(vr::u_static, o.u_static);
+    f(vr::u_dyn, o.u_dyn);
+    f(vr::u_P, o.u_P);
+    f(vr::x_P, o.x_P);
+    f(vr::L2e, o.L2e);
+    f(vr::L_tip, o.L_tip);
+    f(vr::f1, o.f1);
+    f(vr::F_root, o.F_root);
+    f(vr::M_root, o.M_root);
+    f(vr::m_boom, o.m_boom);
+    f(vr::S_root, o.S_root);
+    f(vr::J_root, o.J_root);
+    f(vr::N_root, o.N_root);
+    f(vr::F_drive_P, o.F_drive_P);
+    f(vr::F_drive_B, o.F_drive_B);
+    f(vr::on_telescopic, o.on_telescopic);
+    f(vr::at_end_stop, o.at_end_stop);
+}
+
 // The Real outputs that are not finite ("" when all are): the FMU never hands
 // out a NaN, whatever parameters the core admitted.
 std::string non_finite_outputs(const tb::Outputs& o) {
     std::string names;
-    const std::pair<const char*, double> all[] = {
-        {"u_tip", o.u_tip}, {"v_tip", o.v_tip}, {"a_tip", o.a_tip}, {"u_static", o.u_static}, {"u_dyn", o.u_dyn},
-        {"u_P", o.u_P},     {"x_P", o.x_P},     {"L2e", o.L2e},     {"L_tip", o.L_tip},       {"f1", o.f1},
-        {"F_root", o.F_root}, {"M_root", o.M_root}, {"m_boom", o.m_boom}, {"S_root", o.S_root}, {"J_root", o.J_root},
-        {"N_root", o.N_root}, {"F_drive_P", o.F_drive_P}, {"F_drive_B", o.F_drive_B}};
-    for (const auto& [name, value] : all)
-        if (!std::isfinite(value)) names += (names.empty() ? "" : ", ") + std::string(name);
+    visit_outputs(o, [&](ValueRef vr, auto value) {
+        if constexpr (std::is_same_v<decltype(value), double>)
+            if (!std::isfinite(value)) names += (names.empty() ? "" : ", ") + std::string(find_any_variable(vr)->name);
+    });
     return names;
 }
 
-bool same_parameters(const tb::Parameters& a, const tb::Parameters& b) {
-    return a.L1 == b.L1 && a.L2 == b.L2 && a.rhoA1 == b.rhoA1 && a.rhoA2 == b.rhoA2 && a.EI1 == b.EI1 &&
-           a.EI2 == b.EI2 && a.m_P == b.m_P && a.g == b.g && a.L_max == b.L_max && a.L2e_min == b.L2e_min &&
-           a.L2e0 == b.L2e0 && a.xP0 == b.xP0 && a.n_modes == b.n_modes && a.dt == b.dt && a.zeta == b.zeta &&
-           a.formulation == b.formulation && a.initial_state == b.initial_state && a.tabulate == b.tabulate;
-}
-
-void write_parameters(ByteWriter& w, const tb::Parameters& p) {
-    for (double x : {p.L1, p.L2, p.rhoA1, p.rhoA2, p.EI1, p.EI2, p.m_P, p.g, p.L_max, p.L2e_min, p.L2e0, p.xP0, p.dt,
-                     p.zeta})
-        w.f64(x);
-    w.i32(p.n_modes);
-    w.i32(static_cast<std::int32_t>(p.formulation));
-    w.i32(static_cast<std::int32_t>(p.initial_state));
-    w.boolean(p.tabulate);
-}
-
-void write_base(ByteWriter& w, const tb::BaseMotion& b) {
-    w.f64(b.a);
-    w.f64(b.omega);
-    w.f64(b.alpha);
-    w.f64(b.ax);
-    w.f64(b.theta);
-}
-
-void write_inputs(ByteWriter& w, const tb::DriveInputs& in) {
-    w.f64(in.v_P);
-    w.f64(in.v_B);
-    w.f64(in.dv_P);
-    w.f64(in.dv_B);
-    write_base(w, in.base);
-    write_base(w, in.dbase);
-    w.boolean(in.has_derivatives);
-}
-
-void write_vector(ByteWriter& w, const std::vector<double>& v) {
-    for (double x : v) w.f64(x);
-}
-
-void write_integrator(ByteWriter& w, const tb::IntegratorState& s) {
-    for (double x : {s.time, s.L2e, s.x_P, s.v_B, s.v_P, s.v, s.a_B, s.a, s.a_P}) w.f64(x);
-    write_base(w, s.base);
-    w.u32(static_cast<std::uint32_t>(s.q.size()));
-    write_vector(w, s.q);
-    write_vector(w, s.qd);
-    write_vector(w, s.qdd);
-    write_inputs(w, s.last_inputs);
-    w.boolean(s.extension_stopped);
-    w.boolean(s.mass_stopped);
-    for (double x : {s.axial.sum.N_root, s.axial.sum.F_drive_P, s.axial.sum.F_drive_B, s.axial.span}) w.f64(x);
-}
-
-void read_parameters(ByteReader& r, tb::Parameters& p) {
-    for (double* x : {&p.L1, &p.L2, &p.rhoA1, &p.rhoA2, &p.EI1, &p.EI2, &p.m_P, &p.g, &p.L_max, &p.L2e_min, &p.L2e0,
-                      &p.xP0, &p.dt, &p.zeta}) {
-        *x = r.f64();
-        if (r.ok() && !std::isfinite(*x)) r.fail("a parameter is not finite");
+// The saved integrator state and inputs, field by field (tb::visit_state_fields).
+struct StateWriter {
+    ByteWriter& w;
+    void operator()(double x, const char*) const { w.f64(x); }
+    void operator()(bool b, const char*) const { w.boolean(b); }
+    void operator()(const std::vector<double>& q, const std::vector<double>& qd,
+                    const std::vector<double>& qdd) const {
+        w.u32(static_cast<std::uint32_t>(q.size()));
+        for (const std::vector<double>* v : {&q, &qd, &qdd})
+            for (double x : *v) w.f64(x);
     }
-    p.n_modes = r.i32();
-    const std::int32_t formulation = r.i32();
-    const std::int32_t initial_state = r.i32();
-    p.tabulate = r.boolean();
-    if (!r.ok()) return;
-    // The setters never let these out of their XML ranges, so neither may a state.
-    if (p.n_modes < tb::kMinModes || p.n_modes > tb::kMaxModes)
-        r.fail("n_modes = " + std::to_string(p.n_modes) + " is out of range [" + std::to_string(tb::kMinModes) +
-               ", " + std::to_string(tb::kMaxModes) + "]");
-    else if (formulation != 1 && formulation != 2)
-        r.fail("formulation = " + std::to_string(formulation) + " is out of range {1, 2}");
-    else if (initial_state != 1 && initial_state != 2)
-        r.fail("initial_state = " + std::to_string(initial_state) + " is out of range {1, 2}");
-    p.formulation = static_cast<tb::Formulation>(formulation);
-    p.initial_state = static_cast<tb::InitialState>(initial_state);
-}
+};
 
-void read_inputs(ByteReader& r, tb::DriveInputs& in) {
-    for (double* x : {&in.v_P, &in.v_B, &in.dv_P, &in.dv_B, &in.base.a, &in.base.omega, &in.base.alpha, &in.base.ax,
-                      &in.base.theta, &in.dbase.a, &in.dbase.omega, &in.dbase.alpha, &in.dbase.ax,
-                      &in.dbase.theta}) {
-        *x = r.f64();
-        if (r.ok() && !std::isfinite(*x)) r.fail("an input or input derivative is not finite");
-    }
-    in.has_derivatives = r.boolean();
-}
-
-void read_vector(ByteReader& r, std::vector<double>& v, std::size_t n) {
-    v.assign(n, 0.0);
-    for (double& x : v) {
+struct StateReader {
+    ByteReader& r;
+    int n_modes;  // of the state's parameters
+    void operator()(double& x, const char* what) const {
         x = r.f64();
-        if (r.ok() && !std::isfinite(x)) r.fail("a modal coordinate is not finite");
+        if (r.ok() && !std::isfinite(x)) r.fail(std::string(what) + " is not finite");
     }
-}
+    void operator()(bool& b, const char*) const { b = r.boolean(); }
+    void operator()(std::vector<double>& q, std::vector<double>& qd, std::vector<double>& qdd) const {
+        const std::uint32_t n = r.u32();
+        if (r.ok() && n != static_cast<std::uint32_t>(n_modes)) {
+            r.fail("the state has " + std::to_string(n) + " modal coordinates, its n_modes is " +
+                   std::to_string(n_modes));
+            return;
+        }
+        for (std::vector<double>* v : {&q, &qd, &qdd}) {
+            v->assign(n, 0.0);
+            for (double& x : *v) (*this)(x, "a modal coordinate");
+        }
+    }
+};
 
 void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState& s) {
-    for (double* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B, &s.a, &s.a_P, &s.base.a,
-                      &s.base.omega, &s.base.alpha, &s.base.ax, &s.base.theta}) {
-        *x = r.f64();
-        if (r.ok() && !std::isfinite(*x)) r.fail("the time, a position, a velocity or an acceleration is not finite");
-    }
-    const std::uint32_t n = r.u32();
-    if (r.ok() && n != static_cast<std::uint32_t>(p.n_modes)) {
-        r.fail("the state has " + std::to_string(n) + " modal coordinates, its n_modes is " +
-               std::to_string(p.n_modes));
-        return;
-    }
-    read_vector(r, s.q, n);
-    read_vector(r, s.qd, n);
-    read_vector(r, s.qdd, n);
-    read_inputs(r, s.last_inputs);
-    s.extension_stopped = r.boolean();
-    s.mass_stopped = r.boolean();
-    for (double* x : {&s.axial.sum.N_root, &s.axial.sum.F_drive_P, &s.axial.sum.F_drive_B, &s.axial.span}) {
-        *x = r.f64();
-        if (r.ok() && !std::isfinite(*x)) r.fail("an axial impulse or its interval is not finite");
-    }
+    tb::visit_state_fields(s, StateReader{r, p.n_modes});
     if (!r.ok()) return;
     // The same ranges as tb::BeamModel::restore, checked here already so that
     // fmi2DeSerializeFMUstate rejects such bytes instead of fmi2SetFMUstate.
@@ -170,8 +160,8 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
 }
 
 std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {
-    read_parameters(r, s.params);
-    read_inputs(r, s.inputs);
+    read_fields<ParameterTable>(r, s.params);
+    tb::visit_input_fields(s.inputs, StateReader{r, 0});
     const std::string machine = read_machine_part(r, need, s.stepping, s.start_time);
     if (!machine.empty()) return machine;
     if (s.stepping) {
@@ -205,132 +195,55 @@ private:
 class TelescopicBeamModel final : public Model {
 public:
     void set_real(ValueRef vr, double value) override {
-        switch (vr) {
-            case vr::v_P: set_input(inputs_.v_P, value); return;
-            case vr::v_B: set_input(inputs_.v_B, value); return;
-            case vr::a_base: set_input(inputs_.base.a, value); return;
-            case vr::omega_base: set_input(inputs_.base.omega, value); return;
-            case vr::alpha_base: set_input(inputs_.base.alpha, value); return;
-            case vr::ax_base: set_input(inputs_.base.ax, value); return;
-            case vr::theta_base: set_input(inputs_.base.theta, value); return;
-            case vr::L1: set_parameter(params_.L1, value); return;
-            case vr::L2: set_parameter(params_.L2, value); return;
-            case vr::rhoA1: set_parameter(params_.rhoA1, value); return;
-            case vr::rhoA2: set_parameter(params_.rhoA2, value); return;
-            case vr::EI1: set_parameter(params_.EI1, value); return;
-            case vr::EI2: set_parameter(params_.EI2, value); return;
-            case vr::m_P: set_parameter(params_.m_P, value); return;
-            case vr::g: set_parameter(params_.g, value); return;
-            case vr::L_max: set_parameter(params_.L_max, value); return;
-            case vr::L2e_min: set_parameter(params_.L2e_min, value); return;
-            case vr::L2e0: set_parameter(params_.L2e0, value); return;
-            case vr::xP0: set_parameter(params_.xP0, value); return;
-            case vr::dt: set_parameter(params_.dt, value); return;
-            case vr::zeta: set_parameter(params_.zeta, value); return;
-            default: throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
+        if (double* input = input_field(inputs_, vr)) {
+            set_input(*input, value);
+            return;
         }
+        if (!set_field<ParameterTable>(params_, vr, value))
+            throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
+        dirty_ = true;
     }
 
     void set_integer(ValueRef vr, int value) override {
         // The wrapper has checked value against the XML's min and max, so the
-        // enum casts below only ever see 1 or 2.
-        switch (vr) {
-            case vr::n_modes: set_parameter(params_.n_modes, value); return;
-            case vr::formulation: set_parameter(params_.formulation, static_cast<tb::Formulation>(value)); return;
-            case vr::initial_state:
-                set_parameter(params_.initial_state, static_cast<tb::InitialState>(value));
-                return;
-            default:
-                throw std::logic_error("set_integer: no settable Integer with value reference " + std::to_string(vr));
-        }
+        // enum fields only ever see values of their enum.
+        if (!set_field<ParameterTable>(params_, vr, value))
+            throw std::logic_error("set_integer: no settable Integer with value reference " + std::to_string(vr));
+        dirty_ = true;
     }
 
     void set_boolean(ValueRef vr, bool value) override {
-        if (vr != vr::tabulate)
+        if (!set_field<ParameterTable>(params_, vr, value))
             throw std::logic_error("set_boolean: no settable Boolean with value reference " + std::to_string(vr));
-        set_parameter(params_.tabulate, value);
+        dirty_ = true;
     }
 
     double get_real(ValueRef vr) const override {
-        const tb::Outputs& o = outputs();
-        switch (vr) {
-            case vr::v_P: return inputs_.v_P;
-            case vr::v_B: return inputs_.v_B;
-            case vr::a_base: return inputs_.base.a;
-            case vr::omega_base: return inputs_.base.omega;
-            case vr::alpha_base: return inputs_.base.alpha;
-            case vr::ax_base: return inputs_.base.ax;
-            case vr::theta_base: return inputs_.base.theta;
-            case vr::u_tip: return o.u_tip;
-            case vr::v_tip: return o.v_tip;
-            case vr::a_tip: return o.a_tip;
-            case vr::u_static: return o.u_static;
-            case vr::u_dyn: return o.u_dyn;
-            case vr::u_P: return o.u_P;
-            case vr::x_P: return o.x_P;
-            case vr::L2e: return o.L2e;
-            case vr::L_tip: return o.L_tip;
-            case vr::f1: return o.f1;
-            case vr::F_root: return o.F_root;
-            case vr::M_root: return o.M_root;
-            case vr::m_boom: return o.m_boom;
-            case vr::S_root: return o.S_root;
-            case vr::J_root: return o.J_root;
-            case vr::N_root: return o.N_root;
-            case vr::F_drive_P: return o.F_drive_P;
-            case vr::F_drive_B: return o.F_drive_B;
-            case vr::L1: return params_.L1;
-            case vr::L2: return params_.L2;
-            case vr::rhoA1: return params_.rhoA1;
-            case vr::rhoA2: return params_.rhoA2;
-            case vr::EI1: return params_.EI1;
-            case vr::EI2: return params_.EI2;
-            case vr::m_P: return params_.m_P;
-            case vr::g: return params_.g;
-            case vr::L_max: return params_.L_max;
-            case vr::L2e_min: return params_.L2e_min;
-            case vr::L2e0: return params_.L2e0;
-            case vr::xP0: return params_.xP0;
-            case vr::dt: return params_.dt;
-            case vr::zeta: return params_.zeta;
-            default: throw std::logic_error("get_real: no Real with value reference " + std::to_string(vr));
-        }
+        double value = 0.0;
+        if (const double* input = input_field(inputs_, vr)) return *input;
+        if (get_output(vr, value) || get_field<ParameterTable>(params_, vr, value)) return value;
+        throw std::logic_error("get_real: no Real with value reference " + std::to_string(vr));
     }
 
     int get_integer(ValueRef vr) const override {
-        switch (vr) {
-            case vr::n_modes: return params_.n_modes;
-            case vr::formulation: return static_cast<int>(params_.formulation);
-            case vr::initial_state: return static_cast<int>(params_.initial_state);
-            default: throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
-        }
+        int value = 0;
+        if (get_field<ParameterTable>(params_, vr, value)) return value;
+        throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
     }
 
     bool get_boolean(ValueRef vr) const override {
-        switch (vr) {
-            case vr::on_telescopic: return outputs().on_telescopic;
-            case vr::at_end_stop: return outputs().at_end_stop;
-            case vr::tabulate: return params_.tabulate;
-            default: throw std::logic_error("get_boolean: no Boolean with value reference " + std::to_string(vr));
-        }
+        bool value = false;
+        if (get_output(vr, value) || get_field<ParameterTable>(params_, vr, value)) return value;
+        throw std::logic_error("get_boolean: no Boolean with value reference " + std::to_string(vr));
     }
 
     bool set_input_derivative(ValueRef vr, double value) override {
-        // docs/model.md#kinematics: the derivatives of v_P and v_B are the drive
-        // accelerations; those of the base's motion (docs/model.md#base-coupling) its jerk and
-        // angular acceleration; ax_base's its jerk and theta_base's its pitch rate
-        // (docs/model.md#axial-load). The core applies input + derivative * (t - t_c).
+        // The core applies input + derivative * (t - t_c).
         double* target = nullptr;
-        switch (vr) {
-            case vr::v_P: target = &inputs_.dv_P; break;
-            case vr::v_B: target = &inputs_.dv_B; break;
-            case vr::a_base: target = &inputs_.dbase.a; break;
-            case vr::omega_base: target = &inputs_.dbase.omega; break;
-            case vr::alpha_base: target = &inputs_.dbase.alpha; break;
-            case vr::ax_base: target = &inputs_.dbase.ax; break;
-            case vr::theta_base: target = &inputs_.dbase.theta; break;
-            default: return false;
-        }
+        visit_inputs(inputs_, [&](ValueRef r, double&, double& derivative) {
+            if (r == vr) target = &derivative;
+        });
+        if (target == nullptr) return false;
         set_input(*target, value);
         inputs_.has_derivatives = true;
         return true;
@@ -394,7 +307,10 @@ public:
         return result;
     }
 
-    void deflection_line(std::size_t n, double x[], double u[]) const override {
+    // The deflection at n >= 2 stations evenly spaced from the root to the tip
+    // of the current configuration (the last is u_tip), and their positions.
+    // Zeros before the model is built.
+    void deflection_line(std::size_t n, double x[], double u[]) const {
         const double tip = outputs().L_tip;
         // i / (n - 1) reaches 1 exactly at the last station: x[n - 1] is the tip.
         for (std::size_t i = 0; i < n; ++i) x[i] = tip * (static_cast<double>(i) / static_cast<double>(n - 1));
@@ -406,11 +322,14 @@ public:
     }
 
     void save(ByteWriter& w) const override {
-        write_parameters(w, params_);
-        write_inputs(w, inputs_);
+        write_fields<ParameterTable>(w, params_);
+        tb::visit_input_fields(inputs_, StateWriter{w});
         w.boolean(stepping_);
         w.f64(start_time_);
-        if (stepping_) write_integrator(w, beam_->state());
+        if (stepping_) {
+            const tb::IntegratorState state = beam_->state();
+            tb::visit_state_fields(state, StateWriter{w});
+        }
     }
 
     std::string check(ByteReader& r, SteppingRequirement need) const override {
@@ -441,17 +360,34 @@ public:
     }
 
 private:
+    // The input of vr (const or not, as the inputs are), or nullptr.
+    template <class Inputs>
+    static auto input_field(Inputs& in, ValueRef vr) -> decltype(&in.v_P) {
+        decltype(&in.v_P) field = nullptr;
+        visit_inputs(in, [&](ValueRef r, auto& value, auto&) {
+            if (r == vr) field = &value;
+        });
+        return field;
+    }
+
+    template <class Value>
+    bool get_output(ValueRef vr, Value& out) const {
+        bool found = false;
+        visit_outputs(outputs(), [&](ValueRef r, auto value) {
+            if constexpr (std::is_same_v<decltype(value), Value>)
+                if (r == vr) {
+                    out = value;
+                    found = true;
+                }
+        });
+        return found;
+    }
+
     // Before the model is built the outputs read as zeros, never garbage.
     // After a failed step: the last finite outputs, whatever the core holds.
     const tb::Outputs& outputs() const {
         if (frozen_) return frozen_outputs_;
         return beam_ ? beam_->outputs() : no_outputs_;
-    }
-
-    template <class T>
-    void set_parameter(T& field, T value) {
-        field = value;
-        dirty_ = true;
     }
 
     void set_input(double& field, double value) {
@@ -463,7 +399,7 @@ private:
     // otherwise builds one for the state's parameters (a fresh instance).
     // Leaves beam_ untouched on failure.
     std::string restore_integrator(const Snapshot& s) {
-        if (beam_ && same_parameters(beam_->parameters(), s.params)) {
+        if (beam_ && same_fields<ParameterTable>(beam_->parameters(), s.params)) {
             const tb::IntegratorState previous = beam_->state();
             std::string error = beam_->restore(s.integrator);
             if (error.empty()) error = finite_outputs_problem(*beam_);
@@ -566,8 +502,98 @@ private:
     bool steep_pitch_logged_ = false;
 };
 
+#if TB_FMI_VERSION == 3
+
+const VariableInfo& stations_variable() {
+    const VariableInfo* v = find_variable(VarType::uint64, vr::n_stations);
+    if (v == nullptr) throw std::logic_error("n_stations is missing from the variable table");
+    return *v;
+}
+
+std::string stations_problem(std::uint64_t n) {
+    const VariableInfo& v = stations_variable();
+    const double x = static_cast<double>(n);
+    if ((v.has_min && x < v.min) || (v.has_max && x > v.max))
+        return "n_stations = " + std::to_string(n) + " is out of range [" + std::to_string(std::uint64_t(v.min)) +
+               ", " + std::to_string(std::uint64_t(v.max)) + "]";
+    return "";
+}
+
+// The model of the FMI 3.0 FMU: the beam plus the independent variable time,
+// the structural parameter n_stations and the deflection line x_line, u_line
+// (arrays of n_stations values). The FMU state carries n_stations ahead of the
+// beam's own bytes.
+class StationModel final : public Model {
+public:
+    void set_real(ValueRef vr, double value) override { beam_.set_real(vr, value); }
+    void set_integer(ValueRef vr, int value) override { beam_.set_integer(vr, value); }
+    void set_boolean(ValueRef vr, bool value) override { beam_.set_boolean(vr, value); }
+    double get_real(ValueRef vr) const override { return vr == vr::time ? beam_.time() : beam_.get_real(vr); }
+    int get_integer(ValueRef vr) const override { return beam_.get_integer(vr); }
+    bool get_boolean(ValueRef vr) const override { return beam_.get_boolean(vr); }
+    bool set_input_derivative(ValueRef vr, double value) override { return beam_.set_input_derivative(vr, value); }
+    std::vector<std::string> prepare(double start_time) override { return beam_.prepare(start_time); }
+    void start_stepping() override { beam_.start_stepping(); }
+    bool stepping() const override { return beam_.stepping(); }
+    double time() const override { return beam_.time(); }
+    StepResult step(double t, double h, const Logger& log, IntermediateHook* hook) override {
+        return beam_.step(t, h, log, hook);
+    }
+
+    void set_uint64(ValueRef vr, std::uint64_t value) override {
+        if (vr != vr::n_stations) Model::set_uint64(vr, value);
+        n_stations_ = value;
+    }
+    std::uint64_t get_uint64(ValueRef vr) const override {
+        if (vr != vr::n_stations) return Model::get_uint64(vr);
+        return n_stations_;
+    }
+    void get_real_array(ValueRef vr, double* out, std::size_t n) const override {
+        if ((vr != vr::x_line && vr != vr::u_line) || n != n_stations_) Model::get_real_array(vr, out, n);
+        std::vector<double> x(n), u(n);
+        beam_.deflection_line(n, x.data(), u.data());
+        const std::vector<double>& line = vr == vr::x_line ? x : u;
+        std::copy(line.begin(), line.end(), out);
+    }
+
+    void save(ByteWriter& w) const override {
+        w.u64(n_stations_);
+        beam_.save(w);
+    }
+    std::string check(ByteReader& r, SteppingRequirement need) const override {
+        std::string error = read_stations(r, nullptr);
+        return error.empty() ? beam_.check(r, need) : error;
+    }
+    std::string restore(ByteReader& r, SteppingRequirement need) override {
+        std::uint64_t n = 0;
+        std::string error = read_stations(r, &n);
+        if (error.empty()) error = beam_.restore(r, need);
+        if (error.empty()) n_stations_ = n;
+        return error;
+    }
+
+private:
+    static std::string read_stations(ByteReader& r, std::uint64_t* out) {
+        const std::uint64_t n = r.u64();
+        if (!r.ok()) return r.error();
+        const std::string problem = stations_problem(n);
+        if (!problem.empty()) return problem;
+        if (out != nullptr) *out = n;
+        return "";
+    }
+
+    TelescopicBeamModel beam_;
+    std::uint64_t n_stations_ = 2;  // the XML's start value is applied at instantiation
+};
+
+#endif
+
 }  // namespace
 
-std::unique_ptr<Model> make_beam_model() { return std::make_unique<TelescopicBeamModel>(); }
+#if TB_FMI_VERSION == 3
+std::unique_ptr<Model> make_model() { return std::make_unique<StationModel>(); }
+#else
+std::unique_ptr<Model> make_model() { return std::make_unique<TelescopicBeamModel>(); }
+#endif
 
 }  // namespace tb_fmi

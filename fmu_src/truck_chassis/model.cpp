@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "chassis_model.h"
+#include "field_table.h"
 #include "model_api.h"
 #include "value_refs.h"
 
@@ -28,43 +29,35 @@ struct Snapshot {
     bool lifted = false;        // only when stepping
 };
 
-// The field of a Real parameter or input, nullptr for any other value
-// reference (const or not, as the struct is).
-template <class Parameters>
-auto parameter_field(Parameters& p, ValueRef vr) -> decltype(&p.mass) {
-    switch (vr) {
-        case vr::chassis_mass: return &p.mass;
-        case vr::roll_inertia: return &p.roll_inertia;
-        case vr::half_track: return &p.half_track;
-        case vr::spring: return &p.spring;
-        case vr::damper: return &p.damper;
-        case vr::turret_height: return &p.turret_height;
-        case vr::turret_offset: return &p.turret_offset;
-        case vr::g: return &p.g;
-        default: return nullptr;
+// The chassis's parameters and the boom's loads on it, each once, in the order
+// of the FMU state's bytes: get, set, save, load and the loaded values' ranges
+// follow from these lists (field_table.h).
+struct ParameterTable {
+    template <class P, class F>
+    static void visit(P& p, F&& f) {
+        f(vr::chassis_mass, p.mass);
+        f(vr::roll_inertia, p.roll_inertia);
+        f(vr::half_track, p.half_track);
+        f(vr::spring, p.spring);
+        f(vr::damper, p.damper);
+        f(vr::turret_height, p.turret_height);
+        f(vr::turret_offset, p.turret_offset);
+        f(vr::g, p.g);
+        f(vr::boom_inertia_on_chassis, p.boom_inertia_on_chassis);
     }
-}
+};
 
-template <class Loads>
-auto load_field(Loads& b, ValueRef vr) -> decltype(&b.F_root) {
-    switch (vr) {
-        case vr::F_root: return &b.F_root;
-        case vr::M_root: return &b.M_root;
-        case vr::m_boom: return &b.m_boom;
-        case vr::S_root: return &b.S_root;
-        case vr::J_root: return &b.J_root;
-        case vr::N_root: return &b.N_root;
-        default: return nullptr;
+struct LoadTable {
+    template <class Loads, class F>
+    static void visit(Loads& b, F&& f) {
+        f(vr::F_root, b.F_root);
+        f(vr::M_root, b.M_root);
+        f(vr::m_boom, b.m_boom);
+        f(vr::S_root, b.S_root);
+        f(vr::J_root, b.J_root);
+        f(vr::N_root, b.N_root);
     }
-}
-
-std::vector<double*> parameter_values(truck::ChassisParameters& p) {
-    return {&p.mass, &p.roll_inertia, &p.half_track, &p.spring, &p.damper, &p.turret_height, &p.turret_offset, &p.g};
-}
-
-std::vector<double*> load_values(truck::BoomLoads& b) {
-    return {&b.F_root, &b.M_root, &b.m_boom, &b.S_root, &b.J_root, &b.N_root};
-}
+};
 
 std::vector<double*> state_values(truck::ChassisState& s) {
     return {&s.time, &s.z, &s.phi, &s.z_rate, &s.phi_rate, &s.a_base_held, &s.alpha_base_held, &s.theta_base_held};
@@ -83,9 +76,8 @@ void read_all(ByteReader& r, const std::vector<double*>& values, const char* wha
 }
 
 std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s) {
-    read_all(r, parameter_values(s.params), "a parameter");
-    s.params.boom_inertia_on_chassis = r.boolean();
-    read_all(r, load_values(s.loads), "an input");
+    read_fields<ParameterTable>(r, s.params);
+    read_fields<LoadTable>(r, s.loads);
     const std::string machine = read_machine_part(r, need, s.stepping, s.start_time);
     if (!machine.empty()) return machine;
     if (s.stepping) {
@@ -102,17 +94,13 @@ std::string parse_snapshot(ByteReader& r, SteppingRequirement need, Snapshot& s)
 class TruckChassisModel final : public Model {
 public:
     void set_real(ValueRef vr, double value) override {
-        if (double* load = load_field(loads_, vr)) {
-            *load = value;
+        if (set_field<LoadTable>(loads_, vr, value)) {
             if (!stepping_) dirty_ = true;  // in initialization the loads set the start equilibrium
             return;
         }
-        if (double* field = parameter_field(params_, vr)) {
-            *field = value;
-            dirty_ = true;
-            return;
-        }
-        throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
+        if (!set_field<ParameterTable>(params_, vr, value))
+            throw std::logic_error("set_real: no settable Real with value reference " + std::to_string(vr));
+        dirty_ = true;
     }
 
     void set_integer(ValueRef vr, int) override {
@@ -120,15 +108,14 @@ public:
     }
 
     void set_boolean(ValueRef vr, bool value) override {
-        if (vr != vr::boom_inertia_on_chassis)
+        if (!set_field<ParameterTable>(params_, vr, value))
             throw std::logic_error("set_boolean: no settable Boolean with value reference " + std::to_string(vr));
-        params_.boom_inertia_on_chassis = value;
         dirty_ = true;
     }
 
     double get_real(ValueRef vr) const override {
-        if (const double* load = load_field(loads_, vr)) return *load;
-        if (const double* field = parameter_field(params_, vr)) return *field;
+        double value = 0.0;
+        if (get_field<LoadTable>(loads_, vr, value) || get_field<ParameterTable>(params_, vr, value)) return value;
         // Before the model is built (or with loads it cannot take) the outputs read as zeros.
         if (!chassis_) return 0.0;
         const truck::ChassisState& s = chassis_->state();
@@ -152,9 +139,10 @@ public:
     }
 
     bool get_boolean(ValueRef vr) const override {
+        bool value = false;
+        if (get_field<ParameterTable>(params_, vr, value)) return value;
         switch (vr) {
             case vr::lift_off: return chassis_ && chassis_->wheel_loads().smallest() < 0.0;
-            case vr::boom_inertia_on_chassis: return params_.boom_inertia_on_chassis;
             default: throw std::logic_error("get_boolean: no Boolean with value reference " + std::to_string(vr));
         }
     }
@@ -195,17 +183,13 @@ public:
     }
 
     void save(ByteWriter& w) const override {
-        Snapshot s;
-        s.params = params_;
-        s.loads = loads_;
-        write_all(w, parameter_values(s.params));
-        w.boolean(s.params.boom_inertia_on_chassis);
-        write_all(w, load_values(s.loads));
+        write_fields<ParameterTable>(w, params_);
+        write_fields<LoadTable>(w, loads_);
         w.boolean(stepping_);
         w.f64(start_time_);
         if (stepping_) {
-            s.state = chassis_->state();
-            write_all(w, state_values(s.state));
+            truck::ChassisState state = chassis_->state();
+            write_all(w, state_values(state));
             w.boolean(lifted_);
         }
     }

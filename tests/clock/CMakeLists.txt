@@ -5,14 +5,14 @@
 file(GLOB _shared CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
 # The generated value-reference headers are not listed as sources: their GENERATED
 # property belongs to the top directory (CMP0118), so add_dependencies orders them.
-add_executable(fmi2_clock fmi2_clock.cpp null_model.cpp ${_shared})
+file(GLOB _fmi2 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
+add_executable(fmi2_clock fmi2_clock.cpp null_model.cpp ${_shared} ${_fmi2})
 add_dependencies(fmi2_clock tb_value_refs)
 target_include_directories(fmi2_clock PRIVATE
   "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
 target_include_directories(fmi2_clock SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")
 tb_strict(fmi2_clock)
 
-list(FILTER _shared EXCLUDE REGEX "/fmi2_[^/]*\\.cpp$")
 file(GLOB _fmi3 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.cpp")
 add_executable(fmi3_clock fmi3_clock.cpp null_model.cpp ${_shared} ${_fmi3})
 add_dependencies(fmi3_clock tb3_value_refs)

@@ -38,9 +38,6 @@ public:
         time_ = t + h;
         return {};
     }
-    void deflection_line(std::size_t n, double x[], double u[]) const override {
-        for (std::size_t i = 0; i < n; ++i) x[i] = u[i] = 0.0;
-    }
 
     void save(ByteWriter& w) const override {
         w.boolean(stepping_);

@@ -323,26 +323,45 @@ const Outputs& BeamModel::outputs() const { return impl_->out; }
 const Parameters& BeamModel::parameters() const { return impl_->p; }
 double BeamModel::time() const { return impl_->t; }
 
+namespace {
+
+template <class T>
+void copy_field(T& to, const T& from) {
+    to = from;
+}
+void copy_field(std::vector<double>& to, const Vec& from) { to.assign(from.data(), from.data() + from.size()); }
+void copy_field(Vec& to, const std::vector<double>& from) {
+    to = Eigen::Map<const Vec>(from.data(), static_cast<Eigen::Index>(from.size()));
+}
+
+}  // namespace
+
+// The model's own fields against IntegratorState's, once: copy(model's, state's)
+// for each; state() copies one way, restore() the other.
+template <class Model, class State, class Copy>
+void BeamModel::pair_state_fields(Model& m, State& s, Copy&& copy) {
+    copy(m.t, s.time);
+    copy(m.drive.L2e, s.L2e);
+    copy(m.drive.x_P, s.x_P);
+    copy(m.drive.v_B, s.v_B);
+    copy(m.drive.v_P, s.v_P);
+    copy(m.drive.v, s.v);
+    copy(m.a_B, s.a_B);
+    copy(m.a, s.a);
+    copy(m.a_P, s.a_P);
+    copy(m.base, s.base);
+    copy(m.nm.q, s.q);
+    copy(m.nm.qd, s.qd);
+    copy(m.nm.qdd, s.qdd);
+    copy(m.last_inputs, s.last_inputs);
+    copy(m.axial, s.axial);
+    copy(m.drive.extension_stopped, s.extension_stopped);
+    copy(m.drive.mass_stopped, s.mass_stopped);
+}
+
 IntegratorState BeamModel::state() const {
-    const Impl& m = *impl_;
     IntegratorState s;
-    s.time = m.t;
-    s.L2e = m.drive.L2e;
-    s.x_P = m.drive.x_P;
-    s.v_B = m.drive.v_B;
-    s.v_P = m.drive.v_P;
-    s.v = m.drive.v;
-    s.a_B = m.a_B;
-    s.a = m.a;
-    s.a_P = m.a_P;
-    s.base = m.base;
-    s.q.assign(m.nm.q.data(), m.nm.q.data() + m.nm.q.size());
-    s.qd.assign(m.nm.qd.data(), m.nm.qd.data() + m.nm.qd.size());
-    s.qdd.assign(m.nm.qdd.data(), m.nm.qdd.data() + m.nm.qdd.size());
-    s.last_inputs = m.last_inputs;
-    s.axial = m.axial;
-    s.extension_stopped = m.drive.extension_stopped;
-    s.mass_stopped = m.drive.mass_stopped;
+    pair_state_fields(*impl_, s, [](const auto& model, auto& state) { copy_field(state, model); });
     return s;
 }
 
@@ -358,38 +377,26 @@ std::string BeamModel::restore(const IntegratorState& s) {
                std::to_string(L2e_max) + "]";
     if (!(std::isfinite(s.x_P) && s.x_P >= 0.0 && s.x_P <= m.p.L1 + s.L2e))
         return "state x_P = " + std::to_string(s.x_P) + " is off the boom [0, " + std::to_string(m.p.L1 + s.L2e) + "]";
-    for (const std::vector<double>* v : {&s.q, &s.qd, &s.qdd})
-        for (double x : *v)
-            if (!std::isfinite(x)) return "state holds a non-finite modal coordinate";
-    for (double x : {s.time, s.v_B, s.v_P, s.v, s.a_B, s.a, s.a_P, s.base.a, s.base.omega, s.base.alpha, s.base.ax,
-                     s.base.theta, s.last_inputs.v_P, s.last_inputs.v_B, s.last_inputs.dv_P, s.last_inputs.dv_B,
-                     s.last_inputs.base.a, s.last_inputs.base.omega, s.last_inputs.base.alpha,
-                     s.last_inputs.base.ax, s.last_inputs.base.theta, s.last_inputs.dbase.a,
-                     s.last_inputs.dbase.omega, s.last_inputs.dbase.alpha, s.last_inputs.dbase.ax,
-                     s.last_inputs.dbase.theta})
-        if (!std::isfinite(x)) return "state holds a non-finite time, velocity or acceleration";
-    const AxialImpulse& ai = s.axial;
-    if (!(std::isfinite(ai.sum.N_root) && std::isfinite(ai.sum.F_drive_P) && std::isfinite(ai.sum.F_drive_B) &&
-          std::isfinite(ai.span) && ai.span >= 0.0))
-        return "state holds a non-finite axial impulse or a negative or non-finite interval (span = " +
-               std::to_string(ai.span) + " s, allowed >= 0)";
-    m.t = s.time;
-    m.drive.L2e = s.L2e;
-    m.drive.x_P = s.x_P;
-    m.drive.v_B = s.v_B;
-    m.drive.v_P = s.v_P;
-    m.drive.v = s.v;
-    m.drive.extension_stopped = s.extension_stopped;
-    m.drive.mass_stopped = s.mass_stopped;
-    m.a_B = s.a_B;
-    m.a = s.a;
-    m.a_P = s.a_P;
-    m.base = s.base;
-    m.nm.q = Eigen::Map<const Vec>(s.q.data(), n);
-    m.nm.qd = Eigen::Map<const Vec>(s.qd.data(), n);
-    m.nm.qdd = Eigen::Map<const Vec>(s.qdd.data(), n);
-    m.last_inputs = s.last_inputs;
-    m.axial = s.axial;
+    std::string non_finite;
+    struct FiniteCheck {
+        std::string& found;
+        void operator()(double x, const char* what) const {
+            if (found.empty() && !std::isfinite(x)) found = what;
+        }
+        void operator()(bool, const char*) const {}
+        void operator()(const std::vector<double>& q, const std::vector<double>& qd,
+                        const std::vector<double>& qdd) const {
+            for (const std::vector<double>* v : {&q, &qd, &qdd})
+                for (double x : *v)
+                    if (found.empty() && !std::isfinite(x)) found = "a modal coordinate";
+        }
+    };
+    visit_state_fields(s, FiniteCheck{non_finite});
+    if (!non_finite.empty()) return "state holds a non-finite value: " + non_finite;
+    if (!(s.axial.span >= 0.0))
+        return "state holds a negative interval of the axial outputs (span = " + std::to_string(s.axial.span) +
+               " s, allowed >= 0)";
+    pair_state_fields(m, s, [](auto& model, const auto& state) { copy_field(model, state); });
     m.assemble_at(m.drive, m.a_B, m.a, m.base);  // M, F and the point terms of the restored state
     m.update_outputs();
     return "";

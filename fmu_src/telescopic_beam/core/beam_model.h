@@ -66,6 +66,35 @@ struct IntegratorState {
     bool mass_stopped = false;             // the mass sits at an end of the boom
 };
 
+// The fields of DriveInputs, once, in the order of the FMU state's bytes:
+// f(x, what) for each number and flag, `what` naming its group for a message.
+template <class Inputs, class F>
+void visit_input_fields(Inputs& in, F&& f) {
+    const char* what = "an input or input derivative";
+    for (auto* x : {&in.v_P, &in.v_B, &in.dv_P, &in.dv_B, &in.base.a, &in.base.omega, &in.base.alpha, &in.base.ax,
+                    &in.base.theta, &in.dbase.a, &in.dbase.omega, &in.dbase.alpha, &in.dbase.ax, &in.dbase.theta})
+        f(*x, what);
+    f(in.has_derivatives, what);
+}
+
+// The fields of IntegratorState, once, in the order of the FMU state's bytes:
+// f(x, what) for each number and flag, f(q, qd, qdd) for the modal
+// coordinates. What is saved, loaded and checked for finiteness follows
+// from this list.
+template <class State, class F>
+void visit_state_fields(State& s, F&& f) {
+    const char* motion = "the time, a position, a velocity or an acceleration";
+    for (auto* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B, &s.a, &s.a_P, &s.base.a, &s.base.omega,
+                    &s.base.alpha, &s.base.ax, &s.base.theta})
+        f(*x, motion);
+    f(s.q, s.qd, s.qdd);
+    visit_input_fields(s.last_inputs, f);
+    f(s.extension_stopped, "an end stop's flag");
+    f(s.mass_stopped, "an end stop's flag");
+    for (auto* x : {&s.axial.sum.N_root, &s.axial.sum.F_drive_P, &s.axial.sum.F_drive_B, &s.axial.span})
+        f(*x, "an axial impulse or its interval");
+}
+
 struct StepReport {
     bool ok = true;               // false: the state became non-finite; outputs keep their last finite values
     bool end_stop_hit = false;    // a drive reached an end stop during this step (newly)
@@ -135,6 +164,8 @@ public:
 
 private:
     struct Impl;
+    template <class Model, class State, class Copy>
+    static void pair_state_fields(Model& m, State& s, Copy&& copy);
     std::unique_ptr<Impl> impl_;
 };
 

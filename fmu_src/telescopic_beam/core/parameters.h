@@ -5,14 +5,23 @@
 #include <string>
 #include <vector>
 #include "hidden_symbols.h"
+#include "xml_ranges.h"
 
 namespace tb TB_HIDDEN {
 
 enum class Formulation { consistent = 1, printed = 2 };  // docs/model.md#galerkin
 enum class InitialState { static_equilibrium = 1, undeformed = 2 };
+static_assert(int(Formulation::consistent) == xml_range::formulation_min &&
+                  int(Formulation::printed) == xml_range::formulation_max,
+              "formulation's values are the model description's");
+static_assert(int(InitialState::static_equilibrium) == xml_range::initial_state_min &&
+                  int(InitialState::undeformed) == xml_range::initial_state_max,
+              "initial_state's values are the model description's");
 
-constexpr int kMinModes = 1;
-constexpr int kMaxModes = 16;
+// n_modes' range is the model description's (xml_ranges.h is generated from
+// it); the modal arrays are sized by its maximum.
+constexpr int kMinModes = xml_range::n_modes_min;
+constexpr int kMaxModes = xml_range::n_modes_max;
 
 struct Parameters {
     double L1 = 10.7;       // constant beam length [m]
