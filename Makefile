@@ -7,7 +7,7 @@
 #                (results/), then print the wall time of each stage (results/stage-times.md)
 #   make test    the test-only packages too, the C++ unit tests and test drivers (ctest),
 #                pytest on JOBS workers, then the ASan/UBSan build and a short run of each fuzzer
-#                (a fresh clone: about 14.5 min wall, 26 min CPU on 2 cores; docs/verification.md#what-make-test-costs)
+#                (what it costs: docs/verification.md#what-make-test-costs)
 #   make fuzz    the long fuzzing campaign: each libFuzzer target for FUZZ_SECONDS (300 s here)
 #   make bench   benchmarks: results/bench.md, a row appended to bench/history.csv,
 #                its table rendered into docs/performance.md
@@ -56,9 +56,8 @@ deps-test:
 
 venv: $(VENV)/.requirements-installed
 
-# --no-compile: pip would byte-compile all of the venv's 4700 modules (about
-# 20 s of one core, measured), most of which no command imports; Python
-# compiles the ones it imports on first use.
+# --no-compile: pip would byte-compile all of the venv's modules, most of
+# which no command imports; Python compiles the ones it imports on first use.
 $(VENV)/.requirements-installed: requirements.txt | deps
 	@$(call timed,venv) bash -c 'test -x $(VENV_PYTHON) || $(PYTHON) -m venv $(VENV); \
 	  $(VENV_PYTHON) -m pip install --quiet --disable-pip-version-check --no-compile -r requirements.txt'
@@ -120,9 +119,9 @@ test-python: build-all
 # lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS. Only
 # the programs ctest runs are built (the CMake target ctest_programs): no FMU
 # archive, no win64, no program that only pytest runs. -O1 with line tables
-# only, as the sanitizers' own documentation suggests: measured on the 2-core
-# machine, the build 20 % less CPU than -O2 -g (286 s against 358 s) and its
-# ctest no slower (112 s against 122 s wall), the reports' stacks as precise.
+# only, as the sanitizers' own documentation suggests: a cheaper build than
+# -O2 -g, no slower a ctest, the reports' stacks as precise
+# (docs/verification.md#what-make-test-costs).
 $(CLANG_BUILD)/CMakeCache.txt: | deps-test venv
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \

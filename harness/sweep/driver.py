@@ -33,12 +33,9 @@ from harness.motion.metrics import METRICS
 from harness.master.simulate import check_step, load_fmu, parse_assignments, run_parameters
 
 # The sweep's communication (output) step. The drives follow their table at
-# any step; the step only sets how often the outputs are sampled. Measured on
-# the benchmark sweep (docs/performance.md): 2 ms leaves time and u_dyn within
-# 0.003 mm of 1 ms away from the end stops but lowers the peaks of |a_tip|
-# (modes at 34-54 Hz, 10 samples per period) by up to 7 %, 5 and 10 ms by up
-# to 12 and 29 %, for 1.4 to 2 times the runs per second. 1 ms keeps every
-# figure of merit and already gives 3 times the runs per core of the fmpy master.
+# any step; the step only sets how often the outputs are sampled: a coarser
+# one lowers the sampled peaks of |a_tip| (modes at 34-54 Hz), 1 ms keeps
+# every figure of merit (docs/performance.md#what-the-communication-step-does).
 SWEEP_STEP = 1e-3  # s
 
 SWEEP_CSV = "sweep.csv"

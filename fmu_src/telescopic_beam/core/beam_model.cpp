@@ -15,9 +15,8 @@
 
 namespace tb TB_HIDDEN {
 namespace {
-// Formats the parts as an ostream does, only when there is something to say:
-// an ostringstream made for every communication step cost about as much as
-// the point terms of one internal step.
+// Formats the parts as an ostream does, only when there is something to say
+// (a stream per communication step would be a cost of every step).
 template <typename... Parts>
 void append(std::string& text, const Parts&... parts) {
     std::ostringstream o;
