@@ -1,8 +1,10 @@
-# TelescopicBeam: FMI 2.0 co-simulation FMU of a telescopic boom under a moving mass.
+# TelescopicBeam: the FMI 2.0 and FMI 3.0 co-simulation FMUs of a telescopic
+# boom under a moving mass, and the FMUs of the vehicle it is mounted on, each
+# a model folder of fmu_src/ over one FMI wrapper (cmake/tb_add_fmu.cmake).
 #
-#   cmake -B build && cmake --build build     ->  build/TelescopicBeam.fmu
+#   cmake -B build && cmake --build build     ->  build/TelescopicBeam.fmu, build/TelescopicBeam-fmi3.fmu, ...
 #
-# The FMU holds binaries/linux64 (this build), binaries/win64 (a second build
+# Each FMU holds binaries for linux64 (this build) and win64 (a second build
 # tree, build/win64, of this same project with the MinGW-w64 toolchain
 # cmake/mingw-w64-x86_64.cmake, driven from here), sources/ and documentation/.
 #
@@ -10,6 +12,7 @@
 #   -DTB_WIN64=OFF           no binaries/win64 (no MinGW-w64 needed)
 #   -DFMI2_INCLUDE_DIR=DIR   FMI 2.0 headers (default: fmpy's c-code folder, found
 #                            through the Python interpreter; .venv/bin/python first)
+#   -DFMI3_INCLUDE_DIR=DIR   FMI 3.0 headers (default: the folder of the FMI 2.0 headers)
 #   -DTB_SANITIZE=ON         AddressSanitizer + UndefinedBehaviorSanitizer build
 #   -DTB_FUZZ=ON             libFuzzer targets (clang), implies coverage instrumentation
 cmake_minimum_required(VERSION 3.18)
@@ -62,6 +65,32 @@ if(NOT EXISTS "${FMI2_INCLUDE_DIR}/fmi2Functions.h")
   message(FATAL_ERROR "FMI2_INCLUDE_DIR=${FMI2_INCLUDE_DIR} has no fmi2Functions.h")
 endif()
 message(STATUS "FMI 2.0 headers: ${FMI2_INCLUDE_DIR}")
+set(FMI3_INCLUDE_DIR "" CACHE PATH "Folder with fmi3Functions.h (default: the folder of the FMI 2.0 headers)")
+if(NOT FMI3_INCLUDE_DIR)
+  set(FMI3_INCLUDE_DIR "${FMI2_INCLUDE_DIR}" CACHE PATH "Folder with fmi3Functions.h" FORCE)
+endif()
+if(NOT EXISTS "${FMI3_INCLUDE_DIR}/fmi3Functions.h")
+  message(FATAL_ERROR "FMI3_INCLUDE_DIR=${FMI3_INCLUDE_DIR} has no fmi3Functions.h (fmpy >= 0.3 ships it)")
+endif()
+message(STATUS "FMI 3.0 headers: ${FMI3_INCLUDE_DIR}")
+
+# Eigen's licence travels in the documentation/ of every FMU whose sources
+# hold its headers: taken from where the Eigen package installs its copyright.
+get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_include 0 TB_EIGEN_INCLUDE_DIR)
+set(TB_EIGEN_LICENSE "" CACHE FILEPATH "Eigen's copyright and licence text (default: Debian's libeigen3-dev copyright)")
+if(NOT TB_EIGEN_LICENSE)
+  foreach(_candidate "/usr/share/doc/libeigen3-dev/copyright" "${TB_EIGEN_INCLUDE_DIR}/COPYING.MPL2")
+    if(EXISTS "${_candidate}")
+      set(TB_EIGEN_LICENSE "${_candidate}" CACHE FILEPATH "Eigen's copyright and licence text" FORCE)
+      break()
+    endif()
+  endforeach()
+endif()
+if(NOT EXISTS "${TB_EIGEN_LICENSE}")
+  message(FATAL_ERROR "Eigen's licence text not found (/usr/share/doc/libeigen3-dev/copyright: apt-get install "
+                      "libeigen3-dev, or pass -DTB_EIGEN_LICENSE=<Eigen's COPYING.MPL2>)")
+endif()
 
 # ---------------------------------------------------------------- flags
 # Every target of the project: warnings are errors, nothing exported by default.
@@ -84,101 +113,31 @@ if(TB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TB_FUZZ needs clang (CXX=clang++); this is ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-# ---------------------------------------------------------------- value references
-set(TB_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
-set(TB_VALUE_REFS "${TB_GENERATED_DIR}/value_refs.h")
-# The Integer variables' ranges for the core (n_modes' sizes its arrays), beside
-# its copy of hidden_symbols.h.
-set(TB_XML_RANGES "${CMAKE_BINARY_DIR}/core_include/xml_ranges.h")
-add_custom_command(
-  OUTPUT "${TB_VALUE_REFS}" "${TB_XML_RANGES}"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-          "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_VALUE_REFS}" --ranges "${TB_XML_RANGES}"
-  DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-  COMMENT "Generating value_refs.h from modelDescription.xml"
-  VERBATIM)
-add_custom_target(tb_value_refs DEPENDS "${TB_VALUE_REFS}" "${TB_XML_RANGES}")
-
-# ---------------------------------------------------------------- physics core
-# The boom is a model folder as the others (fmu_src/telescopic_beam: core/,
-# model.cpp) over the shared wrapper;
-# its interface is the top-level modelDescription.xml.
-set(TB_MODEL_DIR "${CMAKE_SOURCE_DIR}/fmu_src/telescopic_beam")
-file(GLOB TB_CORE_SOURCES CONFIGURE_DEPENDS "${TB_MODEL_DIR}/core/*.cpp")
-add_library(tb_core STATIC ${TB_CORE_SOURCES})
-# The wrapper's hidden_symbols.h is copied beside the core, so that no other
-# header of the wrapper is on the core's include path.
-configure_file("${CMAKE_SOURCE_DIR}/fmu_src/fmi/hidden_symbols.h" "${CMAKE_BINARY_DIR}/core_include/hidden_symbols.h"
-               COPYONLY)
-target_include_directories(tb_core PUBLIC "${TB_MODEL_DIR}/core" "${CMAKE_BINARY_DIR}/core_include")
-target_link_libraries(tb_core PUBLIC Eigen3::Eigen)
-add_dependencies(tb_core tb_value_refs)
-tb_strict(tb_core)
-
-# ---------------------------------------------------------------- FMI wrapper + adapter
-# An object library, so the shared library, the fuzz targets and anything else
-# link the very same objects (and fmi2* stay exportable: they come from objects,
-# not from an archive that --exclude-libs hides).
-file(GLOB TB_FMI_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp" "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
-set(TB_MODEL_SOURCES "${TB_MODEL_DIR}/model.cpp")
-add_library(tb_fmi OBJECT ${TB_FMI_SOURCES} ${TB_MODEL_SOURCES} "${TB_VALUE_REFS}")
-add_dependencies(tb_fmi tb_value_refs)
-target_include_directories(tb_fmi PUBLIC "${TB_MODEL_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
-target_include_directories(tb_fmi SYSTEM PUBLIC "${FMI2_INCLUDE_DIR}")
-target_link_libraries(tb_fmi PUBLIC tb_core)
-tb_strict(tb_fmi)
-if(TB_FUZZ)
-  # Coverage feedback for libFuzzer from the wrapper, whose branches the
-  # fuzzers are after; the core's numerics stay uninstrumented (comparison
-  # tracing in its inner loops would cost most of the executions).
-  target_compile_options(tb_fmi PRIVATE -fsanitize=fuzzer-no-link)
-endif()
-
-# ---------------------------------------------------------------- the shared library
-add_library(TelescopicBeam MODULE $<TARGET_OBJECTS:tb_fmi>)
-target_link_libraries(TelescopicBeam PRIVATE tb_core)
-set_target_properties(TelescopicBeam PROPERTIES PREFIX "" OUTPUT_NAME "TelescopicBeam")
-tb_strict(TelescopicBeam)
-include(cmake/fmi3.cmake)  # the FMI 3.0 FMU, in both trees
-# ---------------------------------------------------------------- further models over the same wrapper
+# ---------------------------------------------------------------- the models
+# One folder per model over the shared wrapper, one line each. The boom's
+# interface is the project's, the top-level modelDescription.xml.
+# Every FMU the project ships, and nothing else (no tests, no test drivers):
+# what make fmu and make demo build; tb_add_fmu adds each FMU to it.
+add_custom_target(fmus)
+add_custom_target(fmu ALL)
+add_dependencies(fmu fmus)
 include(cmake/tb_add_fmu.cmake)
+tb_add_fmu(NAME TelescopicBeam FOLDER fmu_src/telescopic_beam MODEL_DESCRIPTION modelDescription.xml EIGEN FMI3
+           DOCS docs/model.md)  # the boom
 tb_add_fmu(NAME TruckChassis FOLDER fmu_src/truck_chassis DOCS docs/model.md docs/vehicle.md)  # the truck
 tb_add_fmu(NAME DriveProfile FOLDER fmu_src/drive_profile DOCS docs/model.md docs/vehicle.md)  # the SSP's drives
 include(cmake/vehicle_system.cmake)  # InspectionVehicle.ssp and its container FMU
 if(TB_WIN64_TREE)
-  # fmi2Functions.h marks the fmi2* functions __declspec(dllexport) on Windows:
-  # they are the DLL's only exports (no automatic export of anything else).
-  # -static links libstdc++, libgcc and winpthread in, so the DLL imports
-  # only from KERNEL32 and the C runtime, which every Windows has; -s leaves
-  # out the symbol table of all that (2 MB).
-  target_link_options(TelescopicBeam PRIVATE -static -s "-Wl,--exclude-all-symbols")
   if(BUILD_TESTING)
     add_subdirectory(tests/driver)  # the win64 test program, run under Wine
   endif()
   return()
 endif()
-set(TB_EXPORTS_MAP "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/exports.map")
-set_property(TARGET TelescopicBeam APPEND PROPERTY LINK_DEPENDS "${TB_EXPORTS_MAP}")
-# Only fmi2* leave the library (version script; libstdc++, libgcc and tb_core
-# symbols hidden by --exclude-libs), and the C++ runtime is linked in so that
-# the FMU loads in any host whatever its own libstdc++.
-target_link_options(TelescopicBeam PRIVATE
-  "-Wl,--version-script=${TB_EXPORTS_MAP}" "-Wl,--exclude-libs,ALL")
-if(NOT TB_SANITIZE AND NOT TB_FUZZ)
-  # The sanitizer runtimes live in the host executable, so a sanitized library
-  # has undefined references by design and keeps the shared C++ runtime.
-  # The shipped library is stripped (-s: no .symtab of the runtime linked in,
-  # 2 MB of it); its dynamic symbol table, the fmi2* exports, stays. The
-  # sanitizer and fuzz builds keep their symbols for the stack traces.
-  target_link_options(TelescopicBeam PRIVATE -static-libstdc++ -static-libgcc "-Wl,--no-undefined" -s)
-endif()
 
 # ---------------------------------------------------------------- binaries/win64
 # A second build tree of this project with the MinGW-w64 toolchain, built
-# with the FMU: the DLL and the win64 test program (tests/driver).
+# with the FMUs: the DLLs and the win64 test programs (tests/driver).
 set(TB_WIN64_DIR "${CMAKE_BINARY_DIR}/win64")
-set(TB_WIN64_DLL "${TB_WIN64_DIR}/TelescopicBeam.dll")
-set(TB_WIN64_HISTORY "${TB_WIN64_DIR}/tests/driver/fmu_history.exe")
 if(TB_WIN64)
   find_program(TB_MINGW_CXX x86_64-w64-mingw32-g++-posix)
   if(NOT TB_MINGW_CXX)
@@ -195,95 +154,16 @@ if(TB_WIN64)
       "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
       "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
       "-DFMI2_INCLUDE_DIR=${FMI2_INCLUDE_DIR}"
+      "-DFMI3_INCLUDE_DIR=${FMI3_INCLUDE_DIR}"
       "-DEigen3_DIR=${Eigen3_DIR}"
       # The win64 test program only when this tree builds its tests too.
       "-DBUILD_TESTING=${BUILD_TESTING}"
     # Its own make decides what is out of date, as for any source change here.
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS "${TB_WIN64_DLL}" "${TB_WIN64_HISTORY}" ${TB3_WIN64_DLL} "${TB_WIN64_DIR}/tests/driver/fmu3_history.exe"
+    BUILD_BYPRODUCTS "${TB_WIN64_DIR}/tests/driver/fmu_history.exe" "${TB_WIN64_DIR}/tests/driver/fmu3_history.exe"
                      ${_model_dlls})
-  set(TB_FMU_WIN64 --binary "win64=${TB_WIN64_DLL}")
-  set(TB_WIN64_DEPENDS "${TB_WIN64_DLL}")
-  set(TB_PLATFORMS --platform linux64 --platform win64)
-else()
-  set(TB_FMU_WIN64)
-  set(TB_WIN64_DEPENDS)
-  set(TB_PLATFORMS --platform linux64)
 endif()
-
-# ---------------------------------------------------------------- documentation
-# documentation/index.html from modelDescription.xml, and the licences: the
-# project's, and Eigen's (its headers are in sources/ and compiled into every
-# binary), taken from where the Eigen package installs its copyright.
-set(TB_DOC_DIR "${CMAKE_BINARY_DIR}/documentation")
-set(TB_DOC_INDEX "${TB_DOC_DIR}/index.html")
-get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-list(GET _eigen_include 0 TB_EIGEN_INCLUDE_DIR)
-set(TB_EIGEN_LICENSE "" CACHE FILEPATH "Eigen's copyright and licence text (default: Debian's libeigen3-dev copyright)")
-if(NOT TB_EIGEN_LICENSE)
-  foreach(_candidate "/usr/share/doc/libeigen3-dev/copyright" "${TB_EIGEN_INCLUDE_DIR}/COPYING.MPL2")
-    if(EXISTS "${_candidate}")
-      set(TB_EIGEN_LICENSE "${_candidate}" CACHE FILEPATH "Eigen's copyright and licence text" FORCE)
-      break()
-    endif()
-  endforeach()
-endif()
-if(NOT EXISTS "${TB_EIGEN_LICENSE}")
-  message(FATAL_ERROR "Eigen's licence text not found (/usr/share/doc/libeigen3-dev/copyright: apt-get install "
-                      "libeigen3-dev, or pass -DTB_EIGEN_LICENSE=<Eigen's COPYING.MPL2>)")
-endif()
-set(TB_DOC_LICENSES "${TB_DOC_DIR}/licenses/LICENSE.txt" "${TB_DOC_DIR}/licenses/Eigen-copyright.txt")
-# docs/model.md travels as documentation/model.md: the comments in sources/ cite
-# it as docs/model.md#<anchor>, and index.html links to it.
-set(TB_DOC_MODEL "${TB_DOC_DIR}/model.md")
-add_custom_command(
-  OUTPUT "${TB_DOC_INDEX}" ${TB_DOC_LICENSES} "${TB_DOC_MODEL}"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py"
-          "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${TB_DOC_INDEX}" ${TB_PLATFORMS}
-          --eigen-version "${Eigen3_VERSION}"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/LICENSE" "${TB_DOC_DIR}/licenses/LICENSE.txt"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${TB_EIGEN_LICENSE}" "${TB_DOC_DIR}/licenses/Eigen-copyright.txt"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/docs/model.md" "${TB_DOC_MODEL}"
-  DEPENDS "${CMAKE_SOURCE_DIR}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py"
-          "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py" "${CMAKE_SOURCE_DIR}/LICENSE" "${TB_EIGEN_LICENSE}"
-          "${CMAKE_SOURCE_DIR}/docs/model.md"
-  COMMENT "Generating documentation/index.html from modelDescription.xml"
-  VERBATIM)
-
-# ---------------------------------------------------------------- the FMU archive
-# pack_fmu.py checks that <SourceFiles> lists exactly the .cpp files compiled
-# here, lays sources/ out flat and writes the zip under a temporary name, so a
-# failed build never leaves a half-written FMU behind for the tests or the harness.
-set(TB_FMU "${CMAKE_BINARY_DIR}/TelescopicBeam.fmu")
-set(TB_COMPILED_SOURCES ${TB_FMI_SOURCES} ${TB_MODEL_SOURCES} ${TB_CORE_SOURCES})
-file(GLOB TB_SOURCE_HEADERS CONFIGURE_DEPENDS
-  "${TB_MODEL_DIR}/*.h" "${TB_MODEL_DIR}/core/*.h" "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.h")
-set(_compiled_args)
-foreach(_f IN LISTS TB_COMPILED_SOURCES)
-  list(APPEND _compiled_args --compiled "${_f}")
-endforeach()
-add_custom_command(
-  OUTPUT "${TB_FMU}"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
-          --model-description "${CMAKE_SOURCE_DIR}/modelDescription.xml" --out "${TB_FMU}"
-          --binary "linux64=$<TARGET_FILE:TelescopicBeam>" ${TB_FMU_WIN64}
-          ${_compiled_args} --header "${TB_VALUE_REFS}" --header "${TB_XML_RANGES}" --eigen "${TB_EIGEN_INCLUDE_DIR}"
-          --documentation "${TB_DOC_DIR}"
-  DEPENDS TelescopicBeam "${CMAKE_SOURCE_DIR}/modelDescription.xml"
-          "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py" "${TB_VALUE_REFS}" "${TB_XML_RANGES}" "${TB_DOC_INDEX}" ${TB_DOC_LICENSES} "${TB_DOC_MODEL}"
-          ${TB_COMPILED_SOURCES} ${TB_SOURCE_HEADERS} ${TB_WIN64_DEPENDS}
-  COMMENT "Packaging TelescopicBeam.fmu"
-  VERBATIM)
-add_custom_target(fmu ALL DEPENDS "${TB_FMU}")
-if(TB_WIN64)
-  add_dependencies(fmu win64)
-endif()
-# Every FMU the project ships, and nothing else (no tests, no test drivers):
-# what make fmu and make demo build. Each FMU target adds itself here with
-# one line, add_dependencies(fmus <its target>).
-add_custom_target(fmus)
-add_dependencies(fmus fmu)
 
 # ---------------------------------------------------------------- tests
 if(BUILD_TESTING)

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The one source of the FMU's interface: the build generates the value
-     references (build/generated/value_refs.h) from this file. -->
+     references (build/telescopic_beam/generated/value_refs.h) from this file. -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TelescopicBeam"

@@ -1,94 +1,249 @@
-# One FMU per model over the shared FMI 2.0 wrapper (fmu_src/fmi), in the
-# layout of the Reference FMUs: a model is a folder with
+# One FMU per model over the shared FMI wrapper, in the layout of the
+# Reference FMUs. A model is a folder with
 #
-#   modelDescription.xml   its interface (the value references are generated from it)
+#   modelDescription.xml   its FMI 2.0 interface (the value references are generated from it)
 #   model.cpp              the adapter between the wrapper and the core (defines tb_fmi::make_model)
 #   core/*.cpp, *.h        the physics, knowing nothing of FMI
-#   documentation.html     what the model is, for documentation/index.html
+#   documentation.html     what the model is, for documentation/index.html (optional)
 #
-#   tb_add_fmu(NAME TruckChassis FOLDER fmu_src/truck_chassis DOCS docs/model.md docs/vehicle.md)
+# and the wrapper is three folders: fmu_src/fmi (what every standard shares),
+# fmu_src/fmi2 and fmu_src/fmi3 (each standard's entry points).
 #
-# DOCS: pages of the repository that travel in documentation/ under their own
-# names, so that what sources/ and index.html cite resolves inside the FMU.
+#   tb_add_fmu(NAME DriveProfile FOLDER fmu_src/drive_profile DOCS docs/model.md docs/vehicle.md)
 #
-# builds the binary NAME in build/<folder's name>/ in both trees; the host tree
-# packs build/NAME.fmu (binaries/linux64, binaries/win64 from the win64 tree,
-# sources/, documentation/ with the licence) once the top-level file has
-# defined the win64 tree (a deferred call). Call it before the top-level file
-# returns for the win64 tree. The model's core uses no library but the
-# standard one.
+# NAME               the model identifier: the binary's name and build/NAME.fmu
+# MODEL_DESCRIPTION  the interface, when it is not FOLDER/modelDescription.xml
+# EIGEN              the core uses Eigen: linked, its headers in sources/, its licence in documentation/
+# FMI3               also build/NAME-fmi3.fmu, the FMI 3.0 FMU of the same adapter and core, its model
+#                    description generated from the FMI 2.0 one (fmu_src/fmi3/gen_model_description.py);
+#                    the adapter compiles what only FMI 3.0 has under TB_FMI_VERSION == 3
+# DOCS               pages of the repository that travel in documentation/ under their own names, so
+#                    that what sources/ and index.html cite resolves inside the FMU
+#
+# builds the binaries in build/<folder's name>/ (FMI 3.0: its fmi3/) in both
+# trees; the host tree packs each FMU (binaries/linux64 and win64 from the
+# win64 tree, sources/, documentation/ with the licences) once the top-level
+# file has defined the win64 tree (a deferred call). Call it before the
+# top-level file returns for the win64 tree. It sets <NAME>_GENERATED_DIR (and
+# <NAME>3_GENERATED_DIR) to the folder of the generated value_refs.h, for the
+# test programs.
 
 function(tb_add_fmu)
-  cmake_parse_arguments(ARG "" "NAME;FOLDER" "DOCS" ${ARGN})
+  cmake_parse_arguments(ARG "EIGEN;FMI3" "NAME;FOLDER;MODEL_DESCRIPTION" "DOCS" ${ARGN})
   set(_src "${CMAKE_SOURCE_DIR}/${ARG_FOLDER}")
   get_filename_component(_leaf "${ARG_FOLDER}" NAME)
   set(_bin "${CMAKE_BINARY_DIR}/${_leaf}")
+  if(ARG_MODEL_DESCRIPTION)
+    set(_xml "${CMAKE_SOURCE_DIR}/${ARG_MODEL_DESCRIPTION}")
+  else()
+    set(_xml "${_src}/modelDescription.xml")
+  endif()
+  set(_gen_refs "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py")
 
-  # The wrapper's and the model's namespaces are hidden by hidden_symbols.h
-  # (the wrapper's, fmu_src/fmi): a copy beside the generated header, so that
-  # no other header of the wrapper is on the core's include path.
-  set(_hidden "${CMAKE_SOURCE_DIR}/fmu_src/fmi/hidden_symbols.h")
-  configure_file("${_hidden}" "${_bin}/generated/hidden_symbols.h" COPYONLY)
+  # The core's include folder: the wrapper's hidden_symbols.h (a copy, so that
+  # no other header of the wrapper is on the core's include path) and the
+  # Integer variables' ranges, generated with the value references.
+  set(_core_include "${_bin}/core_include")
+  configure_file("${CMAKE_SOURCE_DIR}/fmu_src/fmi/hidden_symbols.h" "${_core_include}/hidden_symbols.h" COPYONLY)
+  set(_value_refs "${_bin}/generated/value_refs.h")
+  set(_ranges "${_core_include}/xml_ranges.h")
+  add_custom_command(
+    OUTPUT "${_value_refs}" "${_ranges}"
+    COMMAND "${Python3_EXECUTABLE}" "${_gen_refs}" "${_xml}" "${_value_refs}" --ranges "${_ranges}"
+    DEPENDS "${_xml}" "${_gen_refs}"
+    COMMENT "Generating ${_leaf}/generated/value_refs.h from its modelDescription.xml"
+    VERBATIM)
+  add_custom_target(${ARG_NAME}_value_refs DEPENDS "${_value_refs}" "${_ranges}")
 
   file(GLOB _core CONFIGURE_DEPENDS "${_src}/core/*.cpp")
   add_library(${ARG_NAME}_core STATIC ${_core})
-  target_include_directories(${ARG_NAME}_core PUBLIC "${_src}/core" "${_bin}/generated")
+  target_include_directories(${ARG_NAME}_core PUBLIC "${_src}/core" "${_core_include}")
+  add_dependencies(${ARG_NAME}_core ${ARG_NAME}_value_refs)
+  if(ARG_EIGEN)
+    target_link_libraries(${ARG_NAME}_core PUBLIC Eigen3::Eigen)
+  endif()
   tb_strict(${ARG_NAME}_core)
+  set(${ARG_NAME}_GENERATED_DIR "${_bin}/generated" PARENT_SCOPE)
 
-  set(_value_refs "${_bin}/generated/value_refs.h")
-  add_custom_command(
-    OUTPUT "${_value_refs}"
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-            "${_src}/modelDescription.xml" "${_value_refs}"
-    DEPENDS "${_src}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-    COMMENT "Generating ${_leaf}/generated/value_refs.h from its modelDescription.xml"
-    VERBATIM)
-  add_custom_target(${ARG_NAME}_value_refs DEPENDS "${_value_refs}")
-
-  # The shared wrapper; make_model is the model's (model.cpp).
-  file(GLOB _wrapper CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp" "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
-  add_library(${ARG_NAME}_fmi OBJECT ${_wrapper} "${_src}/model.cpp" "${_value_refs}")
-  add_dependencies(${ARG_NAME}_fmi ${ARG_NAME}_value_refs)
-  # generated first: the wrapper sees this model's variable table.
-  target_include_directories(${ARG_NAME}_fmi PUBLIC "${_bin}/generated" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${_src}")
-  target_include_directories(${ARG_NAME}_fmi SYSTEM PUBLIC "${FMI2_INCLUDE_DIR}")
-  target_link_libraries(${ARG_NAME}_fmi PUBLIC ${ARG_NAME}_core)
-  tb_strict(${ARG_NAME}_fmi)
-
-  add_library(${ARG_NAME} MODULE $<TARGET_OBJECTS:${ARG_NAME}_fmi>)
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_NAME}_core)
-  set_target_properties(${ARG_NAME} PROPERTIES PREFIX "" OUTPUT_NAME "${ARG_NAME}" LIBRARY_OUTPUT_DIRECTORY "${_bin}")
-  tb_strict(${ARG_NAME})
+  _tb_fmu_binary(2 ${ARG_NAME} ${ARG_NAME} "${_src}" "${_bin}" "${_bin}/generated" ${ARG_NAME}_value_refs)
+  set(_standards 2)
+  if(ARG_FMI3)
+    # The FMI 3.0 interface, generated from the FMI 2.0 one, and its value references.
+    set(_gen3 "${_bin}/generated3")
+    set(_xml3 "${_gen3}/modelDescription.xml")
+    add_custom_command(
+      OUTPUT "${_xml3}"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/gen_model_description.py" "${_xml}" "${_xml3}"
+      DEPENDS "${_xml}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/gen_model_description.py" "${_gen_refs}"
+      COMMENT "Generating ${_leaf}'s FMI 3.0 modelDescription.xml from the FMI 2.0 one"
+      VERBATIM)
+    add_custom_command(
+      OUTPUT "${_gen3}/value_refs.h"
+      COMMAND "${Python3_EXECUTABLE}" "${_gen_refs}" "${_xml3}" "${_gen3}/value_refs.h"
+      DEPENDS "${_xml3}" "${_gen_refs}"
+      COMMENT "Generating ${_leaf}'s FMI 3.0 value_refs.h"
+      VERBATIM)
+    add_custom_target(${ARG_NAME}3_value_refs DEPENDS "${_gen3}/value_refs.h")
+    _tb_fmu_binary(3 ${ARG_NAME}3 ${ARG_NAME} "${_src}" "${_bin}/fmi3" "${_gen3}" ${ARG_NAME}3_value_refs)
+    set(${ARG_NAME}3_GENERATED_DIR "${_gen3}" PARENT_SCOPE)
+    list(APPEND _standards 3)
+  endif()
   if(TB_WIN64_TREE)
-    # As the boom's DLL: only the dllexport'ed fmi2* leave it, the GCC runtime is linked in.
-    target_link_options(${ARG_NAME} PRIVATE -static -s "-Wl,--exclude-all-symbols")
     return()
   endif()
-  set(_exports "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/exports.map")
-  set_property(TARGET ${ARG_NAME} APPEND PROPERTY LINK_DEPENDS "${_exports}")
-  target_link_options(${ARG_NAME} PRIVATE "-Wl,--version-script=${_exports}" "-Wl,--exclude-libs,ALL")
-  if(NOT TB_SANITIZE AND NOT TB_FUZZ)
-    # Stripped as the boom's (-s): the dynamic symbol table, the fmi2* exports, stays.
-    target_link_options(${ARG_NAME} PRIVATE -static-libstdc++ -static-libgcc "-Wl,--no-undefined" -s)
-  endif()
 
-  # The win64 tree builds the DLL at the same place under build/win64.
-  set(_dll "${CMAKE_BINARY_DIR}/win64/${_leaf}/${ARG_NAME}.dll")
-  set_property(GLOBAL APPEND PROPERTY TB_WIN64_BYPRODUCTS "${_dll}")
-  set(_compiled ${_wrapper} "${_src}/model.cpp" ${_core})
   set(_docs)
   foreach(_page IN LISTS ARG_DOCS)
     list(APPEND _docs "${CMAKE_SOURCE_DIR}/${_page}")
   endforeach()
-  cmake_language(EVAL CODE
-    "cmake_language(DEFER CALL tb_package_fmu [[${ARG_NAME}]] [[${_src}]] [[${_bin}]] [[${_dll}]] [[${_compiled}]]
-     [[${_docs}]])")
+  foreach(_version IN LISTS _standards)
+    if(_version EQUAL 2)
+      set(_target ${ARG_NAME})
+      set(_md "${_xml}")
+      set(_fmu "${CMAKE_BINARY_DIR}/${ARG_NAME}.fmu")
+      set(_out "${_bin}")
+      set(_generated "${_bin}/generated")
+    else()
+      set(_target ${ARG_NAME}3)
+      set(_md "${_xml3}")
+      set(_fmu "${CMAKE_BINARY_DIR}/${ARG_NAME}-fmi3.fmu")
+      set(_out "${_bin}/fmi3")
+      set(_generated "${_gen3}")
+    endif()
+    get_property(_compiled TARGET ${_target}_fmi PROPERTY TB_COMPILED)
+    list(APPEND _compiled ${_core})
+    file(RELATIVE_PATH _rel "${CMAKE_BINARY_DIR}" "${_out}")
+    set(_dll "${CMAKE_BINARY_DIR}/win64/${_rel}/${ARG_NAME}.dll")
+    set_property(GLOBAL APPEND PROPERTY TB_WIN64_BYPRODUCTS "${_dll}")
+    cmake_language(EVAL CODE
+      "cmake_language(DEFER CALL _tb_package_fmu ${_version} [[${ARG_NAME}]] [[${_target}]] [[${_src}]] [[${_out}]]
+       [[${_md}]] [[${_fmu}]] [[${_dll}]] [[${_compiled}]] [[${_docs}]] [[${ARG_EIGEN}]] [[${_generated}]]
+       [[${_ranges}]])")
+  endforeach()
 endfunction()
 
-# documentation/ and build/NAME.fmu, after the top-level file has set TB_WIN64.
-function(tb_package_fmu name src bin dll compiled docs)
-  set(_fmu "${CMAKE_BINARY_DIR}/${name}.fmu")
-  set(_doc "${bin}/documentation")
+# The shared library `target` (file name `model_id`) of one standard in `out`:
+# the wrapper's shared code, the standard's entry points, the model's adapter,
+# over the model's core.
+function(_tb_fmu_binary version target model_id src out generated value_refs)
+  file(GLOB _shared CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
+  file(GLOB _entries CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}/*.cpp")
+  set(_compiled ${_entries} ${_shared} "${src}/model.cpp")
+  # An object library, so the shared library, the fuzz targets and anything
+  # else link the very same objects (and the entry points stay exportable:
+  # they come from objects, not from an archive that --exclude-libs hides).
+  add_library(${target}_fmi OBJECT ${_compiled})
+  set_property(TARGET ${target}_fmi PROPERTY TB_COMPILED ${_compiled})
+  add_dependencies(${target}_fmi ${value_refs})
+  # generated first: the wrapper sees this model's variable table of this standard.
+  target_include_directories(${target}_fmi PUBLIC "${generated}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi"
+                             "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}" "${src}")
+  target_include_directories(${target}_fmi SYSTEM PUBLIC "${FMI${version}_INCLUDE_DIR}")
+  target_link_libraries(${target}_fmi PUBLIC ${model_id}_core)
+  tb_strict(${target}_fmi)
+  if(TB_FUZZ)
+    # Coverage feedback for libFuzzer from the wrapper, whose branches the
+    # fuzzers are after; the core's numerics stay uninstrumented (comparison
+    # tracing in its inner loops would cost most of the executions).
+    target_compile_options(${target}_fmi PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+
+  add_library(${target} MODULE $<TARGET_OBJECTS:${target}_fmi>)
+  target_link_libraries(${target} PRIVATE ${model_id}_core)
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "${model_id}" LIBRARY_OUTPUT_DIRECTORY "${out}")
+  tb_strict(${target})
+  if(TB_WIN64_TREE)
+    # The FMI headers mark the entry points __declspec(dllexport) on Windows:
+    # they are the DLL's only exports (no automatic export of anything else).
+    # -static links libstdc++, libgcc and winpthread in, so the DLL imports
+    # only from KERNEL32 and the C runtime, which every Windows has; -s leaves
+    # out the symbol table of all that.
+    target_link_options(${target} PRIVATE -static -s "-Wl,--exclude-all-symbols")
+    return()
+  endif()
+  # Only the entry points leave the library (version script; libstdc++, libgcc
+  # and the core's symbols hidden by --exclude-libs), and the C++ runtime is
+  # linked in so that the FMU loads in any host whatever its own libstdc++.
+  set(_exports "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}/exports.map")
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${_exports}")
+  target_link_options(${target} PRIVATE "-Wl,--version-script=${_exports}" "-Wl,--exclude-libs,ALL")
+  if(NOT TB_SANITIZE AND NOT TB_FUZZ)
+    # The sanitizer runtimes live in the host executable, so a sanitized
+    # library has undefined references by design and keeps the shared C++
+    # runtime. The shipped library is stripped (-s: no .symtab of the runtime
+    # linked in); its dynamic symbol table, the entry points, stays. The
+    # sanitizer and fuzz builds keep their symbols for the stack traces.
+    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc "-Wl,--no-undefined" -s)
+  endif()
+endfunction()
+
+# documentation/ and the FMU archive of one standard, after the top-level file
+# has set TB_WIN64 and the win64 tree.
+function(_tb_package_fmu version name target src out md fmu dll compiled docs eigen generated ranges)
+  if(version EQUAL 2)
+    set(_linux linux64)
+    set(_windows win64)
+  else()
+    set(_linux x86_64-linux)
+    set(_windows x86_64-windows)
+  endif()
+  set(_doc "${out}/documentation")
+  set(_binaries --binary "${_linux}=$<TARGET_FILE:${target}>")
+  set(_platforms --platform ${_linux})
+  set(_depends ${target})
+  if(TB_WIN64)
+    list(APPEND _binaries --binary "${_windows}=${dll}")
+    list(APPEND _platforms --platform ${_windows})
+    list(APPEND _depends "${dll}")
+  endif()
+
+  # FMI 3.0 lists the sources in sources/buildDescription.xml (FMI 2.0 in
+  # <SourceFiles>); written from the list compiled here, so they cannot differ.
+  set(_build_description)
+  set(_build_description_file)
+  if(version EQUAL 3)
+    set(_build_description_file "${out}/buildDescription.xml")
+    set(_files "")
+    foreach(_f IN LISTS compiled)
+      get_filename_component(_file_name "${_f}" NAME)
+      string(APPEND _files "      <SourceFile name=\"${_file_name}\"/>\n")
+    endforeach()
+    file(GENERATE OUTPUT "${_build_description_file}" CONTENT
+"<?xml version=\"1.0\" encoding=\"UTF-8\"?>
+<!-- Generated by cmake/tb_add_fmu.cmake from the files the binaries are built from. -->
+<fmiBuildDescription fmiVersion=\"3.0\">
+  <BuildConfiguration modelIdentifier=\"${name}\">
+    <SourceFileSet language=\"C++17\">
+${_files}    </SourceFileSet>
+  </BuildConfiguration>
+</fmiBuildDescription>
+")
+    set(_build_description --build-description "${_build_description_file}")
+  endif()
+
+  # documentation/: index.html from the model description (and the model's
+  # documentation.html), the licences (the project's; Eigen's when its headers
+  # are in sources/ and compiled into every binary) and the DOCS pages.
+  set(_about --without-eigen)
+  if(eigen)
+    set(_about --eigen-version "${Eigen3_VERSION}")
+  endif()
+  set(_about_depends)
+  if(EXISTS "${src}/documentation.html")
+    list(APPEND _about --about "${src}/documentation.html")
+    set(_about_depends "${src}/documentation.html")
+  endif()
+  set(_licenses "${_doc}/licenses/LICENSE.txt")
+  set(_license_texts "${CMAKE_SOURCE_DIR}/LICENSE")
+  set(_copy_licenses COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/LICENSE" "${_doc}/licenses/LICENSE.txt")
+  set(_eigen)
+  if(eigen)
+    list(APPEND _licenses "${_doc}/licenses/Eigen-copyright.txt")
+    list(APPEND _license_texts "${TB_EIGEN_LICENSE}")
+    list(APPEND _copy_licenses COMMAND "${CMAKE_COMMAND}" -E copy "${TB_EIGEN_LICENSE}"
+         "${_doc}/licenses/Eigen-copyright.txt")
+    set(_eigen --eigen "${TB_EIGEN_INCLUDE_DIR}")
+  endif()
   set(_pages)
   set(_copy_pages)
   foreach(_page IN LISTS docs)
@@ -96,46 +251,42 @@ function(tb_package_fmu name src bin dll compiled docs)
     list(APPEND _pages "${_doc}/${_page_name}")
     list(APPEND _copy_pages COMMAND "${CMAKE_COMMAND}" -E copy "${_page}" "${_doc}/${_page_name}")
   endforeach()
-  set(_binaries --binary "linux64=$<TARGET_FILE:${name}>")
-  set(_platforms --platform linux64)
-  set(_depends ${name})
-  if(TB_WIN64)
-    list(APPEND _binaries --binary "win64=${dll}")
-    list(APPEND _platforms --platform win64)
-    list(APPEND _depends "${dll}")
-  endif()
   add_custom_command(
-    OUTPUT "${_doc}/index.html" "${_doc}/licenses/LICENSE.txt" ${_pages}
+    OUTPUT "${_doc}/index.html" ${_licenses} ${_pages}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py"
-            "${src}/modelDescription.xml" "${_doc}/index.html" ${_platforms}
-            --about "${src}/documentation.html" --without-eigen
-    COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_SOURCE_DIR}/LICENSE" "${_doc}/licenses/LICENSE.txt"
+            "${md}" "${_doc}/index.html" ${_platforms} ${_about} ${_build_description}
+    ${_copy_licenses}
     ${_copy_pages}
-    DEPENDS "${src}/modelDescription.xml" "${src}/documentation.html" ${docs}
+    DEPENDS "${md}" ${_about_depends} ${docs} ${_build_description_file}
             "${CMAKE_SOURCE_DIR}/fmu_src/gen_documentation.py" "${CMAKE_SOURCE_DIR}/fmu_src/gen_value_refs.py"
-            "${CMAKE_SOURCE_DIR}/LICENSE"
-    COMMENT "Generating ${name}'s documentation/index.html"
+            ${_license_texts}
+    COMMENT "Generating ${name}'s FMI ${version}.0 documentation/index.html"
     VERBATIM)
+
+  # pack_fmu.py checks that the model's source list names exactly the .cpp
+  # files compiled here, lays sources/ out flat and writes the zip under a
+  # temporary name, so a failed build never leaves a half-written FMU behind
+  # for the tests or the harness.
   set(_compiled_args)
   foreach(_f IN LISTS compiled)
     list(APPEND _compiled_args --compiled "${_f}")
   endforeach()
-  file(GLOB _headers CONFIGURE_DEPENDS "${src}/*.h" "${src}/core/*.h" "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.h")
+  file(GLOB _headers CONFIGURE_DEPENDS "${src}/*.h" "${src}/core/*.h" "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.h"
+       "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}/*.h")
   add_custom_command(
-    OUTPUT "${_fmu}"
+    OUTPUT "${fmu}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
-            --model-description "${src}/modelDescription.xml" --out "${_fmu}" ${_binaries}
-            ${_compiled_args} --header "${bin}/generated/value_refs.h"
+            --model-description "${md}" ${_build_description} --out "${fmu}" ${_binaries}
+            ${_compiled_args} --header "${generated}/value_refs.h" --header "${ranges}" ${_eigen}
             --documentation "${_doc}"
-    DEPENDS ${_depends} "${src}/modelDescription.xml" "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
-            "${bin}/generated/value_refs.h" "${_doc}/index.html" "${_doc}/licenses/LICENSE.txt" ${_pages}
+    DEPENDS ${_depends} "${md}" ${_build_description_file} "${CMAKE_SOURCE_DIR}/fmu_src/pack_fmu.py"
+            "${generated}/value_refs.h" "${ranges}" "${_doc}/index.html" ${_licenses} ${_pages}
             ${compiled} ${_headers}
-    COMMENT "Packaging ${name}.fmu"
+    COMMENT "Packaging ${name} (FMI ${version}.0)"
     VERBATIM)
-  add_custom_target(${name}_fmu ALL DEPENDS "${_fmu}")
+  add_custom_target(${target}_fmu ALL DEPENDS "${fmu}")
   if(TB_WIN64)
-    add_dependencies(${name}_fmu win64)
+    add_dependencies(${target}_fmu win64)  # the DLL is the win64 tree's byproduct, built by that target
   endif()
-  add_dependencies(fmu ${name}_fmu)
-  add_dependencies(fmus ${name}_fmu)
+  add_dependencies(fmus ${target}_fmu)
 endfunction()

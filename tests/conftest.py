@@ -66,7 +66,7 @@ def fmu_path():
 
 @pytest.fixture(scope="session")
 def so_path(fmu_path):
-    return str(BUILD / "TelescopicBeam.so")
+    return str(BUILD / "telescopic_beam" / "TelescopicBeam.so")
 
 
 @pytest.fixture(scope="session")

@@ -590,7 +590,7 @@ def test_required_intermediate_variable_without_intermediate_update_is_refused(f
 
 def test_only_fmi3_symbols_leave_the_library(fmu3_path):
     import subprocess
-    library = BUILD / "fmi3" / "TelescopicBeam.so"
+    library = BUILD / "telescopic_beam" / "fmi3" / "TelescopicBeam.so"
     symbols = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True, text=True,
                              check=True).stdout.split()
     exported = {s for s in symbols if s.startswith("fmi")}

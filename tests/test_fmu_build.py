@@ -99,7 +99,7 @@ def test_instance_starts_with_the_xml_start_values(new_slave, model_description)
 
 
 def test_generated_header_matches_the_xml(fmu_path, model_description):
-    header = (ROOT / "build" / "generated" / "value_refs.h").read_text()
+    header = (ROOT / "build" / "telescopic_beam" / "generated" / "value_refs.h").read_text()
     constants = dict(re.findall(r"constexpr ValueRef (\w+) = (\d+);", header))
     assert {k: int(v) for k, v in constants.items()} == {
         v.name: v.valueReference for v in model_description.modelVariables}

@@ -60,7 +60,7 @@ def test_every_project_include_resolves_in_sources(fmu_dir):
                 unresolved.append(f"{f.name}: {name}")
     assert unresolved == []
     assert (sources / "Eigen" / "Dense").is_file()
-    assert (sources / "value_refs.h").read_text() == (ROOT / "build" / "generated" / "value_refs.h").read_text()
+    assert (sources / "value_refs.h").read_text() == (ROOT / "build" / "telescopic_beam" / "generated" / "value_refs.h").read_text()
 
 
 def compile_first_source(fmu_dir, model_description, standard):

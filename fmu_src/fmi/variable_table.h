@@ -1,5 +1,5 @@
 // The shape of the variable table that fmu_src/gen_value_refs.py generates
-// from modelDescription.xml (build/generated/value_refs.h). The wrapper checks
+// from each model description (build/<model>/generated/value_refs.h). The wrapper checks
 // every get/set against it; it knows names and kinds, never the physics.
 #pragma once
 #include "hidden_symbols.h"

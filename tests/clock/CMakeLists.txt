@@ -7,18 +7,18 @@ file(GLOB _shared CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
 # property belongs to the top directory (CMP0118), so add_dependencies orders them.
 file(GLOB _fmi2 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
 add_executable(fmi2_clock fmi2_clock.cpp null_model.cpp ${_shared} ${_fmi2})
-add_dependencies(fmi2_clock tb_value_refs)
+add_dependencies(fmi2_clock TelescopicBeam_value_refs)
 target_include_directories(fmi2_clock PRIVATE
-  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
+  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TelescopicBeam_GENERATED_DIR}")
 target_include_directories(fmi2_clock SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")
 tb_strict(fmi2_clock)
 
 file(GLOB _fmi3 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.cpp")
 add_executable(fmi3_clock fmi3_clock.cpp null_model.cpp ${_shared} ${_fmi3})
-add_dependencies(fmi3_clock tb3_value_refs)
+add_dependencies(fmi3_clock TelescopicBeam3_value_refs)
 # generated3 first: the shared sources see the FMI 3.0 variable table.
 target_include_directories(fmi3_clock PRIVATE
-  "${TB3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3")
+  "${TelescopicBeam3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3")
 target_include_directories(fmi3_clock SYSTEM PRIVATE "${FMI3_INCLUDE_DIR}")
 tb_strict(fmi3_clock)
 

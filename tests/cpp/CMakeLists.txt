@@ -15,7 +15,7 @@ add_executable(core_tests
   test_basis_orders.cpp
   test_base_coupling.cpp
   test_axial_load.cpp)
-target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE TelescopicBeam_core GTest::gtest_main)
 tb_strict(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

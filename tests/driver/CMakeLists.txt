@@ -10,14 +10,14 @@ else()
 endif()
 add_executable(fmu_history fmu_history.cpp ${_platform} fmu_library_entries.cpp)
 target_include_directories(fmu_history PRIVATE
-  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
+  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TelescopicBeam_GENERATED_DIR}")
 target_include_directories(fmu_history SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")
-add_dependencies(fmu_history tb_value_refs)
+add_dependencies(fmu_history TelescopicBeam_value_refs)
 # fmu3_history sees the FMI 3.0 value references and instantiation token.
 add_executable(fmu3_history fmu3_history.cpp ${_platform} fmu3_library_entries.cpp)
-target_include_directories(fmu3_history PRIVATE "${TB3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
+target_include_directories(fmu3_history PRIVATE "${TelescopicBeam3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
 target_include_directories(fmu3_history SYSTEM PRIVATE "${FMI3_INCLUDE_DIR}")
-add_dependencies(fmu3_history tb3_value_refs)
+add_dependencies(fmu3_history TelescopicBeam3_value_refs)
 foreach(_history fmu_history fmu3_history)
   if(WIN32)
     # A console program that needs no MinGW DLL next to it under Wine.
@@ -35,9 +35,9 @@ endif()
 # contract (NULL pointers, foreign handles), registered with ctest.
 add_executable(fmu_driver driver.cpp shared_library.cpp fmu_library_entries.cpp)
 target_include_directories(fmu_driver PRIVATE
-  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TB_GENERATED_DIR}")
+  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TelescopicBeam_GENERATED_DIR}")
 target_include_directories(fmu_driver SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")
-add_dependencies(fmu_driver tb_value_refs TelescopicBeam)
+add_dependencies(fmu_driver TelescopicBeam_value_refs TelescopicBeam)
 find_package(Threads REQUIRED)
 target_link_libraries(fmu_driver PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 tb_strict(fmu_driver)
@@ -59,9 +59,9 @@ set_tests_properties(fmu_driver_threads fmu_driver_contract PROPERTIES LABELS "f
 
 # fmu3_driver: the same thread check on the FMI 3.0 FMU.
 add_executable(fmu3_driver fmu3_driver.cpp shared_library.cpp fmu3_library_entries.cpp)
-target_include_directories(fmu3_driver PRIVATE "${TB3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
+target_include_directories(fmu3_driver PRIVATE "${TelescopicBeam3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
 target_include_directories(fmu3_driver SYSTEM PRIVATE "${FMI3_INCLUDE_DIR}")
-add_dependencies(fmu3_driver tb3_value_refs TelescopicBeam3)
+add_dependencies(fmu3_driver TelescopicBeam3_value_refs TelescopicBeam3)
 target_link_libraries(fmu3_driver PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 tb_strict(fmu3_driver)
 add_test(NAME fmu3_driver_threads COMMAND fmu3_driver "$<TARGET_FILE:TelescopicBeam3>" threads 8)

@@ -9,15 +9,11 @@ set(TB_FUZZ_SECONDS 10 CACHE STRING "Seconds per fuzz target in ctest")
 # Start-up, the corpus's replay and the final stats on top of the fuzzing time.
 math(EXPR _fuzz_timeout "${TB_FUZZ_SECONDS} + 300")
 
-# Coverage feedback from the FMI 3.0 wrapper as from the FMI 2.0 one
-# (top-level CMakeLists.txt): the branches the fuzzers are after.
-target_compile_options(tb_fmi3 PRIVATE -fsanitize=fuzzer-no-link)
-
 function(tb_fuzz_target target objects generated_dir headers_dir value_refs)
   add_executable(${target} ${target}.cpp $<TARGET_OBJECTS:${objects}>)
-  target_link_libraries(${target} PRIVATE tb_core)
+  target_link_libraries(${target} PRIVATE TelescopicBeam_core)
   target_include_directories(${target} PRIVATE
-    "${generated_dir}" "${TB_MODEL_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
+    "${generated_dir}" "${CMAKE_SOURCE_DIR}/fmu_src/telescopic_beam" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
   target_include_directories(${target} SYSTEM PRIVATE "${headers_dir}")
   add_dependencies(${target} ${value_refs})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -32,8 +28,10 @@ function(tb_fuzz_target target objects generated_dir headers_dir value_refs)
 endfunction()
 
 foreach(target fuzz_deserialize fuzz_call_sequence)
-  tb_fuzz_target(${target} tb_fmi "${TB_GENERATED_DIR}" "${FMI2_INCLUDE_DIR}" tb_value_refs)
+  tb_fuzz_target(${target} TelescopicBeam_fmi "${TelescopicBeam_GENERATED_DIR}" "${FMI2_INCLUDE_DIR}"
+                 TelescopicBeam_value_refs)
 endforeach()
 foreach(target fuzz3_deserialize fuzz3_call_sequence)
-  tb_fuzz_target(${target} tb_fmi3 "${TB3_GENERATED_DIR}" "${FMI3_INCLUDE_DIR}" tb3_value_refs)
+  tb_fuzz_target(${target} TelescopicBeam3_fmi "${TelescopicBeam3_GENERATED_DIR}" "${FMI3_INCLUDE_DIR}"
+                 TelescopicBeam3_value_refs)
 endforeach()
