@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from harness.master.session import FmuSession
+
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "build"
 FMU = BUILD / "TelescopicBeam.fmu"
@@ -82,71 +84,18 @@ def fmu_dir(fmu_path, tmp_path_factory):
     return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
 
 
-class Slave:
-    """An FMU2Slave with value references by name and every log message kept
-    in `messages` as (status, category, text)."""
+class Slave(FmuSession):
+    """An FMI 2.0 instance (harness.master.session.FmuSession) with value
+    references by name and every log message kept in `messages` as
+    (status, category, text)."""
 
     def __init__(self, fmu_dir, model_description, name="test", logging_on=False):
-        from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-        from ctypes import byref
-
-        from fmpy.logging import addLoggerProxy
-
-        self.md = model_description
+        super().__init__(fmu_dir, model_description, name=name, logging_on=logging_on)
         self.fmu_dir = fmu_dir
-        self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
-        self.messages = []
-        self.freed = False
-        self.fmu = FMU2Slave(guid=model_description.guid, unzipDirectory=fmu_dir,
-                             modelIdentifier=model_description.coSimulation.modelIdentifier,
-                             instanceName=name)
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        # The FMU passes its text as a "%s" argument; fmpy's native proxy
-        # formats the variadic arguments that ctypes cannot see.
-        addLoggerProxy(byref(self._callbacks))
-        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
-
-    @property
-    def model(self):
-        return self.md.coSimulation.modelIdentifier
 
     def first(self, causality):
         """The name of the model's first variable of that causality (an input, an output)."""
         return next(v.name for v in self.md.modelVariables if v.causality == causality)
-
-    def _log(self, env, instance, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-    def text(self):
-        return "\n".join(m for _, _, m in self.messages)
-
-    def initialize(self, start=0.0, stop=None, **values):
-        self.fmu.setupExperiment(startTime=start, stopTime=stop)
-        self.fmu.enterInitializationMode()
-        self.set(**values)
-        self.fmu.exitInitializationMode()
-
-    def set(self, **values):
-        for name, value in values.items():
-            var = next(v for v in self.md.modelVariables if v.name == name)
-            if var.type == "Real":
-                self.fmu.setReal([self.vr[name]], [value])
-            elif var.type == "Integer":
-                self.fmu.setInteger([self.vr[name]], [value])
-            else:
-                self.fmu.setBoolean([self.vr[name]], [value])
-
-    def real(self, *names):
-        values = self.fmu.getReal([self.vr[n] for n in names])
-        return values[0] if len(names) == 1 else values
-
-    def boolean(self, name):
-        return self.fmu.getBoolean([self.vr[name]])[0]
-
-    def free(self):
-        self.freed = True
-        self.fmu.freeInstance()
 
 
 def _slaves(fmu_dir, model_description, default_name):

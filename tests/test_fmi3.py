@@ -14,6 +14,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 from conftest import BUILD, Slave, _build_fmu
+from harness.master.session import FmuSession
 
 FMU3 = BUILD / "TelescopicBeam-fmi3.fmu"
 ERROR = 3
@@ -41,46 +42,22 @@ def fmu3_dir(fmu3_path, tmp_path_factory):
     return extract(fmu3_path, unzipdir=str(tmp_path_factory.mktemp("fmu3")))
 
 
-class Slave3:
-    """An FMU3Slave with value references by name and every log message kept
-    in `messages` as (status, category, text)."""
+class Slave3(FmuSession):
+    """An FMI 3.0 instance (harness.master.session.FmuSession) with value
+    references by name and every log message kept in `messages` as
+    (status, category, text)."""
 
     def __init__(self, fmu_dir, md, name="test3", intermediate_update=None, required=(), logging_on=False):
-        from fmpy.fmi3 import FMU3Slave
-        self.md = md
-        self.var = {v.name: v for v in md.modelVariables}
-        self.messages = []
-        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmu_dir, modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=name)
-        self.fmu.instantiate(loggingOn=logging_on, logMessage=self._log, intermediateUpdate=intermediate_update,
-                             requiredIntermediateVariables=[self.vr(n) for n in required])
-
-    def _log(self, env, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-    def vr(self, name):
-        return self.var[name].valueReference
-
-    def set(self, **values):
-        for name, value in values.items():
-            v = self.var[name]
-            setter = {"Float64": self.fmu.setFloat64, "Int32": self.fmu.setInt32, "Boolean": self.fmu.setBoolean,
-                      "UInt64": self.fmu.setUInt64}[v.type]
-            setter([v.valueReference], [value])
-
-    def initialize(self, start=0.0, stop=None, **values):
-        self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
-        self.set(**values)
-        self.fmu.exitInitializationMode()
+        super().__init__(fmu_dir, md, name=name, logging_on=logging_on, intermediate_update=intermediate_update,
+                         required=required)
+        self.var = self.variables
 
     def real(self, *names):
-        return self.fmu.getFloat64([self.vr(n) for n in names])
+        """The Float64 values of the named variables, as a list."""
+        return self.fmu.getFloat64([self.vr[n] for n in names])
 
     def line(self, name, n):
-        return np.array(self.fmu.getFloat64([self.vr(name)], nValues=n))
-
-    def step(self, t, h):
-        return self.fmu.doStep(t, h)
+        return np.array(self.fmu.getFloat64([self.vr[name]], nValues=n))
 
     def errors(self):
         return [m for _, c, m in self.messages if c == "logStatusError"]
@@ -97,7 +74,7 @@ def new_slave3(fmu3_dir, md3):
 
     yield make
     for s in made:
-        s.fmu.freeInstance()
+        s.free()
 
 
 def normalized(message):
@@ -490,7 +467,7 @@ def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, 
     def read(t, set_requested, get_allowed):
         if get_allowed:
             recorded.append((t, [rec.real(n)[0] if rec.var[n].type == "Float64" else
-                                 rec.fmu.getBoolean([rec.vr(n)])[0] for n in scalars],
+                                 rec.fmu.getBoolean([rec.vr[n]])[0] for n in scalars],
                              rec.line("u_line", 21)))
     hooks["action"] = read
     rec.initialize(v_P=1.0, v_B=0.3, dt=DT)
@@ -506,7 +483,7 @@ def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, 
     for (t_rec, values, line), t_next in zip(recorded, times):
         ref.step(t, t_next - t)
         t = t_next
-        expected = [ref.real(n)[0] if ref.var[n].type == "Float64" else ref.fmu.getBoolean([ref.vr(n)])[0]
+        expected = [ref.real(n)[0] if ref.var[n].type == "Float64" else ref.fmu.getBoolean([ref.vr[n]])[0]
                     for n in scalars]
         assert values == pytest.approx(expected, abs=SAME_HISTORY, rel=1e-12), t_rec
         assert line[-1] == values[scalars.index("u_tip")]
@@ -553,9 +530,9 @@ def test_axial_means_follow_the_intermediate_reads(new_slave3):
     (("v_P", "u_tip"), "finished", lambda s: s.set(v_P=0.3),
      "fmi3SetFloat64: v_P (value reference 1) cannot be set at intermediateUpdateTime = 0.001: "
      "intermediateVariableSetRequested = false (the FMU asks for the inputs before each internal step)"),
-    (("v_P", "u_tip"), "request", lambda s: s.fmu.setFloat64([s.vr("u_tip")], [0.0]),
+    (("v_P", "u_tip"), "request", lambda s: s.fmu.setFloat64([s.vr["u_tip"]], [0.0]),
      "fmi3SetFloat64: u_tip (value reference 10) is output: only inputs can be set in intermediate update mode"),
-    (("v_P", "u_tip"), "request", lambda s: s.fmu.getFloat64([s.vr("time")]),
+    (("v_P", "u_tip"), "request", lambda s: s.fmu.getFloat64([s.vr["time"]]),
      "fmi3GetFloat64: time (value reference 999) has intermediateUpdate = false: it cannot be read in "
      "intermediate update mode"),
 ])

@@ -16,7 +16,7 @@ def test_an_older_instance_logs_into_its_own_run_after_a_newer_one_is_freed(fmu_
     motion = plan_motion("stop", -0.6, 0.5, 18.5, 17.5, 18.5, parameters, settle=0.1)
     messages = []
     older = instantiate(fmu.unzipdir, fmu.model_description, messages)
-    older.setDebugLogging(True, ["logEvents"])
+    older.fmu.setDebugLogging(True, ["logEvents"])
     simulate_motion(fmu, plan_motion("fresh", -2.0, 0.0, 18.5, 17.5, 18.5, parameters, settle=0.1))
     gc.collect()  # the fresh run's instance and its callbacks are gone
     series = simulate_motion(fmu, motion, instance=older, messages=messages)

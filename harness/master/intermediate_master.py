@@ -20,7 +20,8 @@ with the FMU's last error message.
 import numpy as np
 
 from harness.errors import HarnessError
-from harness.master.profile_master import input_rows
+from harness.master.profile_master import continuous_inputs, input_rows
+from harness.master.session import FmuSession
 
 FMI3_TYPES = {"Float64": np.float64, "Int32": np.int32, "Boolean": np.bool_}
 
@@ -34,26 +35,12 @@ def _outputs(model_description, names):
     return [by_name[n] for n in names]
 
 
-def _set_start_values(fmu, model_description, start_values):
-    by_name = {v.name: v for v in model_description.modelVariables}
-    for name, value in start_values.items():
-        v = by_name.get(name)
-        if v is None:
-            raise HarnessError(f"the FMU has no variable '{name}'")
-        setter = {"Float64": fmu.setFloat64, "Int32": fmu.setInt32, "Boolean": fmu.setBoolean,
-                  "UInt64": fmu.setUInt64}.get(v.type)
-        if setter is None:
-            raise HarnessError(f"cannot set {name} of type {v.type}")
-        setter([v.valueReference], [value])
-
-
 def run_profile3(unzipdir, model_description, profile, start_values, outputs, messages):
     """Simulate one run of an FMI 3.0 FMU on a new instance, feeding `profile`
     (an ExactProfile) exactly. The FMU's log messages, (status, text), are
     appended to `messages`.
 
     Returns a structured array: time (the profile's output times), then `outputs`."""
-    from fmpy.fmi3 import FMU3Slave
     times = profile.times
     vrs, values, slopes = input_rows(model_description, profile)
     vr_list = [int(r) for r in vrs]
@@ -69,14 +56,11 @@ def run_profile3(unzipdir, model_description, profile, start_values, outputs, me
             k = step["k"]
             fmu.setFloat64(vr_list, list(values[k] + slopes[k] * (t - times[k])))
 
-    def log(environment, status, category, message):
-        messages.append((status, message.decode("utf-8", "replace")))
-
-    fmu = FMU3Slave(guid=model_description.guid, unzipDirectory=unzipdir,
-                    modelIdentifier=model_description.coSimulation.modelIdentifier,
-                    instanceName=model_description.coSimulation.modelIdentifier)
-    fmu.instantiate(logMessage=log, intermediateUpdate=intermediate_update if vr_list else None,
-                    requiredIntermediateVariables=vr_list)
+    session = FmuSession(unzipdir, model_description,
+                         on_message=lambda status, category, text: messages.append((status, text)),
+                         intermediate_update=intermediate_update if vr_list else None,
+                         required=[v.name for v in continuous_inputs(model_description)])
+    fmu = session.fmu
 
     getters = {"Float64": fmu.getFloat64, "Int32": fmu.getInt32, "Boolean": fmu.getBoolean}
     groups = [(getters[kind], [v.name for v in recorded if v.type == kind],
@@ -89,8 +73,8 @@ def run_profile3(unzipdir, model_description, profile, start_values, outputs, me
                 series[name][j] = value
 
     try:
-        _set_start_values(fmu, model_description, start_values)
-        fmu.enterInitializationMode(startTime=float(times[0]), stopTime=float(times[-1]))
+        session.set(**start_values)
+        session.enter_initialization(float(times[0]), float(times[-1]))
         if vr_list:
             fmu.setFloat64(vr_list, list(values[0]))  # the drives at t0: already at speed
         fmu.exitInitializationMode()
@@ -105,8 +89,8 @@ def run_profile3(unzipdir, model_description, profile, start_values, outputs, me
             fmu.doStep(t, h)
             if j:
                 record(j)
-        fmu.terminate()
+        session.terminate()
     finally:
-        fmu.freeInstance()
+        session.free()
     return series
 

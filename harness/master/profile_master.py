@@ -24,6 +24,7 @@ import itertools
 import numpy as np
 
 from harness.errors import HarnessError
+from harness.master.session import FmuSession
 
 FMI2_WARNING = 1
 FMI2_TRUE = 1
@@ -70,27 +71,23 @@ def _callbacks(environment):
 
 
 def instantiate(unzipdir, model_description, messages):
-    """A new co-simulation instance (fmpy FMU2Slave, state Instantiated) whose
-    log messages, (status, text), are appended to `messages`."""
-    from fmpy.fmi2 import FMU2Slave
+    """A new co-simulation instance (an FmuSession of FMI 2.0, state
+    Instantiated) whose log messages, (status, text), are appended to `messages`."""
     key = next(_KEYS)
-    instance = FMU2Slave(guid=model_description.guid, unzipDirectory=unzipdir,
-                         modelIdentifier=model_description.coSimulation.modelIdentifier,
-                         instanceName=model_description.coSimulation.modelIdentifier)
     _SINKS[key] = messages
     try:
-        instance.instantiate(callbacks=_callbacks(key))  # the instance keeps its callbacks
+        session = FmuSession(unzipdir, model_description, callbacks=_callbacks(key))
     except Exception:
         del _SINKS[key]
         raise
-    instance.harness_log_key = key
-    return instance
+    session.harness_log_key = key
+    return session
 
 
-def release(instance):
+def release(session):
     """Free an instance made by instantiate (also from the Error state)."""
-    _SINKS.pop(getattr(instance, "harness_log_key", None), None)
-    instance.freeInstance()
+    _SINKS.pop(getattr(session, "harness_log_key", None), None)
+    session.free()
 
 _VALUE_TYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32, "Boolean": np.bool_}
 
@@ -164,31 +161,15 @@ def _output_groups(model_description, names):
             for kind, items in groups.items()]
 
 
-def _apply_start_values(f, model_description, start_values):
-    by_name = {v.name: v for v in model_description.modelVariables}
-    for name, value in start_values.items():
-        v = by_name.get(name)
-        if v is None:
-            raise HarnessError(f"the FMU has no variable '{name}'")
-        vr = np.array([v.valueReference], dtype=np.uint32)
-        if v.type == "Real":
-            buf, setter = np.array([float(value)]), f.set_real
-        elif v.type in ("Integer", "Enumeration"):
-            buf, setter = np.array([int(value)], dtype=np.int32), f.set_integer
-        elif v.type == "Boolean":
-            buf, setter = np.array([FMI2_TRUE if value else 0], dtype=np.int32), f.set_boolean
-        else:
-            raise HarnessError(f"cannot set {name} of type {v.type}")
-        yield name, setter(f.component, vr.ctypes.data, 1, buf.ctypes.data)
-
-
-def run_profile(instance, model_description, profile, start_values, outputs, errors):
-    """Simulate one run on an instantiated fmpy FMU2Slave (state Instantiated),
+def run_profile(session, model_description, profile, start_values, outputs, errors):
+    """Simulate one run on an instance made by instantiate (state Instantiated),
     feeding `profile` (an ExactProfile) exactly. `errors()` returns the FMU's
     error messages logged so far (for the message of a failed call).
 
     Returns a structured array: time (the profile's output times), then `outputs`."""
+    from fmpy.fmi1 import FMICallException
     _callbacks(0)  # make the shared logger the proxy's target again (environment 0 files nothing)
+    instance = session.fmu
     f = _Functions(instance)
     times = profile.times
     vrs, values, slopes = input_rows(model_description, profile)
@@ -228,8 +209,12 @@ def run_profile(instance, model_description, profile, start_values, outputs, err
             check(getter(comp, vr_addr, n, rec_addr + j * stride), "fmi2Get*")
 
     instance.setupExperiment(startTime=float(times[0]), stopTime=float(times[-1]))
-    for name, status in _apply_start_values(f, model_description, start_values):
-        check(status, f"setting {name}")
+    for name, value in start_values.items():
+        try:
+            session.set(**{name: value})
+        except FMICallException as e:
+            logged = errors()
+            raise HarnessError(logged[-1] if logged else f"setting {name} returned status {e.status}") from None
     instance.enterInitializationMode()
     if n_in:
         set_inputs(0)  # the drives at t0: already at speed when the table starts there

@@ -32,6 +32,7 @@ import os
 import numpy as np
 
 from harness.errors import HarnessError
+from harness.master.session import FmuSession
 from harness.motion.profiles import communication_times, drive_table, sample_drives
 from harness.vehicle.chassis import RigidBoom, chassis_inertia, rigid_boom_inertia, static_wheel_loads
 
@@ -76,29 +77,25 @@ class _Instance:
     """An FMU instance through fmpy in initialization mode, stepped by hand."""
 
     def __init__(self, fmu, instance_name, needs, what):
-        from fmpy.fmi2 import FMU2Slave
+        from fmpy.fmi2 import defaultCallbacks
         md = fmu.model_description
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        missing = [n for n in needs if n not in self.vr]
+        missing = [n for n in needs if n not in {v.name for v in md.modelVariables}]
         if missing:
             raise HarnessError(f"FMU {fmu.path} lacks {', '.join(missing)}: {what}")
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=fmu.unzipdir,
-                               modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance_name)
-        self.slave.instantiate()
-        self.slave.setupExperiment(startTime=0.0)
-        self.slave.enterInitializationMode()
+        # fmpy's own callbacks: the FMU's messages printed, as fmpy does.
+        self.session = FmuSession(fmu.unzipdir, md, name=instance_name, callbacks=defaultCallbacks)
+        self.vr = self.session.vr
+        self.slave = self.session.fmu
+        self.session.enter_initialization(start=0.0)
 
     def start(self):
-        self.slave.exitInitializationMode()
+        self.session.exit_initialization()
 
     def step(self, t, H):
-        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+        self.session.step(t, H)
 
     def close(self):
-        try:
-            self.slave.terminate()
-        finally:
-            self.slave.freeInstance()
+        self.session.close()
 
 
 class _Truck(_Instance):
@@ -126,14 +123,7 @@ class _Boom(_Instance):
 
     def __init__(self, fmu, motion, step):
         super().__init__(fmu, "boom", BASE + OUTPUTS, "it has no base coupling")
-        for name, value in motion.parameters.items():
-            variable = fmu.parameters[name]
-            if variable.type == "Real":
-                self.slave.setReal([self.vr[name]], [float(value)])
-            elif variable.type == "Boolean":
-                self.slave.setBoolean([self.vr[name]], [bool(value)])
-            else:
-                self.slave.setInteger([self.vr[name]], [int(value)])
+        self.session.set(**motion.parameters)
         self.inputs = [self.vr[n] for n in ("v_P", "v_B") + BASE]
         self.outputs = [self.vr[n] for n in OUTPUTS]
 
