@@ -8,6 +8,7 @@ import sys
 from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from harness.master.session import FmuSession
@@ -15,6 +16,7 @@ from harness.master.session import FmuSession
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "build"
 FMU = BUILD / "TelescopicBeam.fmu"
+FMU3 = BUILD / "TelescopicBeam-fmi3.fmu"
 CHASSIS_FMU = BUILD / "TruckChassis.fmu"
 
 
@@ -148,3 +150,58 @@ def new_chassis(chassis_dir, chassis_model_description):
 def any_slave(request):
     """The factory of either FMU's instances: the tests of the shared wrapper run on both models."""
     return request.getfixturevalue("new_slave" if request.param == "TelescopicBeam" else "new_chassis")
+
+
+# ---------------------------------------------------------------- the FMI 3.0 FMU
+
+@pytest.fixture(scope="session")
+def fmu3_path():
+    _build_fmu()  # the target fmus builds both FMUs
+    return str(FMU3)
+
+
+@pytest.fixture(scope="session")
+def md3(fmu3_path):
+    from fmpy import read_model_description
+    return read_model_description(fmu3_path)
+
+
+@pytest.fixture(scope="session")
+def fmu3_dir(fmu3_path, tmp_path_factory):
+    from fmpy import extract
+    return extract(fmu3_path, unzipdir=str(tmp_path_factory.mktemp("fmu3")))
+
+
+class Slave3(FmuSession):
+    """An FMI 3.0 instance (harness.master.session.FmuSession) with value
+    references by name and every log message kept in `messages` as
+    (status, category, text)."""
+
+    def __init__(self, fmu_dir, md, name="test3", intermediate_update=None, required=(), logging_on=False):
+        super().__init__(fmu_dir, md, name=name, logging_on=logging_on, intermediate_update=intermediate_update,
+                         required=required)
+        self.var = self.variables
+
+    def real(self, *names):
+        """The Float64 values of the named variables, as a list."""
+        return self.fmu.getFloat64([self.vr[n] for n in names])
+
+    def line(self, name, n):
+        return np.array(self.fmu.getFloat64([self.vr[name]], nValues=n))
+
+    def errors(self):
+        return [m for _, c, m in self.messages if c == "logStatusError"]
+
+
+@pytest.fixture
+def new_slave3(fmu3_dir, md3):
+    made = []
+
+    def make(**kwargs):
+        s = Slave3(fmu3_dir, md3, **kwargs)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        s.free()

@@ -259,7 +259,7 @@ TEST(BaseCoupling, ForceSummationConvergesFasterInTheModesThanTheRootCurvature) 
 TEST(BaseCoupling, ConstantHeaveActsLikeGravity) {
     // docs/model.md#base-coupling: a constant a_base is g + a_base, in both
     // formulations, under the drives' motion. The direct path (tabulate =
-    // false) is held to the same through the FMU (tests/test_fmu_base_coupling.py);
+    // false) is held to the same through the FMU (tests/fmu/test_fmu_base_coupling.py);
     // here it would cost minutes under the sanitizers.
     for (const Formulation form : {Formulation::consistent, Formulation::printed})
         for (const bool tabulate : {true}) {

@@ -2,7 +2,7 @@
 #
 # fmu_history, fmu3_history: the same fmi2 (fmi3) calls on any platform's
 # binary, as a CSV history; built here and in the win64 tree (run under Wine
-# by tests/test_fmu_win64.py).
+# by tests/fmu/test_fmu_win64.py).
 if(WIN32)
   set(_platform shared_library_win32.cpp)
 else()

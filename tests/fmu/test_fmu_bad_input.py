@@ -199,7 +199,7 @@ def test_extreme_stiffness_ratio_is_refused_promptly(fmu_path, fmu_dir):
     import sys
     from pathlib import Path
     try:
-        done = subprocess.run([sys.executable, "-c", HANG_PROBE, str(Path(__file__).parent), fmu_path, fmu_dir,
+        done = subprocess.run([sys.executable, "-c", HANG_PROBE, str(Path(__file__).parents[1]), fmu_path, fmu_dir,
                                "1e-30"], capture_output=True, text=True, timeout=20)
     except subprocess.TimeoutExpired:
         pytest.fail("fmi2ExitInitializationMode with EI2 = 1e-30 did not return within 20 s")

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 GENERATOR = ROOT / "fmu_src" / "gen_value_refs.py"
 
 # The paper's values (docs/model.md#geometry and the shared kinematics), typed in

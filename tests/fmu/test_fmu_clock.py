@@ -13,7 +13,7 @@ the real FMU in make bench (bench/long_runs.py)."""
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from test_fmi3 import Slave3, fmu3_dir, fmu3_path, md3  # noqa: F401 (fixtures)
+from conftest import Slave3
 
 EPOCH = 1.7e9     # s: a start time from the wall clock
 LARGE = 2.0 ** 20  # s

@@ -9,7 +9,7 @@ import zipfile
 from html.parser import HTMLParser
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PACKER = ROOT / "fmu_src" / "pack_fmu.py"
 EIGEN_COPYRIGHT = Path("/usr/share/doc/libeigen3-dev/copyright")  # Debian's libeigen3-dev
 

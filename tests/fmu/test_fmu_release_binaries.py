@@ -18,7 +18,7 @@ import pytest
 from test_fmu_build import FMI2_CO_SIMULATION_FUNCTIONS
 from test_fmu_win64 import exported_names, objdump
 
-BUILD = Path(__file__).resolve().parents[1] / "build"
+BUILD = Path(__file__).resolve().parents[2] / "build"
 FMU2 = BUILD / "TelescopicBeam.fmu"
 FMU3 = BUILD / "TelescopicBeam-fmi3.fmu"
 

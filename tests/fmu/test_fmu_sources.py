@@ -16,7 +16,7 @@ import fmpy
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)
 
@@ -42,9 +42,9 @@ def test_source_files_are_listed_and_shipped(fmu_path, model_description):
                    and "/" not in n[len("sources/"):]}
     assert len(listed) == len(set(listed))
     assert set(listed) == shipped
-    # fmu_src/fmi3 and fmu_src/telescopic_beam/fmi3 are the FMI 3.0 FMU's own (its sources: tests/test_fmi3.py),
+    # fmu_src/fmi3 is the FMI 3.0 FMU's own, fmu_src/fmi2 the FMI 2.0 entry points (its sources: tests/fmu/test_fmi3_build.py),
     # fmu_src/truck_chassis and fmu_src/drive_profile the models of the chassis and drive-profile FMUs
-    # (tests/test_fmu_chassis.py, tests/test_fmu_drive_profile.py)
+    # (tests/vehicle/test_fmu_chassis.py, tests/vehicle/test_fmu_drive_profile.py)
     others = {"fmi3", "truck_chassis", "drive_profile"}
     compiled = {p.name for p in (ROOT / "fmu_src").rglob("*.cpp") if not others & set(p.parts)}
     assert set(listed) == compiled

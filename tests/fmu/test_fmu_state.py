@@ -113,7 +113,7 @@ def test_serialized_state_continues_bit_for_bit_in_a_fresh_process(any_slave, tm
     bytes_file = tmp_path / "state.bin"
     bytes_file.write_bytes(s.fmu.serializeFMUstate(s.fmu.getFMUstate()))
     expected = advance(s, 50, 100)
-    tests_dir = str(__import__("pathlib").Path(__file__).parent)
+    tests_dir = str(__import__("pathlib").Path(__file__).parents[1])
     done = subprocess.run([sys.executable, "-c", CHILD, tests_dir, str(Path(fmu_dir) / "modelDescription.xml"),
                            fmu_dir, str(bytes_file)],
                           capture_output=True, text=True, timeout=120)

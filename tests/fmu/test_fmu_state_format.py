@@ -1,5 +1,5 @@
 """The serialized FMU state's format stays as it is: state bytes written by an
-earlier build of each FMU (tests/data/state_blobs.json, made by running this
+earlier build of each FMU (tests/fmu/data/state_blobs.json, made by running this
 file as a script against that build's FMUs) are read by today's FMU and
 written again byte for byte. The bytes hold the parameters, the inputs, the
 machine state and the integrator's state in the saved layout, so a field
@@ -7,7 +7,7 @@ dropped, added, reordered or written with another width fails here; the
 values in them need not be what today's step computes, only what today's
 FMU reads back.
 
-    python tests/test_fmu_state_format.py BUILD_DIR   # rewrites tests/data/state_blobs.json
+    python tests/fmu/test_fmu_state_format.py BUILD_DIR   # rewrites tests/fmu/data/state_blobs.json
 """
 
 import json

@@ -16,7 +16,7 @@ import pytest
 from conftest import build_lock
 from test_fmu_build import FMI2_CO_SIMULATION_FUNCTIONS
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 BUILD = ROOT / "build"
 # Per standard: the history programs and the binaries' folders in the FMU.
 STANDARDS = {

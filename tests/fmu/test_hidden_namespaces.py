@@ -11,7 +11,7 @@ import re
 
 import pytest
 
-SOURCES = pathlib.Path(__file__).resolve().parent.parent / "fmu_src"
+SOURCES = pathlib.Path(__file__).resolve().parents[2] / "fmu_src"
 OPENING = re.compile(r"^\s*namespace\s+([A-Za-z_][\w:]*)\s*(.*?)\{", re.MULTILINE)
 
 

@@ -16,7 +16,7 @@ import pathlib
 
 import pytest
 
-HARNESS = pathlib.Path(__file__).resolve().parent.parent / "harness"
+HARNESS = pathlib.Path(__file__).resolve().parents[2] / "harness"
 
 LAYER = {
     "errors": -1,     # the one exception type, which every layer may raise

@@ -16,7 +16,7 @@ from test_fmu_build import FMI2_CO_SIMULATION_FUNCTIONS
 from test_fmu_sources import exported_symbols, rebuild_from_sources
 from test_fmu_win64 import SYSTEM_DLLS, exported_names, imported_dlls, objdump
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 # FMPy's build of sources/ below: collected first (tests/conftest.py)
 pytestmark = pytest.mark.source_build
