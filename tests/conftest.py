@@ -8,11 +8,15 @@ import sys
 from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
 import pytest
+
+from harness.master.session import FmuSession
 
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "build"
 FMU = BUILD / "TelescopicBeam.fmu"
+FMU3 = BUILD / "TelescopicBeam-fmi3.fmu"
 CHASSIS_FMU = BUILD / "TruckChassis.fmu"
 
 
@@ -66,7 +70,7 @@ def fmu_path():
 
 @pytest.fixture(scope="session")
 def so_path(fmu_path):
-    return str(BUILD / "TelescopicBeam.so")
+    return str(BUILD / "telescopic_beam" / "TelescopicBeam.so")
 
 
 @pytest.fixture(scope="session")
@@ -82,71 +86,18 @@ def fmu_dir(fmu_path, tmp_path_factory):
     return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
 
 
-class Slave:
-    """An FMU2Slave with value references by name and every log message kept
-    in `messages` as (status, category, text)."""
+class Slave(FmuSession):
+    """An FMI 2.0 instance (harness.master.session.FmuSession) with value
+    references by name and every log message kept in `messages` as
+    (status, category, text)."""
 
     def __init__(self, fmu_dir, model_description, name="test", logging_on=False):
-        from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-        from ctypes import byref
-
-        from fmpy.logging import addLoggerProxy
-
-        self.md = model_description
+        super().__init__(fmu_dir, model_description, name=name, logging_on=logging_on)
         self.fmu_dir = fmu_dir
-        self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
-        self.messages = []
-        self.freed = False
-        self.fmu = FMU2Slave(guid=model_description.guid, unzipDirectory=fmu_dir,
-                             modelIdentifier=model_description.coSimulation.modelIdentifier,
-                             instanceName=name)
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        # The FMU passes its text as a "%s" argument; fmpy's native proxy
-        # formats the variadic arguments that ctypes cannot see.
-        addLoggerProxy(byref(self._callbacks))
-        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
-
-    @property
-    def model(self):
-        return self.md.coSimulation.modelIdentifier
 
     def first(self, causality):
         """The name of the model's first variable of that causality (an input, an output)."""
         return next(v.name for v in self.md.modelVariables if v.causality == causality)
-
-    def _log(self, env, instance, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-    def text(self):
-        return "\n".join(m for _, _, m in self.messages)
-
-    def initialize(self, start=0.0, stop=None, **values):
-        self.fmu.setupExperiment(startTime=start, stopTime=stop)
-        self.fmu.enterInitializationMode()
-        self.set(**values)
-        self.fmu.exitInitializationMode()
-
-    def set(self, **values):
-        for name, value in values.items():
-            var = next(v for v in self.md.modelVariables if v.name == name)
-            if var.type == "Real":
-                self.fmu.setReal([self.vr[name]], [value])
-            elif var.type == "Integer":
-                self.fmu.setInteger([self.vr[name]], [value])
-            else:
-                self.fmu.setBoolean([self.vr[name]], [value])
-
-    def real(self, *names):
-        values = self.fmu.getReal([self.vr[n] for n in names])
-        return values[0] if len(names) == 1 else values
-
-    def boolean(self, name):
-        return self.fmu.getBoolean([self.vr[name]])[0]
-
-    def free(self):
-        self.freed = True
-        self.fmu.freeInstance()
 
 
 def _slaves(fmu_dir, model_description, default_name):
@@ -199,3 +150,58 @@ def new_chassis(chassis_dir, chassis_model_description):
 def any_slave(request):
     """The factory of either FMU's instances: the tests of the shared wrapper run on both models."""
     return request.getfixturevalue("new_slave" if request.param == "TelescopicBeam" else "new_chassis")
+
+
+# ---------------------------------------------------------------- the FMI 3.0 FMU
+
+@pytest.fixture(scope="session")
+def fmu3_path():
+    _build_fmu()  # the target fmus builds both FMUs
+    return str(FMU3)
+
+
+@pytest.fixture(scope="session")
+def md3(fmu3_path):
+    from fmpy import read_model_description
+    return read_model_description(fmu3_path)
+
+
+@pytest.fixture(scope="session")
+def fmu3_dir(fmu3_path, tmp_path_factory):
+    from fmpy import extract
+    return extract(fmu3_path, unzipdir=str(tmp_path_factory.mktemp("fmu3")))
+
+
+class Slave3(FmuSession):
+    """An FMI 3.0 instance (harness.master.session.FmuSession) with value
+    references by name and every log message kept in `messages` as
+    (status, category, text)."""
+
+    def __init__(self, fmu_dir, md, name="test3", intermediate_update=None, required=(), logging_on=False):
+        super().__init__(fmu_dir, md, name=name, logging_on=logging_on, intermediate_update=intermediate_update,
+                         required=required)
+        self.var = self.variables
+
+    def real(self, *names):
+        """The Float64 values of the named variables, as a list."""
+        return self.fmu.getFloat64([self.vr[n] for n in names])
+
+    def line(self, name, n):
+        return np.array(self.fmu.getFloat64([self.vr[name]], nValues=n))
+
+    def errors(self):
+        return [m for _, c, m in self.messages if c == "logStatusError"]
+
+
+@pytest.fixture
+def new_slave3(fmu3_dir, md3):
+    made = []
+
+    def make(**kwargs):
+        s = Slave3(fmu3_dir, md3, **kwargs)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        s.free()

@@ -1,6 +1,6 @@
 """Manufactured solution for the three-stage reference (docs/model.md#more-stages).
 
-As tests/test_reference_mms.py does for two stages: u*(x, t) = sum_j A_j(t) phi_j(x / l(t)) on the
+As tests/reference/test_reference_mms.py does for two stages: u*(x, t) = sum_j A_j(t) phi_j(x / l(t)) on the
 moving domain, l(t) the tip X_3 = L1 + L2e + L3e, which moves at 2 v_B (synchronous telescoping);
 EI is the same on every stage, so u* is smooth across the joints. Its residual of the equation of
 motion of docs/model.md#more-stages is the extra load: on segment k rhoA_k (u_tt + 2 w u_xt + w^2 u_xx
