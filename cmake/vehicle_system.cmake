@@ -28,9 +28,9 @@ function(tb_vehicle_system)
     COMMENT "Generating InspectionVehicle.ssp and its container FMU"
     VERBATIM)
   add_custom_target(vehicle_system ALL DEPENDS "${_ssp}" "${_container}")
-  # After the FMU targets (the boom's `fmu` takes the chassis's too): a target of its own
+  # After the three FMU targets: a target of its own
   # in ALL and in fmus, so that `make fmu` (cmake --build build --target fmus) builds it.
-  add_dependencies(vehicle_system fmu TruckChassis_fmu DriveProfile_fmu)
+  add_dependencies(vehicle_system TelescopicBeam_fmu TruckChassis_fmu DriveProfile_fmu)
   add_dependencies(fmus vehicle_system)
 endfunction()
 cmake_language(DEFER CALL tb_vehicle_system)
