@@ -252,3 +252,15 @@ def test_a_start_loads_other_than_0_or_1_is_refused_and_named(new_chassis):
     with pytest.raises(FMICallException):
         s.set(start_loads=2)
     assert "start_loads = 2" in s.text() and "out of range" in s.text()
+
+
+def test_a_start_m_boom_too_heavy_for_the_turret_height_is_refused_and_named(new_chassis):
+    """With start_loads = 1 the start's boom mass is start_m_boom: too heavy for the roll stiffness
+    (2 k b^2 - h m g <= 0, 265 kg on the softest springs), fmi2ExitInitializationMode fails naming it."""
+    s = new_chassis()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(spring=1.0e3, start_loads=1, start_m_boom=1000.0)
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    assert "m_boom = 1000 is out of range" in s.text() and "start_m_boom" in s.text()

@@ -184,7 +184,10 @@ public:
         try {
             chassis_ = std::make_unique<truck::ChassisModel>(params_, truck::start_loads(params_, loads_), start_time);
         } catch (const std::invalid_argument& e) {
-            return {std::string("the chassis has no static equilibrium under the boom's loads: ") + e.what()};
+            const char* from = params_.start_loads == truck::kStartFromParameters
+                                   ? " (start_loads = 1: the start's m_boom is start_m_boom)"
+                                   : "";
+            return {std::string("the chassis has no static equilibrium under the boom's loads: ") + e.what() + from};
         }
         start_time_ = start_time;
         dirty_ = false;
