@@ -73,17 +73,39 @@ def so_path(fmu_path):
     return str(BUILD / "telescopic_beam" / "TelescopicBeam.so")
 
 
+def _read_model_description(path):
+    from fmpy import read_model_description
+    return read_model_description(path)
+
+
+def _extracted(path, tmp_path_factory, folder):
+    """An FMU extracted once per pytest run (each instance loads its binary from there)."""
+    from fmpy import extract
+    return extract(path, unzipdir=str(tmp_path_factory.mktemp(folder)))
+
+
+def _instances(make_one):
+    """A factory of instances, make_one(...), and, after the test, the freeing of those still alive."""
+    made = []
+
+    def make(*args, **kwargs):
+        s = make_one(*args, **kwargs)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        s.free()
+
+
 @pytest.fixture(scope="session")
 def model_description(fmu_path):
-    from fmpy import read_model_description
-    return read_model_description(fmu_path)
+    return _read_model_description(fmu_path)
 
 
 @pytest.fixture(scope="session")
 def fmu_dir(fmu_path, tmp_path_factory):
-    """The FMU extracted once per pytest run (each FMU2Slave loads the .so from here)."""
-    from fmpy import extract
-    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
+    return _extracted(fmu_path, tmp_path_factory, "fmu")
 
 
 class Slave(FmuSession):
@@ -102,17 +124,10 @@ class Slave(FmuSession):
 
 def _slaves(fmu_dir, model_description, default_name):
     """A factory of Slave instances and, after the test, the freeing of those still alive."""
-    made = []
-
     def make(name=default_name, logging_on=False):
-        s = Slave(fmu_dir, model_description, name=name, logging_on=logging_on)
-        made.append(s)
-        return s
+        return Slave(fmu_dir, model_description, name=name, logging_on=logging_on)
 
-    yield make
-    for s in made:
-        if not s.freed:
-            s.free()
+    yield from _instances(make)
 
 
 @pytest.fixture
@@ -130,14 +145,12 @@ def chassis_fmu_path():
 
 @pytest.fixture(scope="session")
 def chassis_model_description(chassis_fmu_path):
-    from fmpy import read_model_description
-    return read_model_description(chassis_fmu_path)
+    return _read_model_description(chassis_fmu_path)
 
 
 @pytest.fixture(scope="session")
 def chassis_dir(chassis_fmu_path, tmp_path_factory):
-    from fmpy import extract
-    return extract(chassis_fmu_path, unzipdir=str(tmp_path_factory.mktemp("chassis")))
+    return _extracted(chassis_fmu_path, tmp_path_factory, "chassis")
 
 
 @pytest.fixture
@@ -162,14 +175,12 @@ def fmu3_path():
 
 @pytest.fixture(scope="session")
 def md3(fmu3_path):
-    from fmpy import read_model_description
-    return read_model_description(fmu3_path)
+    return _read_model_description(fmu3_path)
 
 
 @pytest.fixture(scope="session")
 def fmu3_dir(fmu3_path, tmp_path_factory):
-    from fmpy import extract
-    return extract(fmu3_path, unzipdir=str(tmp_path_factory.mktemp("fmu3")))
+    return _extracted(fmu3_path, tmp_path_factory, "fmu3")
 
 
 class Slave3(FmuSession):
@@ -195,13 +206,4 @@ class Slave3(FmuSession):
 
 @pytest.fixture
 def new_slave3(fmu3_dir, md3):
-    made = []
-
-    def make(**kwargs):
-        s = Slave3(fmu3_dir, md3, **kwargs)
-        made.append(s)
-        return s
-
-    yield make
-    for s in made:
-        s.free()
+    yield from _instances(lambda **kwargs: Slave3(fmu3_dir, md3, **kwargs))

@@ -91,8 +91,8 @@ def test_state_can_be_overwritten_in_place(any_slave):
 
 
 CHILD = r"""
-import json, sys
-sys.path.insert(0, sys.argv[1])
+import json, os, sys
+sys.path[:0] = [sys.argv[1], os.path.dirname(sys.argv[1])]  # this test's folder, and tests/ for conftest
 from conftest import Slave
 from fmpy import read_model_description
 from test_fmu_state import advance
@@ -113,7 +113,7 @@ def test_serialized_state_continues_bit_for_bit_in_a_fresh_process(any_slave, tm
     bytes_file = tmp_path / "state.bin"
     bytes_file.write_bytes(s.fmu.serializeFMUstate(s.fmu.getFMUstate()))
     expected = advance(s, 50, 100)
-    tests_dir = str(__import__("pathlib").Path(__file__).parents[1])
+    tests_dir = str(__import__("pathlib").Path(__file__).parent)
     done = subprocess.run([sys.executable, "-c", CHILD, tests_dir, str(Path(fmu_dir) / "modelDescription.xml"),
                            fmu_dir, str(bytes_file)],
                           capture_output=True, text=True, timeout=120)
