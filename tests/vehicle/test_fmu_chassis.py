@@ -12,6 +12,9 @@ from pathlib import Path
 import pytest
 from fmpy.fmi1 import FMICallException
 
+# The boom's archive checks in tests/fmu serve the chassis too: that folder on the path
+# whether or not pytest collected it first.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "fmu"))
 from test_fmu_build import FMI2_CO_SIMULATION_FUNCTIONS
 from test_fmu_sources import exported_symbols, rebuild_from_sources
 from test_fmu_win64 import SYSTEM_DLLS, exported_names, imported_dlls, objdump
