@@ -13,6 +13,7 @@
 #include "beam_model.h"
 #include "model_api.h"
 #include "parameters.h"
+#include "table_cache.h"
 #include "value_refs.h"
 
 namespace tb_fmi TB_HIDDEN {
@@ -550,6 +551,10 @@ private:
             log.log(Status::ok, LogCategory::events, at + "the drives left the end stop");
     }
 
+    // While the instance lives, the tables its models let go of are kept
+    // (bounded): a run after fmi2Reset or with changed start values finds the
+    // table of its geometry instead of building it again (table_cache.h).
+    tb::TableKeeper keep_tables_;
     tb::Parameters params_;
     tb::DriveInputs inputs_;
     std::unique_ptr<tb::BeamModel> beam_;

@@ -1,5 +1,6 @@
 # Unit tests of the physics core (fmu_src/telescopic_beam/core), GoogleTest from Debian.
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)  # test_table_sharing's threads
 include(GoogleTest)
 add_executable(core_tests
   test_modes.cpp
@@ -14,8 +15,9 @@ add_executable(core_tests
   test_no_allocation.cpp
   test_basis_orders.cpp
   test_base_coupling.cpp
-  test_axial_load.cpp)
-target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main)
+  test_axial_load.cpp
+  test_table_sharing.cpp)
+target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main Threads::Threads)
 tb_strict(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,12 +1,15 @@
 #include "hidden_symbols.h"
 #include "basis_source.h"
 
+#include "table_cache.h"
+
 namespace tb TB_HIDDEN {
 
 BasisSource::BasisSource(const BeamSegments& b, double L2, int n_modes, bool tabulate, double L2e_min,
                          double L2e_max)
     : b_(b), L2_(L2), n_(n_modes) {
-    if (tabulate) table_ = std::make_shared<const LengthTable>(b, L2, n_modes, L2e_min, L2e_max);
+    // The process's table for this geometry: built here only if no other instance holds it.
+    if (tabulate) table_ = shared_length_table(TableKey{b, L2, n_modes, L2e_min, L2e_max});
 }
 
 void BasisSource::update(double L2e) {

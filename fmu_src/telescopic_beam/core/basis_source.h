@@ -1,6 +1,7 @@
 // Where the model gets the L2e-dependent basis from: evaluated directly at
 // each new L2e (cached for the last one), or interpolated from a table built
-// once per instance (parameter `tabulate`, for speed).
+// once per geometry and process and shared by the instances (parameter
+// `tabulate`, for speed; table_cache.h).
 #pragma once
 
 #include <memory>
@@ -28,7 +29,7 @@ private:
     double L2_;
     int n_;
     bool valid_ = false;
-    std::shared_ptr<const LengthTable> table_;  // immutable once built: copies of a source may share it
+    std::shared_ptr<const LengthTable> table_;  // immutable once built, shared by the instances of its geometry
     BasisAtLength basis_;
     LengthTerms terms_;
     bool loads_valid_ = false;

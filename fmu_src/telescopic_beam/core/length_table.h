@@ -67,6 +67,11 @@ public:
     double coarsest_spacing() const;
     bool has_load_grid() const { return !load_grid_.empty(); }  // false: the loads use the panels
     std::size_t grid_bytes() const { return (grid_.size() + load_grid_.size()) * sizeof(double); }
+    // All the table holds (samples, derivatives, grids).
+    std::size_t bytes() const {
+        return (samples_.size() + derivatives_.size() + load_samples_.size() + grid_.size() + load_grid_.size()) *
+                   sizeof(double) + sizeof(*this);
+    }
     double grid_error() const { return grid_error_; }  // on the checked cell midpoints
     // Largest estimated interpolation error of the kept panels.
     double estimated_error() const { return estimated_error_; }
