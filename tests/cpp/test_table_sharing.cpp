@@ -4,7 +4,9 @@
 // instance uses it, or kept (bounded) while a TableKeeper exists.
 #include <gtest/gtest.h>
 
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -47,6 +49,23 @@ std::vector<double> run(BeamModel& m) {
     for (const std::vector<double>* v : {&s.q, &s.qd, &s.qdd}) trace.insert(trace.end(), v->begin(), v->end());
     return trace;
 }
+
+// Holds each thread, its instance built, until all threads have built theirs:
+// every instance is alive at once, so none can find its table freed.
+class Barrier {
+public:
+    explicit Barrier(int count) : left_(count) {}
+    void arrive_and_wait() {
+        std::unique_lock<std::mutex> lock(m_);
+        if (--left_ == 0) all_.notify_all();
+        all_.wait(lock, [this] { return left_ == 0; });
+    }
+
+private:
+    std::mutex m_;
+    std::condition_variable all_;
+    int left_;
+};
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
@@ -120,9 +139,11 @@ TEST(TableSharing, ParallelInstancesBuildTheTableOnce) {
     constexpr int kThreads = 4;
     std::vector<std::vector<double>> traces(kThreads);
     std::vector<std::thread> threads;
+    Barrier built(kThreads);
     for (int i = 0; i < kThreads; ++i)
         threads.emplace_back([&, i] {
             BeamModel m(p, moving_inputs());
+            built.arrive_and_wait();
             traces[i] = run(m);
         });
     for (std::thread& t : threads) t.join();
@@ -138,9 +159,11 @@ TEST(TableSharing, ParallelInstancesOfTwoGeometries) {
     const std::size_t before = table_cache_stats().builds;
     std::vector<std::thread> threads;
     std::vector<double> u(8);
+    Barrier built(8);
     for (int i = 0; i < 8; ++i)
         threads.emplace_back([&, i] {
             BeamModel m(i % 2 ? b : a, moving_inputs());
+            built.arrive_and_wait();
             m.advance(0.05, moving_inputs());
             u[i] = m.outputs().u_tip;
         });
