@@ -94,9 +94,9 @@ TEST(TableSharing, SecondInstanceSharesTheTableAndRunsBitForBit) {
     EXPECT_TRUE(same_bits(run(second), own));
 }
 
-// The table depends on the geometry, n_modes and the extension's range only:
-// an instance differing in anything else shares it; one differing in any of
-// those does not.
+// The table depends on the geometry, n_modes, the extension's range and the
+// formulation (its step rows combine the matrices for it) only: an instance
+// differing in anything else shares it; one differing in any of those does not.
 TEST(TableSharing, KeyedOnEveryInputOfTheTable) {
     const Parameters p = moving_case();
     const std::size_t before = table_cache_stats().builds;
@@ -107,7 +107,6 @@ TEST(TableSharing, KeyedOnEveryInputOfTheTable) {
     q.dt = 1e-3;
     q.zeta = 0.02;
     q.g = 9.8;
-    q.formulation = Formulation::printed;
     q.initial_state = InitialState::undeformed;
     q.L2e0 = 7.0;
     q.xP0 = 3.0;
@@ -121,6 +120,9 @@ TEST(TableSharing, KeyedOnEveryInputOfTheTable) {
     Parameters r = p;
     r.n_modes = 6;
     differs(r, "n_modes");
+    r = p;
+    r.formulation = Formulation::printed;
+    differs(r, "formulation");
     for (double Parameters::*field : {&Parameters::L1, &Parameters::L2, &Parameters::rhoA1, &Parameters::rhoA2,
                                       &Parameters::EI1, &Parameters::EI2, &Parameters::L_max, &Parameters::L2e_min}) {
         r = p;

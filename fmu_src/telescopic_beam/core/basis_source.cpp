@@ -6,10 +6,10 @@
 namespace tb TB_HIDDEN {
 
 BasisSource::BasisSource(const BeamSegments& b, double L2, int n_modes, bool tabulate, double L2e_min,
-                         double L2e_max)
-    : b_(b), L2_(L2), n_(n_modes) {
+                         double L2e_max, Formulation formulation)
+    : b_(b), L2_(L2), n_(n_modes), formulation_(formulation) {
     // The process's table for this geometry: built here only if no other instance holds it.
-    if (tabulate) table_ = shared_length_table(TableKey{b, L2, n_modes, L2e_min, L2e_max});
+    if (tabulate) table_ = shared_length_table(TableKey{b, L2, n_modes, L2e_min, L2e_max, formulation});
 }
 
 void BasisSource::update(double L2e) {
@@ -21,17 +21,32 @@ void BasisSource::update(double L2e) {
         terms_ = length_terms(b_, L2_, basis_);
     }
     valid_ = true;
-    loads_valid_ = false;
+}
+
+const StepTerms& BasisSource::step_terms(double L2e, bool telescopic, bool both_segments) {
+    const unsigned wanted = both_segments ? 3u : (telescopic ? 2u : 1u);
+    if (step_valid_ && L2e == step_L2e_ && (step_.segments & wanted) == wanted) return step_;
+    if (table_) {
+        table_->evaluate_step(L2e, telescopic, both_segments, step_);
+    } else {
+        update(L2e);
+        step_terms_of(basis_, terms_, formulation_, step_);
+    }
+    step_L2e_ = L2e;
+    step_valid_ = true;
+    return step_;
 }
 
 const LoadTerms& BasisSource::loads(double L2e) {
-    update(L2e);
-    if (!loads_valid_) {
-        if (table_)
+    if (!loads_valid_ || L2e != loads_L2e_) {
+        if (table_) {
             table_->evaluate_loads(L2e, loads_);
-        else
+        } else {
+            update(L2e);
             loads_ = load_terms(b_, L2_, basis_);
+        }
         loads_valid_ = true;
+        loads_L2e_ = L2e;
     }
     return loads_;
 }

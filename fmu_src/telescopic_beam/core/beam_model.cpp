@@ -51,7 +51,7 @@ struct BeamModel::Impl {
           seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2},
           lim{prm.L1, prm.L2e_min, prm.L2e_max()},
           load{prm.m_P, prm.g, prm.zeta, prm.formulation, prm.L1},
-          source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_min, prm.L2e_max()) {}
+          source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_min, prm.L2e_max(), prm.formulation) {}
 
     // Commanded drive velocities and base motion at tau after the start of the communication step.
     static void commanded(const DriveInputs& in, double tau, double& vP, double& vB, BaseMotion& base) {
@@ -63,19 +63,26 @@ struct BeamModel::Impl {
                           in.base.theta + in.dbase.theta * s};
     }
 
+    // What the step interpolates at L2e, with the jets of x's segment.
+    const StepTerms& step_terms(double L2e, double x) { return source.step_terms(L2e, x > p.L1); }
+
+    // K_bend = diag(omega^2): the modes are K_bend-orthonormal (docs/model.md#galerkin).
+    static Mat bending_stiffness(const StepTerms& t) { return t.omega.array().square().matrix().asDiagonal(); }
+
     void assemble_at(const DriveState& d, double aB, double a_mass, const BaseMotion& b) {
-        const LengthTerms& lt = source.terms(d.L2e);
-        point = point_terms(seg, source.basis(d.L2e), d.x_P);
-        assemble_system(lt, point, Motion{d.v_B, aB, d.v, a_mass, b}, load, sys);
+        const StepTerms& st = step_terms(d.L2e, d.x_P);
+        point_terms(seg, st, d.x_P, point);
+        assemble_system(st, point, Motion{d.v_B, aB, d.v, a_mass, b}, load, sys);
     }
 
     // Static solution K_bend q = F of the configuration (L2e, x_P) with the
     // base's motion b held and the material speeds v_B, v (docs/model.md#base-coupling:
     // the Coriolis load is part of F).
     Vec static_solution(double L2e, double x_P, const BaseMotion& b, double vB, double v) {
-        const LengthTerms& lt = source.terms(L2e);
-        const PointTerms pt = point_terms(seg, source.basis(L2e), x_P);
-        return lt.Kb.ldlt().solve(load_vector(lt, pt, Motion{vB, 0.0, v, 0.0, b}, load));
+        const StepTerms& st = step_terms(L2e, x_P);
+        PointTerms pt;
+        point_terms(seg, st, x_P, pt);
+        return bending_stiffness(st).ldlt().solve(load_vector(st, pt, Motion{vB, 0.0, v, 0.0, b}, load));
     }
 
     // d/dt of the static solution along the initial motion of the drives. With
@@ -97,12 +104,13 @@ struct BeamModel::Impl {
         }
         if (d.v != 0.0) {
             // dF/dx_P = -m_P ((g + A) U'(x_P) + alpha_base U(x_P)), A = A(x_P, v): U' is continuous across the joint.
-            const LengthTerms& lt = source.terms(d.L2e);
-            const PointTerms pt = point_terms(seg, source.basis(d.L2e), d.x_P);
+            const StepTerms& st = step_terms(d.L2e, d.x_P);
+            PointTerms pt;
+            point_terms(seg, st, d.x_P, pt);
             const double gA = p.g + b.a + b.alpha * d.x_P + 2.0 * b.omega * d.v;
             Vec dF = -gA * p.m_P * pt.Ux;
             if (b.alpha != 0.0) dF -= (b.alpha * p.m_P) * pt.U;
-            rate += lt.Kb.ldlt().solve(dF) * d.v;
+            rate += bending_stiffness(st).ldlt().solve(dF) * d.v;
         }
         return rate;
     }
@@ -136,7 +144,7 @@ struct BeamModel::Impl {
 
     // After assemble_at at the current drive state (point and sys belong to it).
     void update_outputs() {
-        const LengthTerms& lt = source.terms(drive.L2e);
+        const StepTerms& lt = step_terms(drive.L2e, drive.x_P);
         const PointTerms& pt = point;
         const double vB = drive.v_B;
         Outputs o;
@@ -146,13 +154,14 @@ struct BeamModel::Impl {
         o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
         // Gravity alone (docs/model.md#base-coupling): u_dyn then holds the response to the base's motion too.
         const Vec F_gravity = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
-        o.u_static = lt.Ut.dot(solve_bending(lt.Kb, F_gravity));
+        const Mat Kb = bending_stiffness(lt);
+        o.u_static = lt.Ut.dot(solve_bending(Kb, F_gravity));
         o.u_dyn = o.u_tip - o.u_static;
         o.u_P = pt.U.dot(nm.q);
         o.x_P = drive.x_P;
         o.L2e = drive.L2e;
         o.L_tip = p.L1 + drive.L2e;
-        const double w2 = lowest_eigenvalue(LoadedModes{lt.Kb, sys.M, lt.UJ, lt.m_e, pt.U, p.m_P});
+        const double w2 = lowest_eigenvalue(LoadedModes{Kb, sys.M, lt.UJ, lt.m_e, pt.U, p.m_P});
         o.f1 = std::sqrt(std::max(0.0, w2)) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
@@ -315,9 +324,16 @@ StepReport BeamModel::advance_from(double t_from, double h, const DriveInputs& i
 void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
     Impl& m = *impl_;
     const double tip = m.p.L1 + m.drive.L2e;
-    const BasisAtLength& basis = m.source.basis(m.drive.L2e);
-    for (std::size_t i = 0; i < n; ++i)
-        u[i] = x[i] == tip ? m.out.u_tip : point_terms(m.seg, basis, x[i]).U.dot(m.nm.q);
+    const StepTerms& st = m.source.step_terms(m.drive.L2e, false, true);
+    PointTerms pt;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (x[i] == tip) {
+            u[i] = m.out.u_tip;
+        } else {
+            point_terms(m.seg, st, x[i], pt);
+            u[i] = pt.U.dot(m.nm.q);
+        }
+    }
 }
 const Outputs& BeamModel::outputs() const { return impl_->out; }
 const Parameters& BeamModel::parameters() const { return impl_->p; }

@@ -141,8 +141,10 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
     finish_terms(n, L2e, t);
 }
 
-LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
-    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)) {
+LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max,
+                         Formulation formulation)
+    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)),
+      step_layout_{n_modes, formulation == Formulation::printed} {
     // March the panels up the range. Each panel is judged by the estimate of
     // its interpolation error (estimate_error: no extra mode solves) and the
     // next width is predicted from it: measured, the error of a 16-node panel
@@ -207,6 +209,7 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         grid_error_ = *std::max_element(error.begin(), error.end());
         if (grid_error_ < kGridTolerance) {
             build_load_grid();
+            build_step_grid();
             return;
         }
         for (std::size_t p = 0; p < h.size(); ++p)
@@ -280,6 +283,8 @@ void LengthTable::drop_grid() {
     grid_.shrink_to_fit();
     load_grid_.clear();
     load_grid_.shrink_to_fit();
+    step_grid_.clear();
+    step_grid_.shrink_to_fit();
     grid_panels_.clear();
     grid_error_ = 0.0;
 }
@@ -348,6 +353,16 @@ void LengthTable::build_load_grid() {
         G.topRows(lw).noalias() = F * W;
         G.bottomRows(lw).noalias() = (F * D1.transpose()) * W;
     }
+}
+
+void LengthTable::build_step_grid() {
+    // Row by row the step rows of the grid's values and of its derivatives:
+    // the map is linear, so their Hermite interpolant is the step rows of the
+    // grid's interpolant, to rounding. The cap above is the grid's; these
+    // rows (0.7 of the grid's at 8 modes) come on top of it.
+    const std::size_t w = step_layout_.width(), rows = grid_.size() / width_;
+    step_grid_.resize(rows * w);
+    for (std::size_t r = 0; r < rows; ++r) step_rows(grid_.data() + r * width_, step_layout_, step_grid_.data() + r * w);
 }
 
 LengthTable::HermiteCell LengthTable::hermite_cell(const GridPanel& g, double L2e) {
@@ -428,6 +443,54 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
         at += sp.size;
     }
     finish_terms(n_, L2e, terms);
+}
+
+void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& t) const {
+    const StepLayout& s = step_layout_;
+    if (step_grid_.empty()) {
+        const std::size_t p = panel_of(L2e);
+        const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
+        double flat[kMaxWidth], rows[kMaxStepWidth];
+        interpolate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, flat);
+        step_rows(flat, s, rows);
+        unpack_step_terms(rows, s, L, t);
+        return;
+    }
+    const GridPanel& g = grid_panels_[panel_of(L2e)];
+    const HermiteCell c = hermite_cell(g, L2e);
+    const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
+    const std::size_t w = s.width();
+    const double* a = step_grid_.data() + g.offset / width_ * w + c.k * 2 * w;
+    const double* b = a + 2 * w;
+    // The table and the terms never overlap: said so, the loop runs on vector registers.
+    auto hermite = [&](std::size_t from, std::size_t size, double* __restrict dst) {
+        const double* __restrict fa = a + from;
+        const double* __restrict da = a + w + from;
+        const double* __restrict fb = b + from;
+        const double* __restrict db = b + w + from;
+        for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
+    };
+    // Straight into the terms, in the layout's order (step_terms.h).
+    size_step_terms(s, L2e, t);
+    const std::size_t n = static_cast<std::size_t>(n_), nn = n * n;
+    std::size_t at = 0;
+    auto next = [&](double* dst, std::size_t size) {
+        hermite(at, size, dst);
+        at += size;
+    };
+    next(&t.m_e, 1);
+    for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(v->data(), n);
+    next(t.A.data(), nn);
+    next(t.K2.data(), nn);
+    if (s.printed) next(t.Cm.data(), nn);
+    for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(v->data(), n);
+    next(t.omega_jets, 3 * n);
+    t.segments = 0;
+    for (int seg = 0; seg < 2; ++seg)
+        if (both_segments || seg == (telescopic ? 1 : 0)) {
+            hermite(s.segment(seg), 12 * n, t.coef_jets[seg]);
+            t.segments |= 1u << seg;
+        }
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {

@@ -18,6 +18,7 @@
 
 #include "hidden_symbols.h"
 #include "modal_basis.h"
+#include "step_terms.h"
 
 namespace tb TB_HIDDEN {
 
@@ -44,11 +45,18 @@ double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, c
 
 class LengthTable {
 public:
-    LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max);
+    // formulation: how the step rows combine the matrices (step_terms.h).
+    LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max,
+                Formulation formulation = Formulation::consistent);
 
     // The fast path of every step: cubic Hermite on the panel's grid (the
     // panels themselves when the grids would exceed kMaxGridBytes).
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
+    // What a step needs (step_terms.h), x's segment only (telescopic: x > L1)
+    // or both: cubic Hermite on the step rows' grid, which holds the step
+    // rows of the grid above, else the step rows of the panels.
+    void evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& terms) const;
+    StepLayout step_layout() const { return step_layout_; }
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
     // The load integrals, once per communication point: cubic Hermite on the
@@ -67,10 +75,11 @@ public:
     double coarsest_spacing() const;
     bool has_load_grid() const { return !load_grid_.empty(); }  // false: the loads use the panels
     std::size_t grid_bytes() const { return (grid_.size() + load_grid_.size()) * sizeof(double); }
+    bool has_step_grid() const { return !step_grid_.empty(); }
     // All the table holds (samples, derivatives, grids).
     std::size_t bytes() const {
-        return (samples_.size() + derivatives_.size() + load_samples_.size() + grid_.size() + load_grid_.size()) *
-                   sizeof(double) + sizeof(*this);
+        return (samples_.size() + derivatives_.size() + load_samples_.size() + grid_.size() + load_grid_.size() +
+                step_grid_.size()) * sizeof(double) + sizeof(*this);
     }
     double grid_error() const { return grid_error_; }  // on the checked cell midpoints
     // Largest estimated interpolation error of the kept panels.
@@ -113,6 +122,7 @@ private:
     std::vector<double> sample_panel(double lo, double hi, std::vector<double>* loads) const;
     void build_grid(const std::vector<double>& spacing);  // one spacing per panel
     void build_load_grid();  // the load integrals on the accepted grid
+    void build_step_grid();  // the step rows of the accepted grid
     // Column c: the barycentric weights of panel p's nodes at its grid point c.
     Eigen::MatrixXd grid_weights(std::size_t p) const;
     void drop_grid();
@@ -137,6 +147,8 @@ private:
     std::vector<GridPanel> grid_panels_;  // parallel to lo_, hi_
     std::vector<double> grid_;  // per panel: [point][value row, derivative row] each width_
     std::vector<double> load_grid_;  // the same points, rows of packed_load_width(n_)
+    StepLayout step_layout_;
+    std::vector<double> step_grid_;  // the same points, [value rows, derivative rows] each step_layout_.width()
     struct HermiteCell {
         std::size_t k = 0;                             // the cell [L_k, L_k+1] of a grid panel
         double h00 = 0.0, h10 = 0.0, h01 = 0.0, h11 = 0.0;  // its cubic Hermite weights at L2e

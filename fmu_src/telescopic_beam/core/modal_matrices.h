@@ -6,6 +6,7 @@
 #include "modal_basis.h"
 #include "modal_types.h"
 #include "parameters.h"
+#include "step_terms.h"
 
 namespace tb TB_HIDDEN {
 
@@ -37,11 +38,18 @@ struct LoadCase {
     double L1 = 0.0;  // where m_e sits: its share of alpha_base x
 };
 
+// From the fields of the basis (the table's measure and the tests' reference).
 void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
+                     ModalSystem& out);
+// From what the step interpolates (step_terms.h), with M_b = I and
+// K_b = diag(omega^2): the same system to rounding. t must be combined for
+// lc.formulation.
+void assemble_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
                      ModalSystem& out);
 
 // F alone: -(g + A) projected on the modes (docs/model.md#base-coupling). Formulation 2
 // changes only M, C and K: here w = v is the mass's real speed in both.
 Vec load_vector(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc);
+Vec load_vector(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc);
 
 }  // namespace tb

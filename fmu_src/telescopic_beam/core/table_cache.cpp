@@ -16,13 +16,13 @@ namespace {
 // The key as the bits of its fields: tables are shared only between inputs
 // that are equal to the last bit (no tolerance, so a shared table is the very
 // table the instance would have built for itself).
-constexpr std::size_t kKeyFields = 9;
+constexpr std::size_t kKeyFields = 10;
 using KeyBits = std::array<std::uint64_t, kKeyFields>;
 
 // A field added to BeamSegments or TableKey changes these sizes: add it to
 // key_bits, then update the sizes.
 static_assert(sizeof(BeamSegments) == 5 * sizeof(double), "BeamSegments changed: make key_bits cover it");
-static_assert(sizeof(TableKey) == sizeof(BeamSegments) + 4 * sizeof(double), "TableKey changed: make key_bits cover it");
+static_assert(sizeof(TableKey) == sizeof(BeamSegments) + 5 * sizeof(double), "TableKey changed: make key_bits cover it");
 
 std::uint64_t bits(double x) {
     std::uint64_t u;
@@ -33,7 +33,8 @@ std::uint64_t bits(double x) {
 KeyBits key_bits(const TableKey& k) {
     const BeamSegments& s = k.segments;
     return {bits(s.L1), bits(s.rhoA1), bits(s.EI1), bits(s.rhoA2), bits(s.EI2), bits(k.L2),
-            static_cast<std::uint64_t>(static_cast<std::int64_t>(k.n_modes)), bits(k.L2e_min), bits(k.L2e_max)};
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(k.n_modes)), bits(k.L2e_min), bits(k.L2e_max),
+            static_cast<std::uint64_t>(k.formulation)};
 }
 
 // One key's table. `build` is held while the table is built, so a second
@@ -105,7 +106,8 @@ std::shared_ptr<const LengthTable> shared_length_table(const TableKey& key) {
         if (table) r.keep(table, dropped);
     }
     if (!table) {
-        table = std::make_shared<const LengthTable>(key.segments, key.L2, key.n_modes, key.L2e_min, key.L2e_max);
+        table = std::make_shared<const LengthTable>(key.segments, key.L2, key.n_modes, key.L2e_min, key.L2e_max,
+                                                    key.formulation);
         const std::lock_guard<std::mutex> lock(r.mutex);
         slot->table = table;
         ++r.builds;

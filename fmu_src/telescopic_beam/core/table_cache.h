@@ -21,8 +21,9 @@
 namespace tb TB_HIDDEN {
 
 // Everything a LengthTable is built from: equal keys give equal tables. The
-// table depends on nothing else (not on m_P, g, dt, zeta, formulation, the
-// initial state: its panels and grids are judged on a fixed load case). A new
+// table depends on nothing else (not on m_P, g, dt, zeta, the initial state:
+// its panels and grids are judged on a fixed load case; the formulation
+// decides how its step rows combine the matrices, step_terms.h). A new
 // input of the table, such as the geometry of more stages, must join this
 // key; table_cache.cpp refuses to compile until its comparison covers it.
 struct TableKey {
@@ -30,6 +31,7 @@ struct TableKey {
     double L2 = 0.0;
     int n_modes = 0;
     double L2e_min = 0.0, L2e_max = 0.0;
+    Formulation formulation = Formulation::consistent;
 };
 
 // The process's table for these inputs, built now if no instance holds it

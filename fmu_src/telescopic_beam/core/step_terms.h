@@ -1,0 +1,75 @@
+// What an internal step needs of the L2e-dependent basis, and no more
+// (docs/model.md#galerkin, #time-integration): the L2e-only matrices combined
+// as M, C and K use them, the vectors of F and of the joint, the tip values
+// for the outputs, and the modes' jets of the mass's segment for the point
+// terms. The L2e table interpolates these rows instead of every field of
+// (BasisAtLength, LengthTerms): 425 numbers at 8 modes instead of 617, of
+// which a step reads 329.
+//
+// The combinations are linear in the fields, so interpolating them gives the
+// combinations of the interpolated fields up to rounding:
+//   A  = S1 + G1                       (a_B's matrix in K; consistent C = 2 v_B A)
+//   K2 = S2 + k_mixed G2 + k_curv G3   (v_B^2's matrix in K: 2, 1 consistent; 4, 4 as printed)
+//   Cm = S1 + 2 G1                     (as printed only: C = 2 v_B Cm)
+#pragma once
+
+#include <cstddef>
+
+#include "hidden_symbols.h"
+#include "modal_basis.h"
+#include "modal_types.h"
+#include "parameters.h"
+
+namespace tb TB_HIDDEN {
+
+struct StepTerms {
+    double L2e = 0.0;
+    bool printed = false;  // the formulation the matrices are combined for
+    double m_e = 0.0;
+    Vec omega, UJ, UJ_L, UJ_LL, fb, fx, f2;  // as in LengthTerms
+    Mat A, K2, Cm;                           // above; Cm empty unless printed
+    Vec Ut, Ut_L, Ut_LL;                     // the tip, for the outputs
+    // The modes' jets (value, d/dL2e, d^2/dL2e^2): omega of mode i at 3 i,
+    // the coefficients of segment s (0 constant beam, 1 telescopic) of mode
+    // i at 12 i: c1 .. c4, each a jet. segments: which of the two are filled.
+    double omega_jets[3 * kMaxModes] = {};
+    double coef_jets[2][12 * kMaxModes] = {};
+    unsigned segments = 0;  // bit s: segment s filled
+
+    // C's matrix of v_B (over 2 v_B).
+    const Mat& C_matrix() const { return printed ? Cm : A; }
+};
+
+// Numbers per L2e in the packed layout, and where its parts start: m_e and the
+// vectors omega, UJ, UJ_L, UJ_LL, fb, fx, f2 and the matrices A, K2, [Cm]
+// (the common part), the tip's Ut, Ut_L, Ut_LL, the omega jets, then the
+// coefficient jets of segment 0 and of segment 1.
+struct StepLayout {
+    int n;
+    bool printed;
+    std::size_t matrices() const { return printed ? 3 : 2; }
+    std::size_t common() const { return 1 + 7 * static_cast<std::size_t>(n) + matrices() * n * n; }
+    std::size_t tip() const { return common(); }
+    std::size_t omega_jets() const { return tip() + 3 * static_cast<std::size_t>(n); }
+    std::size_t segment(int s) const { return omega_jets() + 3 * static_cast<std::size_t>(n) + 12 * s * n; }
+    std::size_t width() const { return segment(2); }
+};
+constexpr std::size_t kMaxStepWidth = 1 + 37 * kMaxModes + 3 * kMaxModes * kMaxModes;
+
+// The step rows from one packed row of (BasisAtLength, LengthTerms)
+// (length_table.h, pack_length_data): a linear map, so it also maps the
+// rows' L2e-derivatives.
+void step_rows(const double* full, const StepLayout& layout, double* out);
+// StepTerms from step rows; both segments.
+void unpack_step_terms(const double* rows, const StepLayout& layout, double L2e, StepTerms& t);
+// Sizes t's vectors and matrices for the layout (no heap: fixed-size storage).
+void size_step_terms(const StepLayout& layout, double L2e, StepTerms& t);
+// The same from the direct evaluation (allocates; not on the tabulated step's path).
+void step_terms_of(const BasisAtLength& basis, const LengthTerms& terms, Formulation f, StepTerms& t);
+
+// The point terms at x from the jets of x's segment (point_terms of
+// modal_basis.h, in the arithmetic its jets need and no more). x's
+// segment must be filled.
+void point_terms(const BeamSegments& b, const StepTerms& t, double x, PointTerms& p);
+
+}  // namespace tb
