@@ -53,7 +53,9 @@
       <File name="newmark.cpp"/>
       <File name="parameters.cpp"/>
       <File name="quadrature.cpp"/>
+      <File name="step_terms.cpp"/>
       <File name="stepped_modes.cpp"/>
+      <File name="table_cache.cpp"/>
     </SourceFiles>
   </CoSimulation>
 

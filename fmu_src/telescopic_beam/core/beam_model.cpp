@@ -75,6 +75,19 @@ struct BeamModel::Impl {
         assemble_system(st, point, Motion{d.v_B, aB, d.v, a_mass, b}, load, sys);
     }
 
+    // One Newmark step of length h to the drive state d (the point terms
+    // there too): the step's matrix and right-hand side from their factors,
+    // the same system as assemble_at's to rounding (modal_matrices.h).
+    void newmark_at(const DriveState& d, double aB, double a_mass, const BaseMotion& b, double h) {
+        const StepTerms& st = step_terms(d.L2e, d.x_P);
+        point_terms(seg, st, d.x_P, point);
+        Vec q_pred, qd_pred, rhs;
+        Mat A;
+        newmark_predict(h, nm, q_pred, qd_pred);
+        newmark_system(st, point, Motion{d.v_B, aB, d.v, a_mass, b}, load, h, q_pred, qd_pred, A, rhs);
+        newmark_correct(h, A, rhs, q_pred, qd_pred, nm);
+    }
+
     // Static solution K_bend q = F of the configuration (L2e, x_P) with the
     // base's motion b held and the material speeds v_B, v (docs/model.md#base-coupling:
     // the Coriolis load is part of F).
@@ -142,7 +155,7 @@ struct BeamModel::Impl {
                std::isfinite(drive.x_P);
     }
 
-    // After assemble_at at the current drive state (point and sys belong to it).
+    // After assemble_at or newmark_at at the current drive state (point belongs to it).
     void update_outputs() {
         const StepTerms& lt = step_terms(drive.L2e, drive.x_P);
         const PointTerms& pt = point;
@@ -161,7 +174,9 @@ struct BeamModel::Impl {
         o.x_P = drive.x_P;
         o.L2e = drive.L2e;
         o.L_tip = p.L1 + drive.L2e;
-        const double w2 = lowest_eigenvalue(LoadedModes{Kb, sys.M, lt.UJ, lt.m_e, pt.U, p.m_P});
+        Mat M;
+        mass_matrix(lt, pt, p.m_P, M);
+        const double w2 = lowest_eigenvalue(LoadedModes{Kb, M, lt.UJ, lt.m_e, pt.U, p.m_P});
         o.f1 = std::sqrt(std::max(0.0, w2)) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
@@ -258,8 +273,7 @@ struct BeamModel::Impl {
             a = ds.a;
             a_P = ds.a_P;
             base = b;
-            assemble_at(drive, ds.a_B, ds.a, base);
-            newmark_step(sys, hk, nm);
+            newmark_at(drive, ds.a_B, ds.a, base, hk);
             if (!state_is_finite()) {
                 drive = drive0;
                 nm = nm0;

@@ -445,6 +445,17 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
     finish_terms(n_, L2e, terms);
 }
 
+namespace {
+// dst = h00 fa + h10 da + h01 fb + h11 db: the table and the terms never
+// overlap, said so as parameters, the loop runs on vector registers.
+template <class Cell>
+void hermite_rows(std::size_t size, const Cell& c, const double* __restrict fa, const double* __restrict da,
+                  const double* __restrict fb, const double* __restrict db, double* __restrict dst) {
+    const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
+    for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
+}
+}  // namespace
+
 void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& t) const {
     const StepLayout& s = step_layout_;
     if (step_grid_.empty()) {
@@ -458,17 +469,11 @@ void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments,
     }
     const GridPanel& g = grid_panels_[panel_of(L2e)];
     const HermiteCell c = hermite_cell(g, L2e);
-    const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
     const std::size_t w = s.width();
     const double* a = step_grid_.data() + g.offset / width_ * w + c.k * 2 * w;
     const double* b = a + 2 * w;
-    // The table and the terms never overlap: said so, the loop runs on vector registers.
-    auto hermite = [&](std::size_t from, std::size_t size, double* __restrict dst) {
-        const double* __restrict fa = a + from;
-        const double* __restrict da = a + w + from;
-        const double* __restrict fb = b + from;
-        const double* __restrict db = b + w + from;
-        for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
+    auto hermite = [&](std::size_t from, std::size_t size, double* dst) {
+        hermite_rows(size, c, a + from, a + w + from, b + from, b + w + from, dst);
     };
     // Straight into the terms, in the layout's order (step_terms.h).
     size_step_terms(s, L2e, t);

@@ -47,6 +47,15 @@ void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo
 void assemble_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
                      ModalSystem& out);
 
+// The implicit Newmark step's matrix M + h/2 C + h^2/4 K and right-hand side
+// F - C qd - K q (docs/model.md#time-integration) of the system the
+// StepTerms overload of assemble_system gives, from its factors, without
+// forming M, C and K: a quarter of their entries' work.
+void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc, double h,
+                    const Vec& q, const Vec& qd, Mat& A, Vec& rhs);
+// M = I + m_e U_J U_J^T + m_P U U^T of that system.
+void mass_matrix(const StepTerms& t, const PointTerms& p, double m_P, Mat& M);
+
 // F alone: -(g + A) projected on the modes (docs/model.md#base-coupling). Formulation 2
 // changes only M, C and K: here w = v is the mass's real speed in both.
 Vec load_vector(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc);
