@@ -1,6 +1,7 @@
 #include "hidden_symbols.h"
 #include "length_table.h"
 
+#include "fixed_size.h"
 #include "modal_matrices.h"
 
 #include <algorithm>
@@ -448,8 +449,8 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
 namespace {
 // dst = h00 fa + h10 da + h01 fb + h11 db: the table and the terms never
 // overlap, said so as parameters, the loop runs on vector registers.
-template <class Cell>
-void hermite_rows(std::size_t size, const Cell& c, const double* __restrict fa, const double* __restrict da,
+template <std::size_t size, class Cell>
+void hermite_rows(const Cell& c, const double* __restrict fa, const double* __restrict da,
                   const double* __restrict fb, const double* __restrict db, double* __restrict dst) {
     const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
     for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
@@ -472,30 +473,35 @@ void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments,
     const std::size_t w = s.width();
     const double* a = step_grid_.data() + g.offset / width_ * w + c.k * 2 * w;
     const double* b = a + 2 * w;
-    auto hermite = [&](std::size_t from, std::size_t size, double* dst) {
-        hermite_rows(size, c, a + from, a + w + from, b + from, b + w + from, dst);
-    };
-    // Straight into the terms, in the layout's order (step_terms.h).
+    // Straight into the terms, in the layout's order (step_terms.h), each
+    // part's size known to the compiler.
     size_step_terms(s, L2e, t);
-    const std::size_t n = static_cast<std::size_t>(n_), nn = n * n;
-    std::size_t at = 0;
-    auto next = [&](double* dst, std::size_t size) {
-        hermite(at, size, dst);
-        at += size;
-    };
-    next(&t.m_e, 1);
-    for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(v->data(), n);
-    next(t.A.data(), nn);
-    next(t.K2.data(), nn);
-    if (s.printed) next(t.Cm.data(), nn);
-    for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(v->data(), n);
-    next(t.omega_jets, 3 * n);
     t.segments = 0;
-    for (int seg = 0; seg < 2; ++seg)
-        if (both_segments || seg == (telescopic ? 1 : 0)) {
-            hermite(s.segment(seg), 12 * n, t.coef_jets[seg]);
-            t.segments |= 1u << seg;
-        }
+    with_fixed_size(n_, [&](auto size) {
+        constexpr std::size_t n = decltype(size)::value, nn = n * n;
+        std::size_t at = 0;
+        auto next = [&](auto count, double* dst) {
+            constexpr std::size_t m = decltype(count)::value;
+            hermite_rows<m>(c, a + at, a + w + at, b + at, b + w + at, dst);
+            at += m;
+        };
+        using One = std::integral_constant<std::size_t, 1>;
+        using N = std::integral_constant<std::size_t, n>;
+        using NN = std::integral_constant<std::size_t, nn>;
+        next(One{}, &t.m_e);
+        for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(N{}, v->data());
+        next(NN{}, t.A.data());
+        next(NN{}, t.K2.data());
+        if (s.printed) next(NN{}, t.Cm.data());
+        for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(N{}, v->data());
+        next(std::integral_constant<std::size_t, 3 * n>{}, t.omega_jets);
+        for (int seg = 0; seg < 2; ++seg)
+            if (both_segments || seg == (telescopic ? 1 : 0)) {
+                at = s.segment(seg);
+                next(std::integral_constant<std::size_t, 12 * n>{}, t.coef_jets[seg]);
+                t.segments |= 1u << seg;
+            }
+    });
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {

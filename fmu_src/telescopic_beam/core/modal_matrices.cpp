@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "fixed_size.h"
+
 namespace tb TB_HIDDEN {
 namespace {
 
@@ -120,34 +122,34 @@ SystemTerms of(const StepTerms& t, const LoadCase& lc) {
     return {nullptr, nullptr, t.A, t.K2, t.C_matrix(), t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
 }
 
-// Column j of the step matrix: a_A A + a_K2 K2 [+ a_Cv Cv] + U_J rJ_j + U rP_j.
-// Separate arrays, said so with __restrict (vector registers).
-void step_matrix_column(Eigen::Index n, double a_A, const double* __restrict A, double a_K2,
-                        const double* __restrict K2, const double* __restrict UJ, double rJ,
-                        const double* __restrict U, double rP, double* __restrict out) {
-    for (Eigen::Index i = 0; i < n; ++i) out[i] = a_A * A[i] + a_K2 * K2[i] + UJ[i] * rJ + U[i] * rP;
+// Column j of the step matrix: a_A A + a_K2 K2 + U_J rJ_j + U rP_j, over n
+// entries. Separate arrays, said so with __restrict (vector registers).
+template <int n>
+void step_matrix_column(double a_A, const double* __restrict A, double a_K2, const double* __restrict K2,
+                        const double* __restrict UJ, double rJ, const double* __restrict U, double rP,
+                        double* __restrict out) {
+    for (int i = 0; i < n; ++i) out[i] = a_A * A[i] + a_K2 * K2[i] + UJ[i] * rJ + U[i] * rP;
 }
-void add_column(Eigen::Index n, double a, const double* __restrict X, double* __restrict out) {
-    for (Eigen::Index i = 0; i < n; ++i) out[i] += a * X[i];
+template <int n>
+void add_column(double a, const double* __restrict X, double* __restrict out) {
+    for (int i = 0; i < n; ++i) out[i] += a * X[i];
 }
 
-}  // namespace
-
-void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc, double h,
-                    const Vec& q, const Vec& qd, Mat& A, Vec& rhs) {
-    const SystemTerms st = of(t, lc);
+// newmark_system for n modes known to the compiler.
+template <int n>
+void newmark_system_fixed(const SystemTerms& st, const StepTerms& t, const PointTerms& p, const Motion& mo,
+                          const LoadCase& lc, double h, const double* q, const double* qd, double* A, double* r) {
     const bool printed = lc.formulation == Formulation::printed;
     const double vB = mo.v_B, aB = mo.a_B, vB2 = vB * vB;
     const double w = (printed && p.telescopic) ? mo.v + vB : mo.v;  // as in assemble
     const double mP = lc.m_P, me = t.m_e, zeta2 = 2.0 * lc.zeta;
     const double hc = 0.5 * h, hk = 0.25 * h * h;  // the weights of C and K
-    const Eigen::Index n = t.A.rows();
     // The rank-one rows of assemble (C gets U_J cJ^T + U cP^T, K U_J kJ^T +
     // U kP^T), their dot products with qd and q, and the rows of the step
     // matrix rJ = m_e U_J + h/2 cJ + h^2/4 kJ, rP likewise.
-    double rJ[kMaxModes], rP[kMaxModes];
+    double rJ[n], rP[n];
     double dJ = 0.0, dP = 0.0;  // cJ.qd + kJ.q, cP.qd + kP.q
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i) {
         const double cJ = (2.0 * me * vB) * t.UJ_L[i];
         const double cP = (2.0 * mP) * (vB * p.U_L[i] + w * p.Ux[i]);
         const double kJ = me * (vB2 * t.UJ_LL[i] + aB * t.UJ_L[i]);
@@ -161,32 +163,49 @@ void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, c
     // C = 2 v_B Cv + ..., K = diag(omega^2) + v_B^2 K2 + a_B A + ...; consistent Cv = A.
     const double a_Cv = hc * 2.0 * vB;
     const double a_A = printed ? hk * aB : a_Cv + hk * aB, a_K2 = hk * vB2;
-    A.resize(n, n);
-    rhs = load(st, p, mo, lc);
-    double* r = rhs.data();
-    for (Eigen::Index j = 0; j < n; ++j) {
-        double* col = A.col(j).data();
-        step_matrix_column(n, a_A, t.A.col(j).data(), a_K2, t.K2.col(j).data(), t.UJ.data(), rJ[j], p.U.data(),
-                           rP[j], col);
-        if (printed) add_column(n, a_Cv, st.Cv.col(j).data(), col);
+    const double *Am = t.A.data(), *K2 = t.K2.data(), *Cv = st.Cv.data(), *UJ = t.UJ.data(), *U = p.U.data();
+    for (int j = 0; j < n; ++j) {
+        double* col = A + j * n;
+        step_matrix_column<n>(a_A, Am + j * n, a_K2, K2 + j * n, UJ, rJ[j], U, rP[j], col);
+        if (printed) add_column<n>(a_Cv, Cv + j * n, col);
         const double wj = t.omega[j];
         col[j] += 1.0 + hc * (zeta2 * wj) + hk * (wj * wj);
         // F - C qd - K q, column by column of C and K's matrices.
         const double xA = printed ? aB * q[j] : 2.0 * vB * qd[j] + aB * q[j];
-        add_column(n, -xA, t.A.col(j).data(), r);
-        add_column(n, -vB2 * q[j], t.K2.col(j).data(), r);
-        if (printed) add_column(n, -2.0 * vB * qd[j], st.Cv.col(j).data(), r);
+        add_column<n>(-xA, Am + j * n, r);
+        add_column<n>(-vB2 * q[j], K2 + j * n, r);
+        if (printed) add_column<n>(-2.0 * vB * qd[j], Cv + j * n, r);
         r[j] -= (wj * wj) * q[j] + (zeta2 * wj) * qd[j];
     }
-    for (Eigen::Index i = 0; i < n; ++i) r[i] -= dJ * t.UJ[i] + dP * p.U[i];
+    for (int i = 0; i < n; ++i) r[i] -= dJ * UJ[i] + dP * U[i];
 }
+
+}  // namespace
+
+void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc, double h,
+                    const Vec& q, const Vec& qd, Mat& A, Vec& rhs) {
+    const SystemTerms st = of(t, lc);
+    const Eigen::Index n = t.A.rows();
+    A.resize(n, n);
+    rhs = load(st, p, mo, lc);
+    with_fixed_size(static_cast<int>(n), [&](auto size) {
+        newmark_system_fixed<decltype(size)::value>(st, t, p, mo, lc, h, q.data(), qd.data(), A.data(), rhs.data());
+    });
+}
+
+namespace {
+// Column j of M = I + m_e U_J U_J^T + m_P U U^T, summed as assemble sums it.
+void mass_column(Eigen::Index n, Eigen::Index j, const double* __restrict UJ, double mJ, const double* __restrict U,
+                 double mU, double* __restrict M) {
+    for (Eigen::Index i = 0; i < n; ++i) M[i] = ((i == j) ? 1.0 : 0.0) + UJ[i] * mJ + U[i] * mU;
+}
+}  // namespace
 
 void mass_matrix(const StepTerms& t, const PointTerms& p, double m_P, Mat& M) {
     const Eigen::Index n = t.A.rows();
     M.resize(n, n);
-    const double me = t.m_e;
     for (Eigen::Index j = 0; j < n; ++j)
-        for (Eigen::Index i = 0; i < n; ++i) M(i, j) = (i == j ? 1.0 : 0.0) + t.UJ[i] * (me * t.UJ[j]) + p.U[i] * (m_P * p.U[j]);
+        mass_column(n, j, t.UJ.data(), t.m_e * t.UJ[j], p.U.data(), m_P * p.U[j], M.col(j).data());
 }
 
 void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,
