@@ -16,7 +16,9 @@
 // INIT spans fmi2Instantiate to fmi2ExitInitializationMode (parameters set in
 // between); STEP sums only the fmi2DoStep calls. *_NS is wall (monotonic)
 // time, *_CPU_NS the process CPU time over the same spans: on a shared
-// machine the CPU time is the less disturbed of the two.
+// machine the CPU time is the less disturbed of the two. With
+// STEP_COST_HOLD=1 in the environment a first instance of the same
+// parameters is held alive over all runs: INIT is then a second instance's.
 #include <dlfcn.h>
 #include <time.h>
 
@@ -134,13 +136,12 @@ struct RunTimes {
     std::vector<double> outputs;
 };
 
-RunTimes one_run(const Api& api, const char* guid, const char* resources, const std::vector<Spec>& specs,
-                 double t_end, double h) {
-    fmi2CallbackFunctions callbacks{print_errors, allocate, std::free, nullptr, nullptr};
-    RunTimes r{};
-    long long c0 = cpu_ns();
-    long long t0 = now_ns();
-    fmi2Component c = api.instantiate("bench", fmi2CoSimulation, guid, resources, &callbacks, fmi2False, fmi2False);
+const fmi2CallbackFunctions kCallbacks{print_errors, allocate, std::free, nullptr, nullptr};
+
+// An instance through fmi2ExitInitializationMode with the specs' parameters and inputs.
+fmi2Component initialized(const Api& api, const char* guid, const char* resources, const std::vector<Spec>& specs,
+                          double t_end) {
+    fmi2Component c = api.instantiate("bench", fmi2CoSimulation, guid, resources, &kCallbacks, fmi2False, fmi2False);
     if (c == nullptr) {
         std::fprintf(stderr, "step_cost: fmi2Instantiate failed\n");
         std::exit(3);
@@ -159,6 +160,15 @@ RunTimes one_run(const Api& api, const char* guid, const char* resources, const 
         }
     }
     require(api.exit_init(c), "fmi2ExitInitializationMode");
+    return c;
+}
+
+RunTimes one_run(const Api& api, const char* guid, const char* resources, const std::vector<Spec>& specs,
+                 double t_end, double h) {
+    RunTimes r{};
+    long long c0 = cpu_ns();
+    long long t0 = now_ns();
+    fmi2Component c = initialized(api, guid, resources, specs, t_end);
     r.init_ns = now_ns() - t0;
     r.init_cpu_ns = cpu_ns() - c0;
 
@@ -202,12 +212,21 @@ int main(int argc, char** argv) {
         return 2;
     }
     std::vector<Spec> specs = parse_specs(argc, argv, 7);
+    // STEP_COST_HOLD=1: a first instance of the same parameters stays alive
+    // through all runs, so that each run's instance is a second instance
+    // (docs/performance.md#one-table-per-geometry).
+    const char* hold_env = std::getenv("STEP_COST_HOLD");
+    fmi2Component held = (hold_env && *hold_env == '1') ? initialized(api, argv[2], argv[3], specs, t_end) : nullptr;
     one_run(api, argv[2], argv[3], specs, t_end, h);  // warm-up, not reported
     for (int k = 0; k < reps; ++k) {
         RunTimes r = one_run(api, argv[2], argv[3], specs, t_end, h);
         std::printf("run %d %lld %lld %lld %lld %d", k, r.init_ns, r.init_cpu_ns, r.step_ns, r.step_cpu_ns, r.calls);
         for (double v : r.outputs) std::printf(" %.12g", v);
         std::printf("\n");
+    }
+    if (held != nullptr) {
+        api.terminate(held);
+        api.free_instance(held);
     }
     return 0;
 }

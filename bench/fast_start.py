@@ -1,0 +1,89 @@
+"""Today's FMU against this one, in one run, interleaved round by round
+(docs/performance.md#fast-start-and-fast-step): a second instance's
+initialization at the defaults (a first instance of the same parameters held
+alive), a first instance's, the instructions per internal step (callgrind,
+bench.step_instructions) and the real-time factor at the defaults at 1 ms
+communication steps (bench.default_cost's case).
+
+    .venv/bin/python -m bench.fast_start BEFORE.fmu AFTER.fmu [--rounds 5] [--skip-instructions]
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+from bench import default_cost, native, step_instructions
+from bench.fmu_snapshot import Snapshot
+from bench.machine import BENCH_CORE, load_average
+from bench.stats import show, summarize
+from bench.step_cost import CASE, INPUTS, REPS, _specs
+
+
+def init_round(driver, snapshot, second, reps=REPS):
+    """Initialization [ms, wall] of reps instances at the defaults; second: while a first one lives."""
+    specs = _specs(snapshot, {**CASE, **INPUTS}) + [f"o:{snapshot.value_reference('u_tip')}"]
+    command = ["taskset", "-c", str(BENCH_CORE), driver, snapshot.shared_library, snapshot.guid,
+               snapshot.resources_uri, str(reps), "0.01", "0.01"] + specs
+    env = dict(os.environ, STEP_COST_HOLD="1" if second else "0")
+    done = subprocess.run(command, capture_output=True, text=True, check=True, env=env)
+    return [int(line.split()[2]) * 1e-6 for line in done.stdout.splitlines() if line.startswith("run ")]
+
+
+def measure(paths, rounds=5, instructions=True):
+    """{measure: {path: Summary of the round medians}} and the load averages at start and end."""
+    load0 = load_average()[0]
+    with tempfile.TemporaryDirectory() as work:
+        driver = native.build_step_driver(os.path.join(work, "native"))
+        snaps = [Snapshot(p, os.path.join(work, f"fmu{i}")) for i, p in enumerate(paths)]
+        rounds_of = {key: {p: [] for p in paths} for key in ("second", "first", "rtf")}
+        for k in range(rounds):
+            order = list(zip(paths, snaps)) if k % 2 == 0 else list(reversed(list(zip(paths, snaps))))
+            for path, snap in order:
+                rounds_of["second"][path].append(summarize(init_round(driver, snap, True)).median)
+                rounds_of["first"][path].append(summarize(init_round(driver, snap, False)).median)
+                _, cost = default_cost.one_round(driver, snap)
+                per_ms = summarize(cost[0]).median  # ns of wall per simulated ms
+                rounds_of["rtf"][path].append(1e6 / per_ms)
+        result = {key: {p: summarize(v) for p, v in per.items()} for key, per in rounds_of.items()}
+        if instructions:
+            result["instructions"] = {
+                p: step_instructions.per_step(driver, s, 8, 1.0) for p, s in zip(paths, snaps)}
+    return result, (load0, load_average()[0])
+
+
+def table(result, paths, loads):
+    names = ["today's FMU", "this FMU"]
+    lines = ["| measure | " + " | ".join(names) + " |", "| --- | ---: | ---: |"]
+    rows = [("second instance's initialization at the defaults [ms]", "second", 2),
+            ("first instance's initialization at the defaults [ms]", "first", 1),
+            ("real-time factor at the defaults, 1 ms communication steps", "rtf", 0)]
+    for label, key, digits in rows:
+        lines.append(f"| {label} | " + " | ".join(show(result[key][p], digits) for p in paths) + " |")
+    if "instructions" in result:
+        lines.append("| instructions per internal step, 8 modes, dt = 1 ms, 1 s communication steps (callgrind) | " +
+                     " | ".join(f"{result['instructions'][p]:.0f}" for p in paths) + " |")
+    lines.append("")
+    lines.append(f"Medians of the round medians (min-max over the rounds, n rounds), the FMUs alternated round "
+                 f"by round; load average {loads[0]:.2f} at the start, {loads[1]:.2f} at the end.")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m bench.fast_start", description=__doc__.split("\n\n")[0])
+    parser.add_argument("fmus", nargs=2, help="today's FMU and this one")
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--skip-instructions", action="store_true", help="leave out callgrind (minutes)")
+    a = parser.parse_args(argv)
+    try:
+        result, loads = measure(a.fmus, a.rounds, not a.skip_instructions)
+    except (native.BenchError, subprocess.CalledProcessError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    print(table(result, a.fmus, loads))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
