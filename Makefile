@@ -147,8 +147,10 @@ fuzz: sanitize-build
 	@cat $(CLANG_BUILD)/tests/fuzz/*.summary
 
 # ------------------------------------------------------------------ benchmarks
+# BASELINE_FMU=path: an FMU to compare with in the same run (today's FMU
+# before a change): its numbers beside this one's in bench.md and docs/performance.md.
 bench: fmu
-	$(VENV_PYTHON) -m bench
+	$(VENV_PYTHON) -m bench $(if $(BASELINE_FMU),--baseline $(BASELINE_FMU))
 
 clean:
 	rm -rf $(BUILD)

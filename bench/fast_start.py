@@ -70,6 +70,21 @@ def table(result, paths, loads):
     return "\n".join(lines)
 
 
+BEGIN = "<!-- begin fast start: `make bench BASELINE_FMU=...` writes this part -->"
+END = "<!-- end fast start -->"
+
+
+def render_into(doc, text):
+    """Replaces the part of doc between BEGIN and END with text (atomically)."""
+    from harness.io import write_text
+    with open(doc, encoding="utf-8") as f:
+        page = f.read()
+    if BEGIN not in page or END not in page:
+        raise ValueError(f"{doc} has no fast-start part ({BEGIN} ... {END})")
+    head, rest = page.split(BEGIN, 1)
+    write_text(doc, head + BEGIN + "\n" + text + "\n" + END + rest.split(END, 1)[1])
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m bench.fast_start", description=__doc__.split("\n\n")[0])
     parser.add_argument("fmus", nargs=2, help="today's FMU and this one")

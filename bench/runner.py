@@ -21,7 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-from bench import (fmpy_rtf, history, long_runs, machine, native, reference_ratio, step_cost,  # noqa: E402
+from bench import (fast_start, fmpy_rtf, history, long_runs, machine, native, reference_ratio, step_cost,  # noqa: E402
                    sweep_scaling, table_time)
 from harness.io import write_text  # noqa: E402
 from bench.fmu_snapshot import Snapshot  # noqa: E402
@@ -38,6 +38,10 @@ def main(argv=None):
     parser.add_argument("--doc", default=os.path.join(ROOT, history.PERFORMANCE_DOC),
                         help="the page whose bench-history part is rewritten (default docs/performance.md)")
     parser.add_argument("--skip-sweep", action="store_true", help="leave out the sweep scaling (needs 2 cores)")
+    parser.add_argument("--baseline", default=None,
+                        help="an FMU to compare with in the same run (today's FMU before a change): a second "
+                             "instance's initialization, the instructions per internal step and the real-time "
+                             "factor at the defaults, each beside it, in bench.md and docs/performance.md")
     parser.add_argument("--skip-long-runs", action="store_true",
                         help="leave out the 12 h and 3 h runs of the FMU's clock (minutes)")
     a = parser.parse_args(argv)
@@ -83,6 +87,12 @@ def main(argv=None):
             section("hours-long runs with the master's points", "long_runs",
                     lambda: long_runs.measure_all(snapshot, os.path.join(work, "native")))
 
+        if a.baseline:
+            def compared():
+                result, loads = fast_start.measure([a.baseline, snapshot.fmu])
+                return fast_start.table(result, [a.baseline, snapshot.fmu], loads)
+            section("against the baseline FMU", "fast_start", compared)
+
         load_end = machine.load_average()
         try:
             past = history.append(a.history, history.row_of(info, results, started, load_end[0]))
@@ -92,6 +102,10 @@ def main(argv=None):
         text = render(info, results, failures, started, time.perf_counter() - began, load_start, load_end)
         text += "\n" + "\n".join(history.table_lines(past, root=ROOT, last=12,
                                                       heading="## The last runs, this one last"))
+    if "fast_start" in results:
+        stamp = f"`make bench` of {started} UTC, commit {info['commit']}, {info['cpu']}, {info['cores']} cores:"
+        text += "\n\n## Against the baseline FMU\n\n" + results["fast_start"] + "\n"
+        fast_start.render_into(a.doc, stamp + "\n\n" + results["fast_start"])
     write_text(a.out, text)
     history.render_into(a.doc, past, ROOT)
     print(a.out)
