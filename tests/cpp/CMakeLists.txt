@@ -16,7 +16,8 @@ add_executable(core_tests
   test_basis_orders.cpp
   test_base_coupling.cpp
   test_axial_load.cpp
-  test_table_sharing.cpp)
+  test_table_sharing.cpp
+  test_step_terms.cpp)
 target_link_libraries(core_tests PRIVATE tb_core GTest::gtest_main Threads::Threads)
 tb_strict(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
