@@ -21,6 +21,7 @@ void BasisSource::update(double L2e) {
         terms_ = length_terms(b_, L2_, basis_);
     }
     valid_ = true;
+    step_valid_ = false;  // the direct path's step terms point into terms_
 }
 
 const StepTerms& BasisSource::step_terms(double L2e, bool telescopic, bool both_segments) {

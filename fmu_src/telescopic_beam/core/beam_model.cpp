@@ -67,7 +67,11 @@ struct BeamModel::Impl {
     const StepTerms& step_terms(double L2e, double x) { return source.step_terms(L2e, x > p.L1); }
 
     // K_bend = diag(omega^2): the modes are K_bend-orthonormal (docs/model.md#galerkin).
-    static Mat bending_stiffness(const StepTerms& t) { return t.omega.array().square().matrix().asDiagonal(); }
+    // The direct path keeps the quadrature's K_bend (step_terms.h).
+    static Mat bending_stiffness(const StepTerms& t) {
+        if (t.Kb != nullptr) return *t.Kb;
+        return t.omega.array().square().matrix().asDiagonal();
+    }
 
     void assemble_at(const DriveState& d, double aB, double a_mass, const BaseMotion& b) {
         const StepTerms& st = step_terms(d.L2e, d.x_P);

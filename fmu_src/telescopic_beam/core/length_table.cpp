@@ -477,6 +477,7 @@ void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments,
     // part's size known to the compiler.
     size_step_terms(s, L2e, t);
     t.segments = 0;
+    t.Mb = t.Kb = nullptr;
     with_fixed_size(n_, [&](auto size) {
         constexpr std::size_t n = decltype(size)::value, nn = n * n;
         std::size_t at = 0;

@@ -119,7 +119,7 @@ SystemTerms of(const LengthTerms& t, const Combined& c) {
 SystemTerms of(const StepTerms& t, const LoadCase& lc) {
     if (t.printed != (lc.formulation == Formulation::printed))
         throw std::logic_error("step terms combined for another formulation");
-    return {nullptr, nullptr, t.A, t.K2, t.C_matrix(), t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
+    return {t.Mb, t.Kb, t.A, t.K2, t.C_matrix(), t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
 }
 
 // Column j of the step matrix: a_A A + a_K2 K2 + U_J rJ_j + U rP_j, over n
@@ -169,13 +169,24 @@ void newmark_system_fixed(const SystemTerms& st, const StepTerms& t, const Point
         step_matrix_column<n>(a_A, Am + j * n, a_K2, K2 + j * n, UJ, rJ[j], U, rP[j], col);
         if (printed) add_column<n>(a_Cv, Cv + j * n, col);
         const double wj = t.omega[j];
-        col[j] += 1.0 + hc * (zeta2 * wj) + hk * (wj * wj);
+        if (st.Mb != nullptr) {
+            add_column<n>(1.0, st.Mb->col(j).data(), col);
+            add_column<n>(hk, st.Kb->col(j).data(), col);
+            col[j] += hc * (zeta2 * wj);
+        } else {
+            col[j] += 1.0 + hc * (zeta2 * wj) + hk * (wj * wj);
+        }
         // F - C qd - K q, column by column of C and K's matrices.
         const double xA = printed ? aB * q[j] : 2.0 * vB * qd[j] + aB * q[j];
         add_column<n>(-xA, Am + j * n, r);
         add_column<n>(-vB2 * q[j], K2 + j * n, r);
         if (printed) add_column<n>(-2.0 * vB * qd[j], Cv + j * n, r);
-        r[j] -= (wj * wj) * q[j] + (zeta2 * wj) * qd[j];
+        if (st.Kb != nullptr) {
+            add_column<n>(-q[j], st.Kb->col(j).data(), r);
+            r[j] -= (zeta2 * wj) * qd[j];
+        } else {
+            r[j] -= (wj * wj) * q[j] + (zeta2 * wj) * qd[j];
+        }
     }
     for (int i = 0; i < n; ++i) r[i] -= dJ * UJ[i] + dP * U[i];
 }
@@ -203,6 +214,12 @@ void mass_column(Eigen::Index n, Eigen::Index j, const double* __restrict UJ, do
 
 void mass_matrix(const StepTerms& t, const PointTerms& p, double m_P, Mat& M) {
     const Eigen::Index n = t.A.rows();
+    if (t.Mb != nullptr) {
+        M = *t.Mb;
+        for (Eigen::Index j = 0; j < n; ++j)
+            for (Eigen::Index i = 0; i < n; ++i) M(i, j) = M(i, j) + t.UJ[i] * (t.m_e * t.UJ[j]) + p.U[i] * (m_P * p.U[j]);
+        return;
+    }
     M.resize(n, n);
     for (Eigen::Index j = 0; j < n; ++j)
         mass_column(n, j, t.UJ.data(), t.m_e * t.UJ[j], p.U.data(), m_P * p.U[j], M.col(j).data());

@@ -95,6 +95,7 @@ void unpack_step_terms(const double* r, const StepLayout& s, double L2e, StepTer
         r += 12 * n;
     }
     t.segments = 3u;
+    t.Mb = t.Kb = nullptr;
 }
 
 void step_terms_of(const BasisAtLength& basis, const LengthTerms& terms, Formulation f, StepTerms& t) {
@@ -103,6 +104,8 @@ void step_terms_of(const BasisAtLength& basis, const LengthTerms& terms, Formula
     double rows[kMaxStepWidth];
     step_rows(full.data(), layout, rows);
     unpack_step_terms(rows, layout, basis.L2e, t);
+    t.Mb = &terms.Mb;
+    t.Kb = &terms.Kb;
 }
 
 void point_terms(const BeamSegments& b, const StepTerms& t, double x, PointTerms& p) {

@@ -35,6 +35,10 @@ struct StepTerms {
     double omega_jets[3 * kMaxModes] = {};
     double coef_jets[2][12 * kMaxModes] = {};
     unsigned segments = 0;  // bit s: segment s filled
+    // The direct path (no table) keeps the quadrature's M_b and K_b, which
+    // are I and diag(omega^2) to 1e-12 only; null: exactly those (the table's).
+    const Mat* Mb = nullptr;
+    const Mat* Kb = nullptr;
 
     // C's matrix of v_B (over 2 v_B).
     const Mat& C_matrix() const { return printed ? Cm : A; }
