@@ -13,6 +13,7 @@ still run, and the exit status is 1.
 import argparse
 import datetime
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -89,7 +90,10 @@ def main(argv=None):
 
         if a.baseline:
             def compared():
-                result, loads = fast_start.measure([a.baseline, snapshot.fmu])
+                try:
+                    result, loads = fast_start.measure([a.baseline, snapshot.fmu])
+                except subprocess.CalledProcessError as exc:
+                    raise BenchError(f"the step-cost driver failed: {exc.stderr.strip()[-300:]}") from None
                 return fast_start.table(result, [a.baseline, snapshot.fmu], loads)
             section("against the baseline FMU", "fast_start", compared)
 
