@@ -1,6 +1,7 @@
 #include "hidden_symbols.h"
 #include "length_table.h"
 
+#include "fixed_size.h"
 #include "modal_matrices.h"
 
 #include <algorithm>
@@ -141,8 +142,10 @@ void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis
     finish_terms(n, L2e, t);
 }
 
-LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max)
-    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)) {
+LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max,
+                         Formulation formulation)
+    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)),
+      step_layout_{n_modes, formulation == Formulation::printed} {
     // March the panels up the range. Each panel is judged by the estimate of
     // its interpolation error (estimate_error: no extra mode solves) and the
     // next width is predicted from it: measured, the error of a 16-node panel
@@ -207,6 +210,7 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         grid_error_ = *std::max_element(error.begin(), error.end());
         if (grid_error_ < kGridTolerance) {
             build_load_grid();
+            build_step_grid();
             return;
         }
         for (std::size_t p = 0; p < h.size(); ++p)
@@ -280,6 +284,8 @@ void LengthTable::drop_grid() {
     grid_.shrink_to_fit();
     load_grid_.clear();
     load_grid_.shrink_to_fit();
+    step_grid_.clear();
+    step_grid_.shrink_to_fit();
     grid_panels_.clear();
     grid_error_ = 0.0;
 }
@@ -348,6 +354,16 @@ void LengthTable::build_load_grid() {
         G.topRows(lw).noalias() = F * W;
         G.bottomRows(lw).noalias() = (F * D1.transpose()) * W;
     }
+}
+
+void LengthTable::build_step_grid() {
+    // Row by row the step rows of the grid's values and of its derivatives:
+    // the map is linear, so their Hermite interpolant is the step rows of the
+    // grid's interpolant, to rounding. The cap above is the grid's; these
+    // rows (0.7 of the grid's at 8 modes) come on top of it.
+    const std::size_t w = step_layout_.width(), rows = grid_.size() / width_;
+    step_grid_.resize(rows * w);
+    for (std::size_t r = 0; r < rows; ++r) step_rows(grid_.data() + r * width_, step_layout_, step_grid_.data() + r * w);
 }
 
 LengthTable::HermiteCell LengthTable::hermite_cell(const GridPanel& g, double L2e) {
@@ -428,6 +444,65 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
         at += sp.size;
     }
     finish_terms(n_, L2e, terms);
+}
+
+namespace {
+// dst = h00 fa + h10 da + h01 fb + h11 db: the table and the terms never
+// overlap, said so as parameters, the loop runs on vector registers.
+template <std::size_t size, class Cell>
+void hermite_rows(const Cell& c, const double* __restrict fa, const double* __restrict da,
+                  const double* __restrict fb, const double* __restrict db, double* __restrict dst) {
+    const double h00 = c.h00, h10 = c.h10, h01 = c.h01, h11 = c.h11;
+    for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
+}
+}  // namespace
+
+void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& t) const {
+    const StepLayout& s = step_layout_;
+    if (step_grid_.empty()) {
+        const std::size_t p = panel_of(L2e);
+        const double L = std::min(std::max(L2e, lo_[p]), hi_[p]);
+        double flat[kMaxWidth], rows[kMaxStepWidth];
+        interpolate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, flat);
+        step_rows(flat, s, rows);
+        unpack_step_terms(rows, s, L, t);
+        return;
+    }
+    const GridPanel& g = grid_panels_[panel_of(L2e)];
+    const HermiteCell c = hermite_cell(g, L2e);
+    const std::size_t w = s.width();
+    const double* a = step_grid_.data() + g.offset / width_ * w + c.k * 2 * w;
+    const double* b = a + 2 * w;
+    // Straight into the terms, in the layout's order (step_terms.h), each
+    // part's size known to the compiler.
+    size_step_terms(s, L2e, t);
+    t.segments = 0;
+    t.Mb = t.Kb = nullptr;
+    with_fixed_size(n_, [&](auto size) {
+        constexpr std::size_t n = decltype(size)::value, nn = n * n;
+        std::size_t at = 0;
+        auto next = [&](auto count, double* dst) {
+            constexpr std::size_t m = decltype(count)::value;
+            hermite_rows<m>(c, a + at, a + w + at, b + at, b + w + at, dst);
+            at += m;
+        };
+        using One = std::integral_constant<std::size_t, 1>;
+        using N = std::integral_constant<std::size_t, n>;
+        using NN = std::integral_constant<std::size_t, nn>;
+        next(One{}, &t.m_e);
+        for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(N{}, v->data());
+        next(NN{}, t.A.data());
+        next(NN{}, t.K2.data());
+        if (s.printed) next(NN{}, t.Cm.data());
+        for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(N{}, v->data());
+        next(std::integral_constant<std::size_t, 3 * n>{}, t.omega_jets);
+        for (int seg = 0; seg < 2; ++seg)
+            if (both_segments || seg == (telescopic ? 1 : 0)) {
+                at = s.segment(seg);
+                next(std::integral_constant<std::size_t, 12 * n>{}, t.coef_jets[seg]);
+                t.segments |= 1u << seg;
+            }
+    });
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
