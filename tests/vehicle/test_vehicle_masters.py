@@ -18,7 +18,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import BUILD, _run, build_lock
+from conftest import BUILD
 
 SSP = BUILD / "InspectionVehicle.ssp"
 CONTAINER = BUILD / "InspectionVehicle.fmu"
@@ -32,9 +32,8 @@ TRUCK = {"m_c": 26000.0, "k": 1.2e6, "b": 1.25, "e": 0.5, "h": 1.2, "g": 9.81}
 
 @pytest.fixture(scope="module")
 def system(fmu_path):
-    """What `make fmu` builds (the target fmus): the FMUs, the SSP, the per-case packages, the container."""
-    with build_lock():
-        _run(["cmake", "--build", str(BUILD), "--target", "fmus", "-j", "2"])
+    """build/InspectionVehicle.ssp: fmu_path builds the target fmus, which makes the vehicle system too
+    (the SSP, the per-case packages, the container), as `make fmu` does."""
     return str(SSP)
 
 

@@ -12,7 +12,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import BUILD, _run, build_lock
+from conftest import BUILD
 
 SSP = BUILD / "InspectionVehicle.ssp"
 CONTAINER = BUILD / "InspectionVehicle.fmu"
@@ -25,8 +25,8 @@ RTOL = 1e-9
 
 @pytest.fixture(scope="module")
 def system(fmu_path):
-    with build_lock():
-        _run(["cmake", "--build", str(BUILD), "--target", "vehicle_system", "-j", "2"])
+    """build/InspectionVehicle.ssp: fmu_path builds the target fmus, which makes the vehicle system too
+    (the SSP, the per-case packages, the container), as `make fmu` does."""
     return str(SSP)
 
 
