@@ -44,21 +44,19 @@ class FrequencyLookup:
             raise HarnessError(f"FMU cannot give f1 at L2e = {L2e:g} m, x_P = {x_P:g} m: {detail}") from None
 
     def _initialize_and_read(self, L2e, x_P):
-        from fmpy.simulation import apply_start_values
         md = self.fmu.model_description
         if self.instance is None:
             self.instance = instantiate(self.fmu.unzipdir, md, self.messages)
         else:
             self.instance.reset()
-        inst = self.instance
+        session = self.instance
         values = dict(self.overrides)
         values.update({"L2e0": L2e, "xP0": x_P})
-        apply_start_values(inst, md, values)  # parameters: before initialization
-        inst.setupExperiment(startTime=0.0)
-        inst.enterInitializationMode()
-        inst.exitInitializationMode()
-        f1 = inst.getReal([next(v.valueReference for v in md.modelVariables if v.name == "f1")])[0]
-        inst.terminate()
+        session.set(**values)  # parameters: before initialization
+        session.enter_initialization(start=0.0)
+        session.exit_initialization()
+        f1 = session.real("f1")
+        session.terminate()
         return float(f1)
 
     def close(self):
