@@ -1,7 +1,7 @@
 """Files written so that a reader never sees half of one: each goes to a
 temporary name in the target directory and is renamed over the target
 (os.replace is atomic on one file system), so an interrupted run leaves the
-previous file intact.
+previous file intact. Every file is readable by all (0644).
 
 CSVs follow the layout of fmpy.util.write_csv (quoted column names, time
 first, one row per sample) with Booleans written as 0/1, so that fmpy's own
@@ -27,6 +27,7 @@ def atomic_path(path, suffix=""):
     os.close(fd)
     try:
         yield tmp
+        os.chmod(tmp, 0o644)  # mkstemp makes it 0600: the results are for everyone to read
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):

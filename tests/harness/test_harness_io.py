@@ -68,3 +68,14 @@ def test_write_creates_the_directory(tmp_path):
     path = tmp_path / "a" / "b.csv"
     write_csv(path, _series(2))
     assert path.is_file()
+
+
+def test_written_files_are_readable_by_all(tmp_path):
+    """mkstemp's temporary is 0600; what the harness leaves behind is 0644, whatever wrote into it."""
+    write_csv(tmp_path / "case.csv", _series(2))
+    write_text(tmp_path / "report.md", "text\n")
+    with atomic_path(tmp_path / "figure.png") as tmp:
+        with open(tmp, "wb") as f:
+            f.write(b"\x89PNG")
+    for name in ("case.csv", "report.md", "figure.png"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o644, name
