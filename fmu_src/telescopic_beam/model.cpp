@@ -117,11 +117,10 @@ struct StateWriter {
     ByteWriter& w;
     void operator()(double x, const char*) const { w.f64(x); }
     void operator()(bool b, const char*) const { w.boolean(b); }
-    void operator()(const std::vector<double>& q, const std::vector<double>& qd,
-                    const std::vector<double>& qdd) const {
+    void operator()(const tb::Vec& q, const tb::Vec& qd, const tb::Vec& qdd) const {
         w.u32(static_cast<std::uint32_t>(q.size()));
-        for (const std::vector<double>* v : {&q, &qd, &qdd})
-            for (double x : *v) w.f64(x);
+        for (const tb::Vec* v : {&q, &qd, &qdd})
+            for (Eigen::Index i = 0; i < v->size(); ++i) w.f64((*v)[i]);
     }
 };
 
@@ -133,16 +132,16 @@ struct StateReader {
         if (r.ok() && !std::isfinite(x)) r.fail(std::string(what) + " is not finite");
     }
     void operator()(bool& b, const char*) const { b = r.boolean(); }
-    void operator()(std::vector<double>& q, std::vector<double>& qd, std::vector<double>& qdd) const {
+    void operator()(tb::Vec& q, tb::Vec& qd, tb::Vec& qdd) const {
         const std::uint32_t n = r.u32();
-        if (r.ok() && n != static_cast<std::uint32_t>(n_modes)) {
+        if (n != static_cast<std::uint32_t>(n_modes)) {  // also after an earlier error: a Vec holds at most kMaxModes
             r.fail("the state has " + std::to_string(n) + " modal coordinates, its n_modes is " +
                    std::to_string(n_modes));
             return;
         }
-        for (std::vector<double>* v : {&q, &qd, &qdd}) {
-            v->assign(n, 0.0);
-            for (double& x : *v) (*this)(x, "a modal coordinate");
+        for (tb::Vec* v : {&q, &qd, &qdd}) {
+            v->setZero(n);
+            for (Eigen::Index i = 0; i < v->size(); ++i) (*this)((*v)[i], "a modal coordinate");
         }
     }
 };
@@ -152,10 +151,11 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
     if (!r.ok()) return;
     // The same ranges as tb::BeamModel::restore, checked here already so that
     // fmi2DeSerializeFMUstate rejects such bytes instead of fmi2SetFMUstate.
-    if (!(s.L2e >= p.L2e_min && s.L2e <= p.L2e_max()))
-        r.fail("L2e = " + std::to_string(s.L2e) + " is outside [L2e_min, L2e_max]");
-    else if (!(s.x_P >= 0.0 && s.x_P <= p.L1 + s.L2e))
-        r.fail("x_P = " + std::to_string(s.x_P) + " is off the boom");
+    const tb::DriveState& d = s.drive;
+    if (!(d.L2e >= p.L2e_min && d.L2e <= p.L2e_max()))
+        r.fail("L2e = " + std::to_string(d.L2e) + " is outside [L2e_min, L2e_max]");
+    else if (!(d.x_P >= 0.0 && d.x_P <= p.L1 + d.L2e))
+        r.fail("x_P = " + std::to_string(d.x_P) + " is off the boom");
     else if (!(s.axial.span >= 0.0))
         r.fail("the axial outputs' interval = " + std::to_string(s.axial.span) + " s is negative (allowed >= 0)");
 }

@@ -78,15 +78,17 @@ struct Momentum {
 Momentum momentum(const Parameters& prm, const IntegratorState& s) {
     const BeamSegments seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2};
     const int n = prm.n_modes;
-    const BasisAtLength basis = basis_at_length(seg, s.L2e, n);
+    const DriveState& d = s.drive;
+    const Vec &q = s.nm.q, &qd = s.nm.qd;
+    const BasisAtLength basis = basis_at_length(seg, d.L2e, n);
     // u_t + w u' at x on the constant beam's or the telescopic beam's shape.
     auto velocity = [&](double x, bool tele, double w) {
         double V = 0.0;
         for (int i = 0; i < n; ++i) {
             const ModeJet& md = basis.modes[i];
             Jet f[2];
-            shape_derivatives<Jet>(seg, md.omega, md.coef, Jet(s.L2e, 1.0, 0.0), Jet(x), tele, 2, f);
-            V += f[0].v * s.qd[i] + (s.v_B * f[0].d + w * f[1].v) * s.q[i];
+            shape_derivatives<Jet>(seg, md.omega, md.coef, Jet(d.L2e, 1.0, 0.0), Jet(x), tele, 2, f);
+            V += f[0].v * qd[i] + (d.v_B * f[0].d + w * f[1].v) * q[i];
         }
         return V;
     };
@@ -103,14 +105,14 @@ Momentum momentum(const Parameters& prm, const IntegratorState& s) {
             m.flux += w * V;
         }
     };
-    const double a = prm.L1 - prm.L2 + s.L2e;
+    const double a = prm.L1 - prm.L2 + d.L2e;
     simpson(0.0, prm.L1, false, prm.rhoA1, 0.0);
-    if (a < prm.L1) simpson(a, prm.L1, false, prm.rhoA2, s.v_B);  // the overlap rides on the constant beam
-    simpson(prm.L1, prm.L1 + s.L2e, true, prm.rhoA2, s.v_B);
-    const double VP = velocity(s.x_P, s.x_P > prm.L1, s.v);
+    if (a < prm.L1) simpson(a, prm.L1, false, prm.rhoA2, d.v_B);  // the overlap rides on the constant beam
+    simpson(prm.L1, prm.L1 + d.L2e, true, prm.rhoA2, d.v_B);
+    const double VP = velocity(d.x_P, d.x_P > prm.L1, d.v);
     m.p += prm.m_P * VP;
-    m.h += prm.m_P * s.x_P * VP;
-    m.flux += prm.m_P * s.v * VP;
+    m.h += prm.m_P * d.x_P * VP;
+    m.flux += prm.m_P * d.v * VP;
     return m;
 }
 
@@ -238,8 +240,8 @@ TEST(BaseCoupling, ForceSummationConvergesFasterInTheModesThanTheRootCurvature) 
         for (int k = 0; k < 120; ++k) m.advance(0.01, in);
         const BeamSegments seg{p.L1, p.rhoA1, p.EI1, p.rhoA2, p.EI2};
         const IntegratorState s = m.state();
-        const PointTerms root = point_terms(seg, basis_at_length(seg, s.L2e, n), 0.0);
-        bending = -p.EI1 * root.Uxx.dot(Eigen::Map<const Vec>(s.q.data(), n));
+        const PointTerms root = point_terms(seg, basis_at_length(seg, s.drive.L2e, n), 0.0);
+        bending = -p.EI1 * root.Uxx.dot(s.nm.q);
         M_root = m.outputs().M_root;
     };
     // Measured, relative to the reference: force summation 5.4e-6, 2.8e-6,

@@ -19,20 +19,18 @@ TEST(Integrator, ConservesEnergyOfFreeVibration) {
     BeamModel m(p);
     IntegratorState s = m.state();
     for (int i = 0; i < p.n_modes; ++i) {
-        s.q[i] = 0.01 / (i + 1);
-        s.qd[i] = 0.02 * (i % 2 ? -1 : 1);
+        s.nm.q[i] = 0.01 / (i + 1);
+        s.nm.qd[i] = 0.02 * (i % 2 ? -1 : 1);
     }
     // Consistent initial acceleration: M q'' = -K q.
     const BeamSegments seg{p.L1, p.rhoA1, p.EI1, p.rhoA2, p.EI2};
     BasisSource src(seg, p.L2, p.n_modes, false, p.L2e_min, p.L2e_max());
     ModalSystem sys;
     assemble_system(src.terms(p.L2e0), point_terms(seg, src.basis(p.L2e0), p.xP0), Motion{}, LoadCase{p.m_P, 0, 0, p.formulation}, sys);
-    const Vec q = Eigen::Map<Vec>(s.q.data(), p.n_modes);
-    const Vec qdd = sys.M.ldlt().solve(-sys.K * q);
-    for (int i = 0; i < p.n_modes; ++i) s.qdd[i] = qdd[i];
+    s.nm.qdd = sys.M.ldlt().solve(-sys.K * s.nm.q);
     ASSERT_EQ(m.restore(s), "");
     auto energy = [&](const IntegratorState& st) {
-        const Vec a = Eigen::Map<const Vec>(st.q.data(), p.n_modes), b = Eigen::Map<const Vec>(st.qd.data(), p.n_modes);
+        const Vec &a = st.nm.q, &b = st.nm.qd;
         return 0.5 * b.dot(sys.M * b) + 0.5 * a.dot(sys.K * a);
     };
     const double e0 = energy(m.state());
@@ -215,10 +213,10 @@ TEST(Integrator, RunFromAnEpochStartTimeIsTheRunFromZero) {
         b.advance_from(epoch + k * h, h, in);
     }
     const IntegratorState sa = a.state(), sb = b.state();
-    EXPECT_EQ(sa.q, sb.q);
-    EXPECT_EQ(sa.qd, sb.qd);
-    EXPECT_EQ(sa.L2e, sb.L2e);
-    EXPECT_EQ(sa.x_P, sb.x_P);
+    EXPECT_EQ(sa.nm.q, sb.nm.q);
+    EXPECT_EQ(sa.nm.qd, sb.nm.qd);
+    EXPECT_EQ(sa.drive.L2e, sb.drive.L2e);
+    EXPECT_EQ(sa.drive.x_P, sb.drive.x_P);
     EXPECT_EQ(a.outputs().u_tip, b.outputs().u_tip);
     EXPECT_EQ(b.time(), epoch + 39 * h + h);  // the last point plus the step
 }

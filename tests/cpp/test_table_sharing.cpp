@@ -46,7 +46,7 @@ std::vector<double> run(BeamModel& m) {
                                    o.F_root, o.M_root, o.N_root, o.F_drive_P, o.F_drive_B});
     }
     const IntegratorState s = m.state();
-    for (const std::vector<double>* v : {&s.q, &s.qd, &s.qdd}) trace.insert(trace.end(), v->begin(), v->end());
+    for (const Vec* v : {&s.nm.q, &s.nm.qd, &s.nm.qdd}) trace.insert(trace.end(), v->data(), v->data() + v->size());
     return trace;
 }
 

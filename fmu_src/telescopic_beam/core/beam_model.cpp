@@ -25,22 +25,17 @@ void append(std::string& text, const Parts&... parts) {
 }
 }  // namespace
 
-struct BeamModel::Impl {
+// The integrator state (time, drive, nm, base, ...) is the IntegratorState
+// base, so that state() is a copy of it and restore() an assignment; the
+// members below are the parameters, what is built from them, and what
+// follows from the state.
+struct BeamModel::Impl : IntegratorState {
     Parameters p;
     BeamSegments seg;
     DriveLimits lim;
     LoadCase load;
     BasisSource source;
 
-    double t = 0.0;
-    DriveState drive;
-    NewmarkState nm;
-    DriveInputs last_inputs;
-    double a_B = 0.0;  // extension acceleration of the last internal step (for a_tip)
-    double a = 0.0;    // ground acceleration of the mass of the last internal step (for the loads)
-    double a_P = 0.0;  // slope of v_P of the last internal step (for the drive forces)
-    BaseMotion base;   // the base's motion applied at t
-    AxialImpulse axial;  // since the outputs were last evaluated: N_root, F_drive_P, F_drive_B are its means
     ModalSystem sys;
     PointTerms point;  // at the mass, of the last assembly
     Outputs out;
@@ -238,12 +233,8 @@ struct BeamModel::Impl {
     StepReport advance(double tc, double h, const DriveInputs& given, InputUpdate* update) {
         DriveInputs in = given;
         StepReport rep;
-        const DriveState drive0 = drive;
-        const NewmarkState nm0 = nm;
-        const double aB0 = a_B, a0 = a, aP0 = a_P, t0 = t;
-        const BaseMotion base0 = base;
+        const IntegratorState state0 = *this;  // kept if the step turns non-finite
         const Outputs out0 = out;
-        const AxialImpulse axial0 = axial;
         axial = AxialImpulse{};  // the outputs were evaluated at tc
         const long n_steps = std::max(1L, static_cast<long>(std::ceil(h / p.dt - 1e-9)));
         std::string msg;
@@ -278,15 +269,8 @@ struct BeamModel::Impl {
             base = b;
             newmark_at(drive, ds.a_B, ds.a, base, hk);
             if (!state_is_finite()) {
-                drive = drive0;
-                nm = nm0;
-                a_B = aB0;
-                a = a0;
-                a_P = aP0;
-                base = base0;
-                t = t0;
+                static_cast<IntegratorState&>(*this) = state0;
                 out = out0;
-                axial = axial0;
                 assemble_at(drive, a_B, a, base);  // point terms, M and F of the kept state
                 rep.ok = false;
                 rep.message = "the modal state became non-finite at t = " + std::to_string(t_next) +
@@ -296,13 +280,13 @@ struct BeamModel::Impl {
             axial.add(axial_loads_now(), hk);
             tau_prev = tau_next;
             if (update != nullptr && k < n_steps - 1 && update->wants_outputs()) {
-                t = t_next;
+                time = t_next;
                 update_outputs();
                 axial = AxialImpulse{};
                 update->step_finished(t_next);
             }
         }
-        t = tc + h;
+        time = tc + h;
         last_inputs = in;
         update_outputs();
         rep.message = msg;
@@ -324,14 +308,14 @@ const Parameters& checked(const Parameters& p) {
 
 BeamModel::BeamModel(const Parameters& p, const DriveInputs& initial_inputs, double start_time)
     : impl_(std::make_unique<Impl>(checked(p))) {
-    impl_->t = start_time;
+    impl_->time = start_time;
     impl_->initialize(initial_inputs);
 }
 
 BeamModel::~BeamModel() = default;
 
 StepReport BeamModel::advance(double h, const DriveInputs& inputs, InputUpdate* update) {
-    return impl_->advance(impl_->t, h, inputs, update);
+    return impl_->advance(impl_->time, h, inputs, update);
 }
 
 StepReport BeamModel::advance_from(double t_from, double h, const DriveInputs& inputs, InputUpdate* update) {
@@ -354,62 +338,22 @@ void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
 }
 const Outputs& BeamModel::outputs() const { return impl_->out; }
 const Parameters& BeamModel::parameters() const { return impl_->p; }
-double BeamModel::time() const { return impl_->t; }
+double BeamModel::time() const { return impl_->time; }
 
-namespace {
-
-template <class T>
-void copy_field(T& to, const T& from) {
-    to = from;
-}
-void copy_field(std::vector<double>& to, const Vec& from) { to.assign(from.data(), from.data() + from.size()); }
-void copy_field(Vec& to, const std::vector<double>& from) {
-    to = Eigen::Map<const Vec>(from.data(), static_cast<Eigen::Index>(from.size()));
-}
-
-}  // namespace
-
-// The model's own fields against IntegratorState's, once: copy(model's, state's)
-// for each; state() copies one way, restore() the other.
-template <class Model, class State, class Copy>
-void BeamModel::pair_state_fields(Model& m, State& s, Copy&& copy) {
-    copy(m.t, s.time);
-    copy(m.drive.L2e, s.L2e);
-    copy(m.drive.x_P, s.x_P);
-    copy(m.drive.v_B, s.v_B);
-    copy(m.drive.v_P, s.v_P);
-    copy(m.drive.v, s.v);
-    copy(m.a_B, s.a_B);
-    copy(m.a, s.a);
-    copy(m.a_P, s.a_P);
-    copy(m.base, s.base);
-    copy(m.nm.q, s.q);
-    copy(m.nm.qd, s.qd);
-    copy(m.nm.qdd, s.qdd);
-    copy(m.last_inputs, s.last_inputs);
-    copy(m.axial, s.axial);
-    copy(m.drive.extension_stopped, s.extension_stopped);
-    copy(m.drive.mass_stopped, s.mass_stopped);
-}
-
-IntegratorState BeamModel::state() const {
-    IntegratorState s;
-    pair_state_fields(*impl_, s, [](const auto& model, auto& state) { copy_field(state, model); });
-    return s;
-}
+IntegratorState BeamModel::state() const { return *impl_; }
 
 std::string BeamModel::restore(const IntegratorState& s) {
     Impl& m = *impl_;
-    const std::size_t n = static_cast<std::size_t>(m.p.n_modes);
-    if (s.q.size() != n || s.qd.size() != n || s.qdd.size() != n)
-        return "state has " + std::to_string(s.q.size()) + " modes, this instance has n_modes = " +
+    const Eigen::Index n = m.p.n_modes;
+    if (s.nm.q.size() != n || s.nm.qd.size() != n || s.nm.qdd.size() != n)
+        return "state has " + std::to_string(s.nm.q.size()) + " modes, this instance has n_modes = " +
                std::to_string(n);
-    const double L2e_max = m.p.L2e_max();
-    if (!(std::isfinite(s.L2e) && s.L2e >= m.p.L2e_min && s.L2e <= L2e_max))
-        return "state L2e = " + std::to_string(s.L2e) + " is out of range [" + std::to_string(m.p.L2e_min) + ", " +
+    const double L2e = s.drive.L2e, x_P = s.drive.x_P, L2e_max = m.p.L2e_max();
+    if (!(std::isfinite(L2e) && L2e >= m.p.L2e_min && L2e <= L2e_max))
+        return "state L2e = " + std::to_string(L2e) + " is out of range [" + std::to_string(m.p.L2e_min) + ", " +
                std::to_string(L2e_max) + "]";
-    if (!(std::isfinite(s.x_P) && s.x_P >= 0.0 && s.x_P <= m.p.L1 + s.L2e))
-        return "state x_P = " + std::to_string(s.x_P) + " is off the boom [0, " + std::to_string(m.p.L1 + s.L2e) + "]";
+    if (!(std::isfinite(x_P) && x_P >= 0.0 && x_P <= m.p.L1 + L2e))
+        return "state x_P = " + std::to_string(x_P) + " is off the boom [0, " + std::to_string(m.p.L1 + L2e) + "]";
     std::string non_finite;
     struct FiniteCheck {
         std::string& found;
@@ -417,11 +361,8 @@ std::string BeamModel::restore(const IntegratorState& s) {
             if (found.empty() && !std::isfinite(x)) found = what;
         }
         void operator()(bool, const char*) const {}
-        void operator()(const std::vector<double>& q, const std::vector<double>& qd,
-                        const std::vector<double>& qdd) const {
-            for (const std::vector<double>* v : {&q, &qd, &qdd})
-                for (double x : *v)
-                    if (found.empty() && !std::isfinite(x)) found = "a modal coordinate";
+        void operator()(const Vec& q, const Vec& qd, const Vec& qdd) const {
+            if (found.empty() && !(q.allFinite() && qd.allFinite() && qdd.allFinite())) found = "a modal coordinate";
         }
     };
     visit_state_fields(s, FiniteCheck{non_finite});
@@ -429,7 +370,7 @@ std::string BeamModel::restore(const IntegratorState& s) {
     if (!(s.axial.span >= 0.0))
         return "state holds a negative interval of the axial outputs (span = " + std::to_string(s.axial.span) +
                " s, allowed >= 0)";
-    pair_state_fields(m, s, [](auto& model, const auto& state) { copy_field(model, state); });
+    static_cast<IntegratorState&>(m) = s;
     m.assemble_at(m.drive, m.a_B, m.a, m.base);  // M, F and the point terms of the restored state
     m.update_outputs();
     return "";

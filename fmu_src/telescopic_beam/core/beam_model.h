@@ -4,11 +4,12 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "axial_load.h"
 #include "hidden_symbols.h"
+#include "kinematics.h"
 #include "modal_matrices.h"
+#include "newmark.h"
 #include "parameters.h"
 
 namespace tb TB_HIDDEN {
@@ -49,21 +50,20 @@ struct Outputs {
     bool at_end_stop = false;
 };
 
-// Everything needed to continue a run bit for bit (plain data, fixed layout
-// apart from the three modal vectors of length n_modes).
+// Everything needed to continue a run bit for bit, made of the structs the
+// core steps with: BeamModel's working state is one IntegratorState, so that
+// state() is a copy of it and restore() an assignment (plain data, fixed
+// layout apart from the three modal vectors of length n_modes).
 struct IntegratorState {
     double time = 0.0;
-    double L2e = 0.0, x_P = 0.0;
-    double v_B = 0.0, v_P = 0.0, v = 0.0;  // drive velocities applied at `time`, v = ground speed of the mass
-    double a_B = 0.0;                      // extension acceleration of the last internal step
-    double a = 0.0;                        // ground acceleration of the mass of the last internal step
-    double a_P = 0.0;                      // slope of v_P over the last internal step
-    BaseMotion base;                       // the base's motion applied at `time`
-    std::vector<double> q, qd, qdd;
-    DriveInputs last_inputs;               // inputs the previous step was driven with
-    AxialImpulse axial;                    // over the interval the axial outputs are the means of
-    bool extension_stopped = false;        // L2e sits at an end stop
-    bool mass_stopped = false;             // the mass sits at an end of the boom
+    DriveState drive;         // L2e, x_P, the drive velocities applied at `time`, the end stops
+    double a_B = 0.0;         // extension acceleration of the last internal step (for a_tip)
+    double a = 0.0;           // ground acceleration of the mass of the last internal step (for the loads)
+    double a_P = 0.0;         // slope of v_P over the last internal step (for the drive forces)
+    BaseMotion base;          // the base's motion applied at `time`
+    NewmarkState nm;          // the modal coordinates q, qd, qdd
+    DriveInputs last_inputs;  // inputs the previous step was driven with
+    AxialImpulse axial;       // since the outputs were last evaluated: N_root, F_drive_P, F_drive_B are its means
 };
 
 // The fields of DriveInputs, once, in the order of the FMU state's bytes:
@@ -84,13 +84,13 @@ void visit_input_fields(Inputs& in, F&& f) {
 template <class State, class F>
 void visit_state_fields(State& s, F&& f) {
     const char* motion = "the time, a position, a velocity or an acceleration";
-    for (auto* x : {&s.time, &s.L2e, &s.x_P, &s.v_B, &s.v_P, &s.v, &s.a_B, &s.a, &s.a_P, &s.base.a, &s.base.omega,
-                    &s.base.alpha, &s.base.ax, &s.base.theta})
+    for (auto* x : {&s.time, &s.drive.L2e, &s.drive.x_P, &s.drive.v_B, &s.drive.v_P, &s.drive.v, &s.a_B, &s.a,
+                    &s.a_P, &s.base.a, &s.base.omega, &s.base.alpha, &s.base.ax, &s.base.theta})
         f(*x, motion);
-    f(s.q, s.qd, s.qdd);
+    f(s.nm.q, s.nm.qd, s.nm.qdd);
     visit_input_fields(s.last_inputs, f);
-    f(s.extension_stopped, "an end stop's flag");
-    f(s.mass_stopped, "an end stop's flag");
+    f(s.drive.extension_stopped, "an end stop's flag");
+    f(s.drive.mass_stopped, "an end stop's flag");
     for (auto* x : {&s.axial.sum.N_root, &s.axial.sum.F_drive_P, &s.axial.sum.F_drive_B, &s.axial.span})
         f(*x, "an axial impulse or its interval");
 }
@@ -164,8 +164,6 @@ public:
 
 private:
     struct Impl;
-    template <class Model, class State, class Copy>
-    static void pair_state_fields(Model& m, State& s, Copy&& copy);
     std::unique_ptr<Impl> impl_;
 };
 
