@@ -32,9 +32,10 @@ double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, c
     };
     double err = std::max({rel(t0.Ut, t1.Ut), rel(t0.Ut_L, t1.Ut_L), rel(t0.omega, t1.omega)});
     const LoadCase lc{400.0, 9.81, 0.0, Formulation::consistent, seg.L1};
-    // The base at rest: the measure that chooses the panels and grids stays
-    // as it was before the base's motion existed, so the steps interpolate
-    // the same values (the base's terms fx, f2 are checked by the tests).
+    // The base at rest: the measure that chooses the panels and grids is the
+    // beam's own, independent of the base's motion, so the steps interpolate
+    // the same values whatever the base does (the base's terms fx, f2 are
+    // checked by the tests).
     const Motion mo{0.5, 1.0, 2.0, 1.0, BaseMotion{}};
     for (double x : {0.3 * seg.L1, seg.L1, seg.L1 + 0.6 * t0.L2e}) {
         ModalSystem s0, s1;

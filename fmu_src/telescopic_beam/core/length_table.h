@@ -61,11 +61,11 @@ public:
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
     // The load integrals, once per communication point: cubic Hermite on the
     // steps' grid where the memory cap leaves room for them, else the panels
-    // (16 x width, six times the Hermite's cost: at 1 ms communication steps
-    // it was a seventh of the whole). The panels and the grid are chosen on
-    // the assembled system alone, as before the loads existed, so that the
-    // steps interpolate exactly what they did; the loads' own agreement with
-    // direct evaluation is held by the table's tests.
+    // (16 x width, several times the Hermite's cost; docs/performance.md).
+    // The panels and the grid are chosen on the assembled system alone, not
+    // on the loads, so that the steps interpolate the same values with or
+    // without them; the loads' own agreement with direct evaluation is held
+    // by the table's tests.
     void evaluate_loads(double L2e, LoadTerms& loads) const;
 
     int panels() const { return static_cast<int>(lo_.size()); }

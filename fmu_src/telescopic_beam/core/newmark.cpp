@@ -18,12 +18,11 @@ void subtract_scaled(double a, const double* __restrict x, double* __restrict y)
 
 // Gaussian elimination with partial pivoting on A x = rhs, in place (A is
 // overwritten, rhs becomes x). The same arithmetic as an LU with partial
-// pivoting, without the factor kept: at n <= 16 Eigen's dynamic-size LU
-// spends a third of its 320 ns (n = 8) on blocking logic it does not need.
+// pivoting, without the factor kept: at n <= 16 the blocking logic of
+// Eigen's dynamic-size LU costs more than it saves (docs/performance.md).
 // The size n and the column k are known to the compiler, so every loop has
-// a fixed count and unrolls (a third of the instructions at n = 8 of the
-// same loops with counts known at run time); the operations and their order
-// are those of the textbook loops for any n.
+// a fixed count and unrolls; the operations and their order are those of
+// the textbook loops for any n.
 template <Eigen::Index n, Eigen::Index k>
 void eliminate(double* __restrict A, double* __restrict rhs) {
     if constexpr (k < n) {
