@@ -19,75 +19,30 @@ warning (an end stop reached) is logged by the FMU and the run goes on.
 """
 
 import ctypes
-import itertools
 
 import numpy as np
 
 from harness.errors import HarnessError
+from harness.master import fmi2_log
 from harness.master.session import FmuSession
 
 FMI2_WARNING = 1
 FMI2_TRUE = 1
 
 
-# ------------------------------------------------------------------ logging
-# fmpy formats the FMU's printf-style messages through one C proxy per process
-# that calls the Python logger registered LAST. So every instance the harness
-# makes shares one logger that lives as long as this module and files each
-# message under the instance's componentEnvironment; it is registered again at
-# the start of every run, in case other code registered its own since.
-_SINKS = {}
-_KEYS = itertools.count(1)
-
-
-def _file_message(environment, instance_name, status, category, message):
-    sink = _SINKS.get(environment)
-    if sink is not None:
-        sink.append((status, message.decode("utf-8", "replace")))
-
-
-_LOGGER = None
-
-
-def _logger():
-    global _LOGGER
-    if _LOGGER is None:
-        from fmpy.fmi2 import fmi2CallbackLoggerTYPE
-        _LOGGER = fmi2CallbackLoggerTYPE(_file_message)
-    return _LOGGER
-
-
-def _callbacks(environment):
-    from fmpy import calloc, free
-    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions
-    from fmpy.logging import addLoggerProxy
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = _logger()
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    callbacks.componentEnvironment = environment
-    addLoggerProxy(ctypes.byref(callbacks))  # the proxy now calls _logger(); callbacks.logger is the proxy
-    return callbacks
-
-
+# ------------------------------------------------------------------ instances
 def instantiate(unzipdir, model_description, messages):
     """A new co-simulation instance (an FmuSession of FMI 2.0, state
-    Instantiated) whose log messages, (status, text), are appended to `messages`."""
-    key = next(_KEYS)
-    _SINKS[key] = messages
-    try:
-        session = FmuSession(unzipdir, model_description, callbacks=_callbacks(key))
-    except Exception:
-        del _SINKS[key]
-        raise
-    session.harness_log_key = key
-    return session
+    Instantiated) whose log messages, (status, text), are appended to `messages`
+    (through the process's one logger, harness.master.fmi2_log)."""
+    return FmuSession(unzipdir, model_description,
+                      on_message=lambda status, category, text: messages.append((status, text)))
 
 
 def release(session):
     """Free an instance made by instantiate (also from the Error state)."""
-    _SINKS.pop(getattr(session, "harness_log_key", None), None)
     session.free()
+
 
 _VALUE_TYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32, "Boolean": np.bool_}
 
@@ -168,7 +123,7 @@ def run_profile(session, model_description, profile, start_values, outputs, erro
 
     Returns a structured array: time (the profile's output times), then `outputs`."""
     from fmpy.fmi1 import FMICallException
-    _callbacks(0)  # make the shared logger the proxy's target again (environment 0 files nothing)
+    fmi2_log.install()  # the proxy's logger is the harness's again, whatever code ran since
     instance = session.fmu
     f = _Functions(instance)
     times = profile.times

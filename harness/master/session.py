@@ -13,9 +13,8 @@ co-simulation and the tests' slave factories all make their instances here.
 not wrap (states, input derivatives, raw value-reference access).
 """
 
-import ctypes
-
 from harness.errors import HarnessError
+from harness.master import fmi2_log
 
 # The setter of each type, FMI 2.0 and FMI 3.0 (fmpy's model description gives Enumerations as such).
 _SETTERS = {"Real": "setReal", "Integer": "setInteger", "Enumeration": "setInteger", "Boolean": "setBoolean",
@@ -44,6 +43,7 @@ class FmuSession:
         self.messages = [] if messages is None else messages
         self._on_message = on_message or (lambda status, category, text: self.messages.append((status, category, text)))
         self.freed = False
+        self._log_key = None
         identifier = model_description.coSimulation.modelIdentifier
         name = identifier if name is None else name
         if self.fmi_version == 3:
@@ -64,17 +64,11 @@ class FmuSession:
 
     # ------------------------------------------------------------------ logging
     def _own_callbacks(self):
-        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-        from fmpy.logging import addLoggerProxy
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(self._log2)
-        # The FMU passes its text as a "%s" argument; fmpy's native proxy
-        # formats the variadic arguments that ctypes cannot see.
-        addLoggerProxy(ctypes.byref(callbacks))
+        """Callbacks whose messages come to this session, through the process's one
+        logger (harness.master.fmi2_log: fmpy's proxy keeps a single logger)."""
+        self._log_key, callbacks = fmi2_log.callbacks(lambda status, category, text:
+                                                      self._on_message(status, category, text))
         return callbacks
-
-    def _log2(self, environment, instance, status, category, message):
-        self._on_message(status, category.decode(), message.decode("utf-8", "replace"))
 
     def _log3(self, environment, status, category, message):
         self._on_message(status, category.decode(), message.decode("utf-8", "replace"))
@@ -143,7 +137,10 @@ class FmuSession:
         """Frees the instance (also from the Error state); once only."""
         if not self.freed:
             self.freed = True
-            self.fmu.freeInstance()
+            try:
+                self.fmu.freeInstance()
+            finally:
+                fmi2_log.release(self._log_key)
 
     def close(self):
         """Terminates and frees the instance."""

@@ -24,6 +24,7 @@ import shutil
 import numpy as np
 
 from harness.errors import HarnessError
+from harness.master import fmi2_log
 from harness.master.intermediate_master import run_profile3
 from harness.master.profile_master import instantiate, release, run_profile
 from harness.motion.base import AXIAL_INPUTS, BASE_INPUTS
@@ -245,13 +246,17 @@ def _simulate_sample_and_hold(fmu, motion, step):
     from fmpy import simulate_fmu
     times = communication_times(motion, step)
     messages = []
+    # FMI 2.0: no logger for fmpy to hand its native proxy (the process's one logger would be
+    # left calling a freed one, harness.master.fmi2_log); the default callbacks' messages are captured.
+    keep = message_logger(fmu, messages)
     try:
-        result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
-                              start_time=0.0, stop_time=float(times[-1]), output_interval=step,
-                              input=input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs),
-                                                axial_inputs=set(AXIAL_INPUTS) <= set(fmu.inputs)),
-                              start_values=dict(motion.parameters),
-                              output=fmu.outputs, logger=message_logger(fmu, messages))
+        with fmi2_log.capture(lambda status, category, text: messages.append((status, text))):
+            result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
+                                  start_time=0.0, stop_time=float(times[-1]), output_interval=step,
+                                  input=input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs),
+                                                    axial_inputs=set(AXIAL_INPUTS) <= set(fmu.inputs)),
+                                  start_values=dict(motion.parameters),
+                                  output=fmu.outputs, logger=keep if fmu.fmi_version == 3 else None)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]
         detail = errors[-1] if errors else str(exc)
