@@ -20,7 +20,20 @@ add_executable(core_tests
   test_step_terms.cpp)
 target_link_libraries(core_tests PRIVATE TelescopicBeam_core GTest::gtest_main Threads::Threads)
 tb_strict(core_tests)
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+# Under the sanitizers every test runs but the table's accuracy studies, which
+# build one length table after another and compare it with direct evaluation
+# at many points: the same code the remaining tests (TableSharing.*, the
+# other LengthTable.* tests) and the driver's instance lives run under the
+# sanitizers; the Release tree runs them all
+# (docs/verification.md#what-make-test-costs).
+if(TB_SANITIZE)
+  string(JOIN ":" _accuracy_studies LengthTable.SameTipHistoryAsDirectPath LengthTable.AnotherBoomMatchesDirectEvaluationToo
+         LengthTable.AssembledMatricesMatchDirectEvaluation LengthTable.VeeringWithinMillimetresIsResolved
+         LengthTable.ErrorEstimateCoversTheTrueError)
+  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_accuracy_studies}")
+else()
+  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Unit tests of the chassis core (fmu_src/truck_chassis/core).
 add_executable(chassis_tests test_truck_chassis.cpp)

@@ -46,10 +46,12 @@ set(_so "$<TARGET_FILE:TelescopicBeam>")
 add_test(NAME fmu_driver_threads COMMAND fmu_driver "${_so}" threads 8)
 add_test(NAME fmu_driver_contract COMMAND fmu_driver "${_so}" contract)
 if(TB_SANITIZE)
-  # 1000 lives of an instance under AddressSanitizer + LeakSanitizer + UBSan.
-  add_test(NAME fmu_driver_cycles_asan COMMAND fmu_driver "${_so}" cycles 1000)
-  # The longest test of the sanitizer tree (about a minute): ctest -j starts
-  # it first (COST) rather than ending the run with it alone.
+  # 100 lives of an instance under AddressSanitizer + LeakSanitizer + UBSan:
+  # every path of a life (driver.cpp's one_cycle) ten times, each n_modes 25
+  # times, the table built twice.
+  add_test(NAME fmu_driver_cycles_asan COMMAND fmu_driver "${_so}" cycles 100)
+  # A long test of the sanitizer tree: ctest -j starts it first (COST) rather
+  # than ending the run with it alone.
   set_tests_properties(fmu_driver_cycles_asan PROPERTIES COST 1000
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 else()

@@ -111,7 +111,7 @@ bool one_cycle(const FmuLibrary& fmu, int k) {
     const fmi2ValueReference tab_vr[] = {vr::tabulate};
     // The table takes most of an initialization; build it now and then only,
     // the allocations of both paths are exercised either way.
-    const fmi2Boolean tab[] = {k % 250 == 0 ? fmi2True : fmi2False};
+    const fmi2Boolean tab[] = {k % 50 == 0 ? fmi2True : fmi2False};
     // The mass moves, the extension stays (a changing L2e without the table
     // costs a full basis evaluation per internal step).
     const fmi2ValueReference in_vr[] = {vr::v_P, vr::v_B};
