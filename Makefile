@@ -44,7 +44,7 @@ TEST_PACKAGES := googletest libgtest-dev clang libclang-rt-14-dev wine64
 # table make demo prints at its end (STAGE_LOG, set by make demo only).
 timed = $(if $(STAGE_LOG),cmake/stage_times.sh run $(STAGE_LOG) "$(1)")
 
-.PHONY: all demo demo-stages test bench deps deps-test venv fmu build-all test-unit test-python test-sanitize \
+.PHONY: all demo demo-stages test test-stages bench deps deps-test venv fmu build-all test-unit test-python test-sanitize \
         sanitize-build fuzz clean
 
 all: fmu
@@ -54,7 +54,7 @@ deps:
 	@$(call timed,packages) cmake/debian_packages.sh $(DEMO_PACKAGES)
 
 deps-test:
-	@cmake/debian_packages.sh $(DEMO_PACKAGES) $(TEST_PACKAGES)
+	@$(call timed,packages) cmake/debian_packages.sh $(DEMO_PACKAGES) $(TEST_PACKAGES)
 
 venv: $(VENV)/.requirements-installed
 
@@ -78,7 +78,7 @@ fmu: venv $(BUILD)/CMakeCache.txt
 # Everything: the FMUs, the C++ unit tests and the test drivers (host and win64).
 build-all: deps-test venv $(BUILD)/CMakeCache.txt
 	@grep -q '^BUILD_TESTING:BOOL=ON$$' $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DBUILD_TESTING=ON
-	cmake --build $(BUILD) -j $(JOBS)
+	$(call timed,build) cmake --build $(BUILD) -j $(JOBS)
 
 # ------------------------------------------------------------------ the two commands
 # make demo times each stage (cmake/stage_times.sh) and prints the table at
@@ -103,10 +103,16 @@ demo-stages: fmu
 	$(call timed,harness vehicle) $(VENV_PYTHON) -m harness vehicle --out results/vehicle
 	$(call timed,harness validate) $(VENV_PYTHON) -m harness validate
 
-test: test-unit test-python test-sanitize
+# make test times each stage as make demo does; build/test-stage-times.md keeps the table.
+test:
+	@cmake/stage_times.sh start $(BUILD)/test-stage-times.tsv
+	@$(MAKE) --no-print-directory test-stages STAGE_LOG=$(abspath $(BUILD)/test-stage-times.tsv)
+	@echo; cmake/stage_times.sh table $(BUILD)/test-stage-times.tsv $(BUILD)/test-stage-times.md "make test"
+
+test-stages: test-unit test-python test-sanitize
 
 test-unit: build-all
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	$(call timed,ctest) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # pytest-xdist, one worker per job. --dist loadscope keeps each module on one
 # worker, so that a module's fixtures (FMPy's builds of sources/, the Wine
@@ -115,10 +121,11 @@ test-unit: build-all
 # worker ends the run alone with one; conftest.py also serializes every cmake
 # --build of build/ between the workers.
 test-python: build-all
-	$(VENV_PYTHON) -m pytest -n $(JOBS) --dist loadscope --no-loadscope-reorder tests
+	$(call timed,pytest) $(VENV_PYTHON) -m pytest -n $(JOBS) --dist loadscope --no-loadscope-reorder tests
 
 # The core and the wrapper under AddressSanitizer + UndefinedBehaviorSanitizer
-# (clang, in build/clang): the core's unit tests, the driver's 1000 instance
+# (clang, in build/clang): the core's unit tests (but the table's accuracy studies),
+# the driver's 100 instance
 # lives under LeakSanitizer, and each libFuzzer target for FUZZ_SECONDS. Only
 # the programs ctest runs are built (the CMake target ctest_programs): no FMU
 # archive, no win64, no program that only pytest runs. -O1 with line tables
@@ -126,17 +133,17 @@ test-python: build-all
 # -O2 -g, no slower a ctest, the reports' stacks as precise
 # (docs/verification.md#what-make-test-costs).
 $(CLANG_BUILD)/CMakeCache.txt: | deps-test venv
-	CC=clang CXX=clang++ cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	CC=clang CXX=clang++ $(call timed,sanitizer configure) cmake -S . -B $(CLANG_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
 	  -DTB_SANITIZE=ON -DTB_FUZZ=ON -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) -DTB_WIN64=OFF \
 	  -DPython3_EXECUTABLE=$(abspath $(VENV_PYTHON))
 
 sanitize-build: deps-test venv $(CLANG_BUILD)/CMakeCache.txt
 	cmake -S . -B $(CLANG_BUILD) -DTB_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
-	cmake --build $(CLANG_BUILD) -j $(JOBS) --target ctest_programs
+	$(call timed,sanitizer build) cmake --build $(CLANG_BUILD) -j $(JOBS) --target ctest_programs
 
 test-sanitize: sanitize-build
-	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS)
+	$(call timed,sanitizer ctest and fuzzers) ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS)
 	@cat $(CLANG_BUILD)/tests/fuzz/*.summary 2>/dev/null || true
 
 # The long campaign, the fuzzers only (ctest's label fuzz), two at a time:

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Wall time of each stage of make demo, so that a user sees where the time goes.
+# Wall time of each stage of make demo and make test, so that a user sees where the time goes.
 #
 #   stage_times.sh start LOG                 a new log: the time the command started
 #   stage_times.sh run LOG NAME COMMAND...   run COMMAND; when it succeeds, append NAME and its seconds
-#   stage_times.sh table LOG [OUT]           the table of LOG and the total since start, on stdout
-#                                            (and as Markdown to OUT, written to a temporary name first)
+#   stage_times.sh table LOG [OUT [COMMAND]] the table of LOG and the total since start, on stdout
+#                                            (and as Markdown to OUT, written to a temporary name first,
+#                                            headed "Stage times of COMMAND", make demo by default)
 #
 # Plain bash and awk: the first stage installs Python itself on a fresh machine.
 set -euo pipefail
@@ -26,7 +27,7 @@ case $command in
     printf '%s\t%s\n' "$name" "$(( $(now) - t0 ))" >> "$log"
     ;;
   table)
-    out=${1:-}
+    out=${1:-} title=${2:-make demo}
     table=$(awk -F '\t' -v end="$(now)" -v cores="$(nproc)" -v load="$(cut -d ' ' -f 1 /proc/loadavg)" '
       function clock(ns,   s) { s = ns / 1e9; return s < 60 ? sprintf("%.1f s", s) : sprintf("%d min %02d s", s / 60, s % 60) }
       $1 == "start" { start = $2; next }
@@ -41,7 +42,7 @@ case $command in
     echo "$table"
     if [ -n "$out" ]; then
       mkdir -p "$(dirname "$out")"
-      printf '# Stage times of make demo\n\n%s\n' "$table" > "$out.tmp"
+      printf '# Stage times of %s\n\n%s\n' "$title" "$table" > "$out.tmp"
       mv "$out.tmp" "$out"
     fi
     ;;
