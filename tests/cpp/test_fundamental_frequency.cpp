@@ -23,12 +23,12 @@ TEST(FundamentalFrequency, MatchesTheGeneralizedEigensolver) {
                 for (double mP : {0.0, 400.0, 5000.0, 1e6}) {
                     Mat M = t.Mb;
                     M.noalias() += t.m_e * t.UJ * t.UJ.transpose() + mP * U * U.transpose();
-                    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(t.Kb, M, Eigen::EigenvaluesOnly);
+                    const double dense = generalized_eigenvalues(t.Kb, M)[0];
                     // The symmetric eigensolver's error bound, eps ||K|| (times a small
                     // constant), relative to the lowest eigenvalue.
-                    const double bound = 50.0 * 2.2e-16 * t.Kb.diagonal().maxCoeff() / ges.eigenvalues()[0];
+                    const double bound = 50.0 * 2.2e-16 * t.Kb.diagonal().maxCoeff() / dense;
                     const double w2 = lowest_eigenvalue(LoadedModes{t.Kb, M, t.UJ, t.m_e, U, mP});
-                    EXPECT_NEAR(w2 / ges.eigenvalues()[0], 1.0, std::max(bound, 1e-13))
+                    EXPECT_NEAR(w2 / dense, 1.0, std::max(bound, 1e-13))
                         << "n " << n << " L2e " << L << " x_P " << xP << " m_P " << mP;
                 }
             }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "fundamental_frequency.h"
 #include "modal_basis.h"
 
 namespace tb {
@@ -18,9 +19,9 @@ std::vector<double> frequencies_hz(double tip, int n) {
     const LengthTerms t = length_terms(kPaper, 10.7, b);
     Mat M = t.Mb;
     M.noalias() += t.m_e * t.UJ * t.UJ.transpose();
-    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(t.Kb, M, Eigen::EigenvaluesOnly);
+    const Vec lambda = generalized_eigenvalues(t.Kb, M);
     std::vector<double> f;
-    for (int i = 0; i < 4; ++i) f.push_back(std::sqrt(ges.eigenvalues()[i]) / (2.0 * kPi));
+    for (int i = 0; i < 4; ++i) f.push_back(std::sqrt(lambda[i]) / (2.0 * kPi));
     return f;
 }
 

@@ -54,12 +54,12 @@ Secular secular(const LoadedModes& m, double lambda) {
     return s;
 }
 
-double dense_lowest_eigenvalue(const Mat& Kb, const Mat& M) {
-    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(Kb, M, Eigen::EigenvaluesOnly);
-    return ges.eigenvalues()[0];
-}
-
 }  // namespace
+
+Vec generalized_eigenvalues(const Mat& K, const Mat& M) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Mat> ges(K, M, Eigen::EigenvaluesOnly);
+    return ges.eigenvalues();
+}
 
 double lowest_eigenvalue(const LoadedModes& m) {
     const Eigen::Index n = m.Kb.rows();
@@ -91,7 +91,7 @@ double lowest_eigenvalue(const LoadedModes& m) {
         const double rq = x.dot(m.Kb * x) / x.dot(m.M * x);
         if (std::isfinite(rq) && rq > 0.0 && std::abs(rq - lambda) <= 1e-8 * lambda) return rq;
     }
-    return dense_lowest_eigenvalue(m.Kb, m.M);
+    return generalized_eigenvalues(m.Kb, m.M)[0];
 }
 
 Vec solve_bending(const Mat& Kb, const Vec& F) {

@@ -31,6 +31,11 @@ struct LoadedModes {
 // eigensolver answers.
 double lowest_eigenvalue(const LoadedModes& m);
 
+// Every eigenvalue of K x = lambda M x, ascending, by Eigen's dense
+// generalized eigensolver (the fallback above). One definition for the core
+// and its tests: the solver is the costliest template of the core to compile.
+Vec generalized_eigenvalues(const Mat& K, const Mat& M);
+
 // x = Kb^-1 F for K_bend diagonal to rounding: the diagonal solve and one
 // step of iterative refinement with the full Kb.
 Vec solve_bending(const Mat& Kb, const Vec& F);
