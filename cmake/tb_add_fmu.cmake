@@ -125,30 +125,51 @@ endfunction()
 # The shared library `target` (file name `model_id`) of one standard in `out`:
 # the wrapper's shared code, the standard's entry points, the model's adapter,
 # over the model's core.
-function(_tb_fmu_binary version target model_id src out generated value_refs)
+# The wrapper of one standard (fmu_src/fmi and fmu_src/fmi<version>), compiled
+# once for every model of this tree: it reads the model's identity and variable
+# table through model_identity() (fmu_src/fmi/model_identity.h), which each
+# model compiles with its own generated value_refs.h.
+function(_tb_wrapper version)
+  set(_wrapper tb_fmi${version}_wrapper)
+  if(TARGET ${_wrapper})
+    return()
+  endif()
   file(GLOB _shared CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
+  list(FILTER _shared EXCLUDE REGEX "/model_identity\\.cpp$")
   file(GLOB _entries CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}/*.cpp")
-  set(_compiled ${_entries} ${_shared} "${src}/model.cpp")
-  # An object library, so the shared library, the fuzz targets and anything
-  # else link the very same objects (and the entry points stay exportable:
-  # they come from objects, not from an archive that --exclude-libs hides).
-  add_library(${target}_fmi OBJECT ${_compiled})
-  set_property(TARGET ${target}_fmi PROPERTY TB_COMPILED ${_compiled})
-  add_dependencies(${target}_fmi ${value_refs})
-  # generated first: the wrapper sees this model's variable table of this standard.
-  target_include_directories(${target}_fmi PUBLIC "${generated}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi"
-                             "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}" "${src}")
-  target_include_directories(${target}_fmi SYSTEM PUBLIC "${FMI${version}_INCLUDE_DIR}")
-  target_link_libraries(${target}_fmi PUBLIC ${model_id}_core)
-  tb_strict(${target}_fmi)
+  add_library(${_wrapper} OBJECT ${_entries} ${_shared})
+  set_property(TARGET ${_wrapper} PROPERTY TB_COMPILED ${_entries} ${_shared})
+  target_include_directories(${_wrapper} PUBLIC "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${CMAKE_SOURCE_DIR}/fmu_src/fmi${version}")
+  target_include_directories(${_wrapper} SYSTEM PUBLIC "${FMI${version}_INCLUDE_DIR}")
+  tb_strict(${_wrapper})
   if(TB_FUZZ)
     # Coverage feedback for libFuzzer from the wrapper, whose branches the
     # fuzzers are after; the core's numerics stay uninstrumented (comparison
     # tracing in its inner loops would cost most of the executions).
+    target_compile_options(${_wrapper} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+
+function(_tb_fmu_binary version target model_id src out generated value_refs)
+  _tb_wrapper(${version})
+  set(_own "${CMAKE_SOURCE_DIR}/fmu_src/fmi/model_identity.cpp" "${src}/model.cpp")
+  get_property(_wrapper_sources TARGET tb_fmi${version}_wrapper PROPERTY TB_COMPILED)
+  # An object library, so the shared library, the fuzz targets and anything
+  # else link the very same objects (and the entry points stay exportable:
+  # they come from objects, not from an archive that --exclude-libs hides).
+  # TB_COMPILED: every source of the binary, the wrapper's too (sources/).
+  add_library(${target}_fmi OBJECT ${_own})
+  set_property(TARGET ${target}_fmi PROPERTY TB_COMPILED ${_wrapper_sources} ${_own})
+  add_dependencies(${target}_fmi ${value_refs})
+  # generated first: the model's variable table of this standard.
+  target_include_directories(${target}_fmi PUBLIC "${generated}" "${src}")
+  target_link_libraries(${target}_fmi PUBLIC tb_fmi${version}_wrapper ${model_id}_core)
+  tb_strict(${target}_fmi)
+  if(TB_FUZZ)
     target_compile_options(${target}_fmi PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 
-  add_library(${target} MODULE $<TARGET_OBJECTS:${target}_fmi>)
+  add_library(${target} MODULE $<TARGET_OBJECTS:tb_fmi${version}_wrapper> $<TARGET_OBJECTS:${target}_fmi>)
   target_link_libraries(${target} PRIVATE ${model_id}_core)
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "${model_id}" LIBRARY_OUTPUT_DIRECTORY "${out}")
   tb_strict(${target})

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "value_refs.h"
+#include "model_identity.h"
 
 namespace tb_fmi TB_HIDDEN {
 
@@ -30,7 +30,7 @@ void encode_state(MachineState state, const Experiment& experiment, const Model&
     w.u32(kStateMagic);
     w.u32(kStateFormatVersion);
     w.u64(0);  // total length, patched below
-    w.text(kGuid);
+    w.text(model_identity().guid);
     w.u32(static_cast<std::uint32_t>(state));
     w.f64(experiment.start_time);
     w.boolean(experiment.stop_time_defined);
@@ -50,7 +50,7 @@ std::string decode_envelope(const std::uint8_t* data, std::size_t size, DecodedE
     const std::uint32_t version = header.u32();
     const std::uint64_t length = header.u64();
     if (magic != kStateMagic)
-        return std::string("not a ") + kModelIdentifier + " FMU state: magic number " + hex32(magic) + ", expected " + hex32(kStateMagic);
+        return std::string("not a ") + model_identity().identifier + " FMU state: magic number " + hex32(magic) + ", expected " + hex32(kStateMagic);
     if (version != kStateFormatVersion)
         return "state format version " + std::to_string(version) + ", this FMU reads version " +
                std::to_string(kStateFormatVersion);
@@ -71,7 +71,8 @@ std::string decode_envelope(const std::uint8_t* data, std::size_t size, DecodedE
     r.u64();
     const std::string guid = r.text(kMaxGuidLength);
     if (!r.ok()) return r.error();
-    if (guid != kGuid) return "the state belongs to the FMU with GUID " + guid + ", this FMU is " + kGuid;
+    if (guid != model_identity().guid)
+        return "the state belongs to the FMU with GUID " + guid + ", this FMU is " + model_identity().guid;
     const std::uint32_t code = r.u32();
     out.experiment.start_time = r.f64();
     out.experiment.stop_time_defined = r.boolean();

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "value_refs.h"
+#include "model_identity.h"
 
 namespace tb_fmi TB_HIDDEN {
 
@@ -27,7 +27,7 @@ Instance* as_instance(void* c) {
 
 std::unique_ptr<Model> make_model_at_start_values() {
     std::unique_ptr<Model> model = make_model();
-    for (const VariableInfo& v : kVariables) {
+    for (const VariableInfo& v : model_identity()) {
         if (!v.has_start || (v.causality != Causality::parameter && v.causality != Causality::structuralParameter &&
                              v.causality != Causality::input))
             continue;

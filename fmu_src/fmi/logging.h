@@ -30,6 +30,9 @@ struct LogSink {
 // time against the generated table in logging.cpp).
 enum class LogCategory : unsigned { status_error = 0, status_warning = 1, events = 2, all = 3 };
 constexpr unsigned kNumCategories = 4;
+// Their names, which each model's <LogCategories> lists in this order (checked by model_identity.cpp).
+inline constexpr const char* kCategoryNames[kNumCategories] = {"logStatusError", "logStatusWarning", "logEvents",
+                                                               "logAll"};
 
 class Logger {
 public:

@@ -8,7 +8,7 @@
 
 #include "hidden_symbols.h"
 #include "operations.h"
-#include "value_refs.h"
+#include "variable_table.h"
 
 namespace tb_fmi TB_HIDDEN {
 

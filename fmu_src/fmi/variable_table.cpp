@@ -1,7 +1,7 @@
 #include "hidden_symbols.h"
 #include "variable_table.h"
 
-#include "value_refs.h"
+#include "model_identity.h"
 
 namespace tb_fmi TB_HIDDEN {
 
@@ -12,7 +12,7 @@ const VariableInfo* find_variable(VarType type, ValueRef vr) {
 
 const VariableInfo* find_any_variable(ValueRef vr) {
     // Value references are unique over all types (the generator checks it).
-    for (const VariableInfo& v : kVariables)
+    for (const VariableInfo& v : model_identity())
         if (v.vr == vr) return &v;
     return nullptr;
 }

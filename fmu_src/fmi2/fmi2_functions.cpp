@@ -21,7 +21,7 @@
 
 #include "fmi2Functions.h"
 #include "operations.h"
-#include "value_refs.h"
+#include "model_identity.h"
 
 using namespace tb_fmi;
 
@@ -68,9 +68,9 @@ std::string instantiate_problem(fmi2String instance_name, fmi2Type type, fmi2Str
     if (type != fmi2CoSimulation)
         return "fmuType = " + std::to_string(static_cast<int>(type)) +
                " is not supported (allowed: fmi2CoSimulation = 1; this FMU has no model-exchange interface)";
-    if (guid == nullptr) return "fmuGUID is NULL (expected " + std::string(kGuid) + ")";
-    if (std::strcmp(guid, kGuid) != 0)
-        return "fmuGUID = " + std::string(guid) + " does not match this FMU's " + kGuid +
+    if (guid == nullptr) return "fmuGUID is NULL (expected " + std::string(model_identity().guid) + ")";
+    if (std::strcmp(guid, model_identity().guid) != 0)
+        return "fmuGUID = " + std::string(guid) + " does not match this FMU's " + model_identity().guid +
                " (the binary and modelDescription.xml come from different builds)";
     // The FMU needs no resources, so NULL is accepted; a value given must be a
     // URI such as file:///path/to/resources, not a plain path.

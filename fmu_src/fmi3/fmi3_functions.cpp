@@ -14,7 +14,7 @@
 #include "call_rules.h"
 #include "fmi3Functions.h"
 #include "operations.h"
-#include "value_refs.h"
+#include "model_identity.h"
 
 using namespace tb_fmi;
 
@@ -55,9 +55,9 @@ std::string instantiate_problem(fmi3String instance_name, fmi3String token, fmi3
                                 const fmi3ValueReference required[], size_t n_required) {
     const std::string name_problem = instance_name_problem(instance_name);
     if (!name_problem.empty()) return name_problem;
-    if (token == nullptr) return "instantiationToken is NULL (expected " + std::string(kGuid) + ")";
-    if (std::strcmp(token, kGuid) != 0)
-        return "instantiationToken = " + std::string(token) + " does not match this FMU's " + kGuid +
+    if (token == nullptr) return "instantiationToken is NULL (expected " + std::string(model_identity().guid) + ")";
+    if (std::strcmp(token, model_identity().guid) != 0)
+        return "instantiationToken = " + std::string(token) + " does not match this FMU's " + model_identity().guid +
                " (the binary and modelDescription.xml come from different builds)";
     if (event_mode_used) return "eventModeUsed = true is not supported (hasEventMode = false: the FMU has no events)";
     if (n_required > 0 && required == nullptr)

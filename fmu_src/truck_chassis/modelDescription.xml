@@ -35,6 +35,7 @@
       <File name="instance.cpp"/>
       <File name="lifecycle.cpp"/>
       <File name="logging.cpp"/>
+      <File name="model_identity.cpp"/>
       <File name="state_io.cpp"/>
       <File name="stepping.cpp"/>
       <File name="values.cpp"/>

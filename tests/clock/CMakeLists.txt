@@ -2,24 +2,21 @@
 # (clock_checks.h): the shared wrapper's sources of each standard with a
 # model that keeps only the time (null_model.cpp) in place of the beam, so a
 # run costs seconds. Not in the sanitizer build, where it would cost minutes.
-file(GLOB _shared CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi/*.cpp")
+# The wrapper's objects of each standard, compiled once for the models, and
+# model_identity.cpp with the beam's generated variable table.
 # The generated value-reference headers are not listed as sources: their GENERATED
 # property belongs to the top directory (CMP0118), so add_dependencies orders them.
-file(GLOB _fmi2 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi2/*.cpp")
-add_executable(fmi2_clock fmi2_clock.cpp null_model.cpp ${_shared} ${_fmi2})
+set(_identity "${CMAKE_SOURCE_DIR}/fmu_src/fmi/model_identity.cpp")
+add_executable(fmi2_clock fmi2_clock.cpp null_model.cpp "${_identity}" $<TARGET_OBJECTS:tb_fmi2_wrapper>)
 add_dependencies(fmi2_clock TelescopicBeam_value_refs)
-target_include_directories(fmi2_clock PRIVATE
-  "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${TelescopicBeam_GENERATED_DIR}")
-target_include_directories(fmi2_clock SYSTEM PRIVATE "${FMI2_INCLUDE_DIR}")
+target_include_directories(fmi2_clock PRIVATE "${TelescopicBeam_GENERATED_DIR}")
+target_link_libraries(fmi2_clock PRIVATE tb_fmi2_wrapper)
 tb_strict(fmi2_clock)
 
-file(GLOB _fmi3 CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/fmu_src/fmi3/*.cpp")
-add_executable(fmi3_clock fmi3_clock.cpp null_model.cpp ${_shared} ${_fmi3})
+add_executable(fmi3_clock fmi3_clock.cpp null_model.cpp "${_identity}" $<TARGET_OBJECTS:tb_fmi3_wrapper>)
 add_dependencies(fmi3_clock TelescopicBeam3_value_refs)
-# generated3 first: the shared sources see the FMI 3.0 variable table.
-target_include_directories(fmi3_clock PRIVATE
-  "${TelescopicBeam3_GENERATED_DIR}" "${CMAKE_SOURCE_DIR}/fmu_src/fmi" "${CMAKE_SOURCE_DIR}/fmu_src/fmi3")
-target_include_directories(fmi3_clock SYSTEM PRIVATE "${FMI3_INCLUDE_DIR}")
+target_include_directories(fmi3_clock PRIVATE "${TelescopicBeam3_GENERATED_DIR}")
+target_link_libraries(fmi3_clock PRIVATE tb_fmi3_wrapper)
 tb_strict(fmi3_clock)
 
 foreach(_test fmi2_clock fmi3_clock)

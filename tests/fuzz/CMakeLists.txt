@@ -9,8 +9,8 @@ set(TB_FUZZ_SECONDS 10 CACHE STRING "Seconds per fuzz target in ctest")
 # Start-up, the corpus's replay and the final stats on top of the fuzzing time.
 math(EXPR _fuzz_timeout "${TB_FUZZ_SECONDS} + 300")
 
-function(tb_fuzz_target target objects generated_dir headers_dir value_refs)
-  add_executable(${target} ${target}.cpp $<TARGET_OBJECTS:${objects}>)
+function(tb_fuzz_target target objects wrapper generated_dir headers_dir value_refs)
+  add_executable(${target} ${target}.cpp $<TARGET_OBJECTS:${wrapper}> $<TARGET_OBJECTS:${objects}>)
   target_link_libraries(${target} PRIVATE TelescopicBeam_core)
   target_include_directories(${target} PRIVATE
     "${generated_dir}" "${CMAKE_SOURCE_DIR}/fmu_src/telescopic_beam" "${CMAKE_SOURCE_DIR}/fmu_src/fmi")
@@ -28,10 +28,10 @@ function(tb_fuzz_target target objects generated_dir headers_dir value_refs)
 endfunction()
 
 foreach(target fuzz_deserialize fuzz_call_sequence)
-  tb_fuzz_target(${target} TelescopicBeam_fmi "${TelescopicBeam_GENERATED_DIR}" "${FMI2_INCLUDE_DIR}"
+  tb_fuzz_target(${target} TelescopicBeam_fmi tb_fmi2_wrapper "${TelescopicBeam_GENERATED_DIR}" "${FMI2_INCLUDE_DIR}"
                  TelescopicBeam_value_refs)
 endforeach()
 foreach(target fuzz3_deserialize fuzz3_call_sequence)
-  tb_fuzz_target(${target} TelescopicBeam3_fmi "${TelescopicBeam3_GENERATED_DIR}" "${FMI3_INCLUDE_DIR}"
+  tb_fuzz_target(${target} TelescopicBeam3_fmi tb_fmi3_wrapper "${TelescopicBeam3_GENERATED_DIR}" "${FMI3_INCLUDE_DIR}"
                  TelescopicBeam3_value_refs)
 endforeach()
