@@ -54,7 +54,7 @@ deps:
 	@$(call timed,packages) cmake/debian_packages.sh $(DEMO_PACKAGES)
 
 deps-test:
-	@$(call timed,packages) cmake/debian_packages.sh $(DEMO_PACKAGES) $(TEST_PACKAGES)
+	@$(call timed,test packages) cmake/debian_packages.sh $(DEMO_PACKAGES) $(TEST_PACKAGES)
 
 venv: $(VENV)/.requirements-installed
 
