@@ -123,7 +123,7 @@ add_custom_target(fmu ALL)
 add_dependencies(fmu fmus)
 include(cmake/tb_add_fmu.cmake)
 tb_add_fmu(NAME TelescopicBeam FOLDER fmu_src/telescopic_beam MODEL_DESCRIPTION modelDescription.xml EIGEN FMI3
-           DOCS docs/model.md)  # the boom
+           PRECOMPILE core/eigen_dense.h DOCS docs/model.md)  # the boom
 tb_add_fmu(NAME TruckChassis FOLDER fmu_src/truck_chassis DOCS docs/model.md docs/vehicle.md)  # the truck
 tb_add_fmu(NAME DriveProfile FOLDER fmu_src/drive_profile DOCS docs/model.md docs/vehicle.md)  # the SSP's drives
 include(cmake/vehicle_system.cmake)  # InspectionVehicle.ssp and its container FMU

@@ -19,6 +19,8 @@
 #                    the adapter compiles what only FMI 3.0 has under TB_FMI_VERSION == 3
 # DOCS               pages of the repository that travel in documentation/ under their own names, so
 #                    that what sources/ and index.html cite resolves inside the FMU
+# PRECOMPILE         a header of the core (relative to FOLDER) that most of its files include, compiled
+#                    once for the core's target (CMake's precompiled headers; sources/ builds do not use it)
 #
 # builds the binaries in build/<folder's name>/ (FMI 3.0: its fmi3/) in both
 # trees; the host tree packs each FMU (binaries/linux64 and win64 from the
@@ -29,7 +31,7 @@
 # test programs.
 
 function(tb_add_fmu)
-  cmake_parse_arguments(ARG "EIGEN;FMI3" "NAME;FOLDER;MODEL_DESCRIPTION" "DOCS" ${ARGN})
+  cmake_parse_arguments(ARG "EIGEN;FMI3" "NAME;FOLDER;MODEL_DESCRIPTION;PRECOMPILE" "DOCS" ${ARGN})
   set(_src "${CMAKE_SOURCE_DIR}/${ARG_FOLDER}")
   get_filename_component(_leaf "${ARG_FOLDER}" NAME)
   set(_bin "${CMAKE_BINARY_DIR}/${_leaf}")
@@ -61,6 +63,9 @@ function(tb_add_fmu)
   add_dependencies(${ARG_NAME}_core ${ARG_NAME}_value_refs)
   if(ARG_EIGEN)
     target_link_libraries(${ARG_NAME}_core PUBLIC Eigen3::Eigen)
+  endif()
+  if(ARG_PRECOMPILE)
+    target_precompile_headers(${ARG_NAME}_core PRIVATE "${_src}/${ARG_PRECOMPILE}")
   endif()
   tb_strict(${ARG_NAME}_core)
   set(${ARG_NAME}_GENERATED_DIR "${_bin}/generated" PARENT_SCOPE)

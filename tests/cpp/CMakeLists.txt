@@ -20,6 +20,9 @@ add_executable(core_tests
   test_step_terms.cpp)
 target_link_libraries(core_tests PRIVATE TelescopicBeam_core GTest::gtest_main Threads::Threads)
 tb_strict(core_tests)
+# GoogleTest and Eigen parsed once for the 15 files, not in each.
+target_precompile_headers(core_tests PRIVATE <gtest/gtest.h>
+                          "${CMAKE_SOURCE_DIR}/fmu_src/telescopic_beam/core/eigen_dense.h")
 # Under the sanitizers every test runs but the table's accuracy studies, which
 # build one length table after another and compare it with direct evaluation
 # at many points: the same code the remaining tests (TableSharing.*, the
