@@ -119,9 +119,11 @@ test-unit: build-all
 # runs, the sweeps) run once. The modules go out in tests/conftest.py's order
 # (--no-loadscope-reorder): those that compile sources/ first, so that no
 # worker ends the run alone with one; conftest.py also serializes every cmake
-# --build of build/ between the workers.
+# --build of build/ between the workers. A test that hangs fails after 15
+# minutes with its stack instead of holding the run until CI's own limit (a
+# run whose worker crashed once went on to that limit without a word).
 test-python: build-all
-	$(call timed,pytest) $(VENV_PYTHON) -m pytest -n $(JOBS) --dist loadscope --no-loadscope-reorder tests
+	$(call timed,pytest) $(VENV_PYTHON) -m pytest -n $(JOBS) --dist loadscope --no-loadscope-reorder --timeout 900 tests
 
 # The core and the wrapper under AddressSanitizer + UndefinedBehaviorSanitizer
 # (clang, in build/clang): the core's unit tests (but the table's accuracy studies),
