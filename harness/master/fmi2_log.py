@@ -56,11 +56,12 @@ def install():
         _LOGGER = fmi2CallbackLoggerTYPE(_message)
     callbacks = fmi2CallbackFunctions()
     callbacks.logger = _LOGGER
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(ctypes.byref(callbacks))  # now callbacks.logger is the proxy, which calls _LOGGER
     if _TEMPLATE is None:
-        _TEMPLATE = callbacks  # kept for good: its allocate and free thunks must outlive every copy
+        # kept for good: its allocate and free thunks must outlive every copy
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        _TEMPLATE = callbacks
 
 
 def callbacks(sink):

@@ -66,8 +66,7 @@ class FmuSession:
     def _own_callbacks(self):
         """Callbacks whose messages come to this session, through the process's one
         logger (harness.master.fmi2_log: fmpy's proxy keeps a single logger)."""
-        self._log_key, callbacks = fmi2_log.callbacks(lambda status, category, text:
-                                                      self._on_message(status, category, text))
+        self._log_key, callbacks = fmi2_log.callbacks(self._on_message)
         return callbacks
 
     def _log3(self, environment, status, category, message):

@@ -61,15 +61,11 @@ def fmi_version(model_description):
     raise HarnessError(f"FMI version {version} is not supported (FMI 2.0 and 3.0 are)")
 
 
-def message_logger(fmu, messages):
-    """An fmpy logger that keeps (status, text) in messages, in the callback
-    signature of the FMU's standard (FMI 3.0's has no instance name)."""
-    def keep(status, message):
-        messages.append((status, message.decode("utf-8", "replace")))
-
-    if fmu.fmi_version == 3:
-        return lambda environment, status, category, message: keep(status, message)
-    return lambda component, instance, status, category, message: keep(status, message)
+def message_logger3(messages):
+    """An fmpy logger for an FMI 3.0 FMU that keeps (status, text) in messages
+    (FMI 2.0's messages go through harness.master.fmi2_log instead)."""
+    return lambda environment, status, category, message: messages.append(
+        (status, message.decode("utf-8", "replace")))
 
 
 def _typed_start(variable):
@@ -248,7 +244,7 @@ def _simulate_sample_and_hold(fmu, motion, step):
     messages = []
     # FMI 2.0: no logger for fmpy to hand its native proxy (the process's one logger would be
     # left calling a freed one, harness.master.fmi2_log); the default callbacks' messages are captured.
-    keep = message_logger(fmu, messages)
+    logger = message_logger3(messages) if fmu.fmi_version == 3 else None
     try:
         with fmi2_log.capture(lambda status, category, text: messages.append((status, text))):
             result = simulate_fmu(fmu.unzipdir, model_description=fmu.model_description,
@@ -256,7 +252,7 @@ def _simulate_sample_and_hold(fmu, motion, step):
                                   input=input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs),
                                                     axial_inputs=set(AXIAL_INPUTS) <= set(fmu.inputs)),
                                   start_values=dict(motion.parameters),
-                                  output=fmu.outputs, logger=keep if fmu.fmi_version == 3 else None)
+                                  output=fmu.outputs, logger=logger)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]
         detail = errors[-1] if errors else str(exc)
