@@ -50,7 +50,7 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
     std::vector<double> f;
     for (const ModeJet& md : basis.modes) {
         f.insert(f.end(), {md.omega.v, md.omega.d, md.omega.dd});
-        for (const Jet& c : md.coef) f.insert(f.end(), {c.v, c.d, c.dd});
+        for (int k = 0; k < kTabulatedCoefficients; ++k) f.insert(f.end(), {md.coef[k].v, md.coef[k].d, md.coef[k].dd});
     }
     f.push_back(t.m_e);
     // Mb = I and Kb = diag(omega^2) by orthonormality of the eigenfunctions
@@ -115,7 +115,8 @@ void set_modes(const double* p, int n, double L2e, BasisAtLength& basis) {
     for (ModeJet& md : basis.modes) {
         md.omega = Jet(p[0], p[1], p[2]);
         p += 3;
-        for (Jet& c : md.coef) {
+        for (int k = 0; k < kTabulatedCoefficients; ++k) {  // the rest stay zero
+            Jet& c = md.coef[k];
             c = Jet(p[0], p[1], p[2]);
             p += 3;
         }
@@ -147,6 +148,9 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
                          Formulation formulation)
     : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)),
       step_layout_{n_modes, formulation == Formulation::printed} {
+    if (b.stages != 2)
+        throw std::invalid_argument("LengthTable: " + std::to_string(b.stages) +
+                                    " stages; the table holds two stages only so far (docs/model.md#more-stages)");
     // March the panels up the range. Each panel is judged by the estimate of
     // its interpolation error (estimate_error: no extra mode solves) and the
     // next width is predicted from it: measured, the error of a 16-node panel

@@ -25,6 +25,9 @@ namespace tb TB_HIDDEN {
 // Flat layout of (BasisAtLength, LengthTerms) so one interpolation serves all:
 // the mode jets (27 per mode), m_e, S1, S2, G1, G2, G3, then omega, fb, UJ,
 // UJ_L, UJ_LL, Ut, Ut_L, Ut_LL, fx, f2.
+// The table holds the two segments of the two-stage boom: the coefficients
+// of segments 0 and 1, 4 jets each.
+constexpr int kTabulatedCoefficients = 8;
 constexpr std::size_t packed_width(int n) {
     return static_cast<std::size_t>(27 * n + 1 + 5 * n * n + 10 * n);
 }

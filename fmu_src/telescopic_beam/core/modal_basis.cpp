@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace tb TB_HIDDEN {
 
@@ -48,8 +50,10 @@ void ChebyshevPanel::last_polynomials(Eigen::MatrixXd& T, Eigen::MatrixXd& W) co
 std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const ChebyshevPanel& panel, int n) {
     const std::vector<double> L = panel.nodes();
     const int m = panel.points;
-    // Raw values: one row per node, 9 columns per mode (omega, 8 coefficients).
-    Eigen::MatrixXd R(m, 9 * n);
+    // Raw values: one row per node, 1 + 4 NS columns per mode (omega, the
+    // coefficients of the NS segments).
+    const int nc = 4 * b.stages, w = 1 + nc;
+    Eigen::MatrixXd R(m, w * n);
     // The roots move smoothly along the panel: each node starts from the
     // previous nodes' roots, extrapolated linearly, inside brackets sized by
     // how far the last extrapolation missed (tight brackets: few refinements).
@@ -73,8 +77,8 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
         prev = roots;
         const std::vector<Mode> modes = modes_at_roots(b, L[j], roots);
         for (int i = 0; i < n; ++i) {
-            R(j, 9 * i) = modes[i].omega;
-            for (int k = 0; k < 8; ++k) R(j, 9 * i + 1 + k) = modes[i].coef[k];
+            R(j, w * i) = modes[i].omega;
+            for (int k = 0; k < nc; ++k) R(j, w * i + 1 + k) = modes[i].coef[k];
         }
     }
     Eigen::MatrixXd D1, D2;
@@ -85,9 +89,9 @@ std::vector<BasisAtLength> basis_on_panel(const BeamSegments& b, const Chebyshev
         out[j].L2e = L[j];
         out[j].modes.resize(n);
         for (int i = 0; i < n; ++i) {
-            const int c = 9 * i;
+            const int c = w * i;
             out[j].modes[i].omega = Jet(R(j, c), R1(j, c), R2(j, c));
-            for (int k = 0; k < 8; ++k)
+            for (int k = 0; k < nc; ++k)
                 out[j].modes[i].coef[k] = Jet(R(j, c + 1 + k), R1(j, c + 1 + k), R2(j, c + 1 + k));
         }
     }
@@ -103,7 +107,7 @@ ChebyshevPanel centred_panel_at(double L2e, double width) {
 // The last two Chebyshev coefficients of each mode's omega and coefficients
 // over the panel's nodes, relative to the mode's largest such value: the
 // size of what the panel polynomial leaves out.
-double chebyshev_tail(const ChebyshevPanel& geometry, const std::vector<BasisAtLength>& panel) {
+double chebyshev_tail(const BeamSegments& b, const ChebyshevPanel& geometry, const std::vector<BasisAtLength>& panel) {
     Eigen::MatrixXd T, W;
     geometry.last_polynomials(T, W);
     double tail = 0.0;
@@ -113,7 +117,7 @@ double chebyshev_tail(const ChebyshevPanel& geometry, const std::vector<BasisAtL
             omega_scale = std::max(omega_scale, std::abs(node.modes[i].omega.v));
             for (const Jet& c : node.modes[i].coef) coef_scale = std::max(coef_scale, std::abs(c.v));
         }
-        for (int q = 0; q < 9; ++q) {  // omega, then the 8 coefficients
+        for (int q = 0; q <= 4 * b.stages; ++q) {  // omega, then the coefficients
             Eigen::VectorXd v(panel.size());
             for (std::size_t j = 0; j < panel.size(); ++j)
                 v[j] = q == 0 ? panel[j].modes[i].omega.v : panel[j].modes[i].coef[q - 1].v;
@@ -127,14 +131,14 @@ double chebyshev_tail(const ChebyshevPanel& geometry, const std::vector<BasisAtL
 // Largest difference of the L2e-derivatives of two bases at the same L2e:
 // omega's relative to omega, the coefficients' relative to the mode's largest
 // coefficient (per metre and per square metre).
-double derivative_difference(const BasisAtLength& x, const BasisAtLength& y) {
+double derivative_difference(const BeamSegments& b, const BasisAtLength& x, const BasisAtLength& y) {
     double d = 0.0;
     for (std::size_t i = 0; i < x.modes.size(); ++i) {
         const ModeJet &p = x.modes[i], &q = y.modes[i];
         d = std::max({d, std::abs(p.omega.d - q.omega.d) / p.omega.v, std::abs(p.omega.dd - q.omega.dd) / p.omega.v});
         double scale = 0.0;
         for (const Jet& c : p.coef) scale = std::max(scale, std::abs(c.v));
-        for (int k = 0; k < 8; ++k)
+        for (int k = 0; k < 4 * b.stages; ++k)
             d = std::max({d, std::abs(p.coef[k].d - q.coef[k].d) / scale, std::abs(p.coef[k].dd - q.coef[k].dd) / scale});
     }
     return d;
@@ -152,10 +156,10 @@ BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
     const ChebyshevPanel first = centred_panel_at(L2e, w);
     const std::vector<BasisAtLength> panel = basis_on_panel(b, first, n);
     BasisAtLength wide = panel[kDirectPanelPoints / 2];
-    if (chebyshev_tail(first, panel) < kDirectTail) return wide;
+    if (chebyshev_tail(b, first, panel) < kDirectTail) return wide;
     for (int k = 0; k < 3; ++k) {
         BasisAtLength narrow = basis_on_panel(b, centred_panel_at(L2e, 0.5 * w), n)[kDirectPanelPoints / 2];
-        if (derivative_difference(wide, narrow) < kDirectAgreement) return wide;
+        if (derivative_difference(b, wide, narrow) < kDirectAgreement) return wide;
         wide = std::move(narrow);
         w *= 0.5;
     }
@@ -163,8 +167,18 @@ BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n) {
 }
 
 double overlap_mass(double L1, double L2, double rhoA2, double L2e) {
-    const double a = L1 - L2 + L2e;
-    return rhoA2 * (3.0 * std::pow(L1, 4) - 4.0 * L1 * a * a * a + std::pow(a, 4)) / (8.0 * std::pow(L1, 3));
+    return joint_mass(L1, L1 - L2 + L2e, rhoA2);
+}
+
+double joint_mass(double X, double a, double rhoA) {
+    return rhoA * (3.0 * std::pow(X, 4) - 4.0 * X * a * a * a + std::pow(a, 4)) / (8.0 * std::pow(X, 3));
+}
+
+double stage_joint_mass(const BeamSegments& b, int k, double L2e) {
+    if (k < 3 || k > b.stages) throw std::invalid_argument("stage_joint_mass: stage " + std::to_string(k));
+    const double X = segment_start(b, k - 1, L2e);  // X_(k-1), where stage k comes out
+    const double hidden = b.L_more[k - 3] - segment_length(b, k - 1, L2e);
+    return joint_mass(X, X - hidden, segment_rhoA(b, k - 1));
 }
 
 namespace {
@@ -172,12 +186,11 @@ namespace {
 // U^(m) at a fixed x (the jet carries U_L, U_LL there).
 Jet field(const BeamSegments& b, const BasisAtLength& basis, int i, double x, int m) {
     const ModeJet& md = basis.modes[i];
-    return shape_derivative<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(x), x > b.L1, m);
+    return shape_derivative<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(x), segment_of(b, x, basis.L2e), m);
 }
 
-double beta(const BeamSegments& b, double omega, bool telescopic) {
-    return telescopic ? std::pow(omega * omega * b.rhoA2 / b.EI2, 0.25)
-                      : std::pow(omega * omega * b.rhoA1 / b.EI1, 0.25);
+double beta(const BeamSegments& b, double omega, int segment) {
+    return std::pow(omega * omega * segment_rhoA(b, segment) / segment_EI(b, segment), 0.25);
 }
 
 // The fields of every mode at the nodes of a composite Gauss rule on one
@@ -189,19 +202,22 @@ struct SegmentFields {
 };
 
 // On the stretch [lo, hi] of the segment's own coordinate (all of it by default).
-SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, bool tele, int panels, double lo = 0.0,
-                             double hi = -1.0) {
+SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, int segment, int panels,
+                             double lo = 0.0, double hi = -1.0) {
     const int n = static_cast<int>(basis.modes.size()), N = panels * 12;
-    const double len = tele ? basis.L2e : b.L1;
+    const double len = segment_length(b, segment, basis.L2e);
     if (hi < 0.0) hi = len;
-    const double len_d = tele ? 1.0 : 0.0;  // d len / d L2e
-    const double kappa = tele ? std::sqrt(std::sqrt(b.rhoA2 / b.EI2)) : std::sqrt(std::sqrt(b.rhoA1 / b.EI1));
-    const int o = tele ? 4 : 0;
+    // d len / d L2e, and d xi / d L2e at fixed x: segment s >= 1 starts at
+    // X_s, which moves by s - 1 per unit of L2e (docs/model.md#more-stages).
+    const double len_d = segment == 0 ? 0.0 : 1.0;
+    const double xi_d = segment <= 1 ? 0.0 : -(segment - 1.0);
+    const double kappa = std::sqrt(std::sqrt(segment_rhoA(b, segment) / segment_EI(b, segment)));
+    const int o = 4 * segment;
     SegmentFields f;
     for (Eigen::MatrixXd* m : {&f.U, &f.U_L, &f.U_LL, &f.Ux, &f.Ux_L, &f.Uxx}) m->resize(n, N);
     f.w.resize(N);
     f.x.resize(N);
-    const double x0 = tele ? b.L1 : 0.0;
+    const double x0 = segment_start(b, segment, basis.L2e);
     for (int i = 0; i < n; ++i) {
         const ModeJet& md = basis.modes[i];
         const Jet beta = kappa * sqrt(md.omega);
@@ -210,14 +226,16 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
         for_each_rule_node_between(bv, lo, hi, len, panels, [&](int col, double xi, double w, double c, double s, double e3, double e4) {
             f.w[col] = w;
             f.x[col] = x0 + xi;
-            // Jets in L2e at fixed x: theta = beta xi moves with beta only,
-            // the far-end exponent with beta and the segment length.
-            const double r1 = bd * xi, r2 = bdd * xi;
+            // Jets in L2e at fixed x: theta = beta xi moves with beta (and
+            // with xi beyond X_2), the far-end exponent with beta and l - xi.
+            double r1 = bd * xi, r2 = bdd * xi;
+            if (xi_d != 0.0) r1 += bv * xi_d, r2 += 2.0 * bd * xi_d;
             const Jet C{c, -s * r1, -c * r1 * r1 - s * r2};
             const Jet S{s, c * r1, -s * r1 * r1 + c * r2};
             const Jet E3{e3, -e3 * r1, e3 * (r1 * r1 - r2)};
             const double l = len - xi;
-            const double ad = -(bd * l + bv * len_d), add = -(bdd * l + 2.0 * bd * len_d);
+            const double l_d = len_d - xi_d;
+            const double ad = -(bd * l + bv * l_d), add = -(bdd * l + 2.0 * bd * l_d);
             const Jet E4{e4, e4 * ad, e4 * (add + ad * ad)};
             const Jet u = c1 * C + c2 * S + c3 * E3 + c4 * E4;
             const Jet ux = beta * (c2 * C - c1 * S + c4 * E4 - c3 * E3);
@@ -239,7 +257,7 @@ namespace {
 // The constant beam's fields on the overlap [a, L1], where the telescopic
 // beam's hidden part rides on it (fixed x, like point_terms).
 SegmentFields overlap_fields(const BeamSegments& b, const BasisAtLength& basis, double a, int panels) {
-    return segment_fields(b, basis, false, panels, a, b.L1);
+    return segment_fields(b, basis, 0, panels, a, b.L1);
 }
 
 // Adds one stretch of material of density rhoA: its local acceleration
@@ -278,7 +296,7 @@ void add_overlap_loads(const BeamSegments& b, double L2, const BasisAtLength& ba
     const double a = b.L1 - L2 + basis.L2e;  // where the telescopic beam starts (docs/model.md#geometry)
     if (!(a < b.L1)) return;
     const double wmax = basis.modes.back().omega.v;
-    add_load_material(overlap_fields(b, basis, a, quadrature_panels(beta(b, wmax, false), b.L1 - a)), b.rhoA2,
+    add_load_material(overlap_fields(b, basis, a, quadrature_panels(beta(b, wmax, 0), b.L1 - a)), b.rhoA2,
                       true, t);
 }
 
@@ -289,6 +307,12 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
 }
 
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms* loads) {
+    // The loads' integrals over the real mass distribution of more stages (the
+    // hidden parts where they lie, docs/model.md#more-stages-loads) are not
+    // written yet: refused rather than computed for the two-stage overlap.
+    if (loads && b.stages > 2)
+        throw std::invalid_argument("load_terms: the root loads of " + std::to_string(b.stages) +
+                                    " stages are not implemented (two stages only so far)");
     const int n = static_cast<int>(basis.modes.size());
     const double L = basis.L2e;
     LengthTerms t;
@@ -303,11 +327,10 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
     if (loads) zero_loads(n, L, *loads);
 
     const double wmax = t.omega[n - 1];
-    for (int seg = 0; seg < 2; ++seg) {
-        const bool tele = seg == 1;
-        const double len = tele ? L : b.L1;
-        const double rhoA = tele ? b.rhoA2 : b.rhoA1, EI = tele ? b.EI2 : b.EI1;
-        const SegmentFields f = segment_fields(b, basis, tele, quadrature_panels(beta(b, wmax, tele), len));
+    for (int seg = 0; seg < b.stages; ++seg) {
+        const double len = segment_length(b, seg, L);
+        const double rhoA = segment_rhoA(b, seg), EI = segment_EI(b, seg);
+        const SegmentFields f = segment_fields(b, basis, seg, quadrature_panels(beta(b, wmax, seg), len));
         const Eigen::MatrixXd UW = f.U * (rhoA * f.w).asDiagonal();
         t.Mb += UW * f.U.transpose();
         t.Kb += f.Uxx * (EI * f.w).asDiagonal() * f.Uxx.transpose();
@@ -315,24 +338,43 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
         t.S2 += UW * f.U_LL.transpose();
         t.fb += UW.rowwise().sum();
         t.fx += UW * f.x;
-        if (loads) add_load_material(f, rhoA, tele, *loads);
-        if (tele) {
-            t.f2 += UW.rowwise().sum();
-            t.G1 += UW * f.Ux.transpose();
-            t.G2 += UW * f.Ux_L.transpose();
-            t.G3 += UW * f.Uxx.transpose();
+        if (loads) add_load_material(f, rhoA, seg > 0, *loads);
+        if (seg > 0) {
+            // Segment s's material moves at s v_B and accelerates at s a_B
+            // (docs/model.md#more-stages-equation): G1, G2 and f2 carry s, G3 s^2.
+            const double w = seg, w2 = w * w;
+            t.f2 += w * UW.rowwise().sum();
+            t.G1 += w * (UW * f.Ux.transpose());
+            t.G2 += w * (UW * f.Ux_L.transpose());
+            t.G3 += w2 * (UW * f.Uxx.transpose());
         }
     }
     if (loads) add_overlap_loads(b, L2, basis, *loads);
     t.UJ.resize(n); t.UJ_L.resize(n); t.UJ_LL.resize(n);
     t.Ut.resize(n); t.Ut_L.resize(n); t.Ut_LL.resize(n);
+    const Jet L_jet(L, 1.0, 0.0);
+    // Along the tip, which moves by stages - 1 per unit of L2e, the jet's
+    // d/dL is the total derivative (stages - 1) U' + U_L.
+    const Jet tip = segment_start(b, b.stages, L_jet);
     for (int i = 0; i < n; ++i) {
         const Jet uj = field(b, basis, i, b.L1, 0);
         t.UJ[i] = uj.v; t.UJ_L[i] = uj.d; t.UJ_LL[i] = uj.dd;
-        // Along the tip x = L1 + L2e the jet's d/dL is the total derivative U' + U_L.
         const ModeJet& md = basis.modes[i];
-        const Jet ut = shape_derivative<Jet>(b, md.omega, md.coef, Jet(L, 1.0, 0.0), Jet(b.L1 + L, 1.0, 0.0), true, 0);
+        const Jet ut = shape_derivative<Jet>(b, md.omega, md.coef, L_jet, tip, b.stages - 1, 0);
         t.Ut[i] = ut.v; t.Ut_L[i] = ut.d; t.Ut_LL[i] = ut.dd;
+    }
+    // The joints X_2, X_3 of stages 3 and 4, with their lumped hidden parts;
+    // the modes there on the inner segment, their jets along the moving joint.
+    for (int k = 3; k <= b.stages; ++k) {
+        const int j = k - 3;
+        t.m_e_more[j] = stage_joint_mass(b, k, L);
+        const Jet X = segment_start(b, k - 1, L_jet);
+        for (Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) v->resize(n);
+        for (int i = 0; i < n; ++i) {
+            const ModeJet& md = basis.modes[i];
+            const Jet u = shape_derivative<Jet>(b, md.omega, md.coef, L_jet, X, k - 2, 0);
+            t.UK[j][i] = u.v; t.UK_L[j][i] = u.d; t.UK_LL[j][i] = u.dd;
+        }
     }
     return t;
 }
@@ -346,13 +388,14 @@ LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basi
 PointTerms point_terms(const BeamSegments& b, const BasisAtLength& basis, double x) {
     const int n = static_cast<int>(basis.modes.size());
     PointTerms p;
-    p.telescopic = x > b.L1;
+    const int segment = segment_of(b, x, basis.L2e);
+    p.telescopic = segment > 0;
     p.x = x;
     for (Vec* v : {&p.U, &p.U_L, &p.U_LL, &p.Ux, &p.Ux_L, &p.Uxx}) v->resize(n);
     for (int i = 0; i < n; ++i) {
         const ModeJet& md = basis.modes[i];
         Jet f[3];
-        shape_derivatives<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(x), p.telescopic, 3, f);
+        shape_derivatives<Jet>(b, md.omega, md.coef, Jet(basis.L2e, 1.0, 0.0), Jet(x), segment, 3, f);
         p.U[i] = f[0].v; p.U_L[i] = f[0].d; p.U_LL[i] = f[0].dd;
         p.Ux[i] = f[1].v; p.Ux_L[i] = f[1].d;
         p.Uxx[i] = f[2].v;

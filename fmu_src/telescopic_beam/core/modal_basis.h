@@ -5,6 +5,7 @@
 // position (point_terms) so that the former can be tabulated once.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "hidden_symbols.h"
@@ -66,6 +67,11 @@ BasisAtLength basis_at_length(const BeamSegments& b, double L2e, int n);
 
 // Equivalent overlap mass at the joint (paper Eq. 4), a = L1 - L2 + L2e.
 double overlap_mass(double L1, double L2, double rhoA2, double L2e);
+// The same weighting for any stage (docs/model.md#more-stages-geometry): the
+// hidden part [a, X] of a stage of line density rhoA, lumped at the joint X.
+double joint_mass(double X, double a, double rhoA);
+// m_e,k of stage k = 3 or 4 at L2e, lumped at its joint X_(k-1).
+double stage_joint_mass(const BeamSegments& b, int k, double L2e);
 
 struct LengthTerms {
     double L2e = 0.0;
@@ -81,7 +87,14 @@ struct LengthTerms {
     Vec fx;                  // int rhoA U x
     Vec f2;                  // int_seg2 rhoA2 U
     Vec UJ, UJ_L, UJ_LL;     // U, U_L, U_LL at the joint x = L1
-    Vec Ut, Ut_L, Ut_LL;     // U at the tip x = L1 + L2e and its total L2e-derivatives along it
+    Vec Ut, Ut_L, Ut_LL;     // U at the tip and its total L2e-derivatives along it
+    // Stages 3 and 4 (docs/model.md#more-stages), filled when they exist: the
+    // lumped masses m_e,k at the joints X_(k-1), and U there (on the inner
+    // segment) with its total L2e-derivatives along the moving joint. The
+    // convective matrices G1, G2, G3 and f2 above carry each segment's speed
+    // factor: s for G1, G2, f2 and s^2 for G3 on segment s (1 for two stages).
+    std::array<double, kMaxStages - 2> m_e_more{};
+    std::array<Vec, kMaxStages - 2> UK, UK_L, UK_LL;
 };
 
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);

@@ -16,11 +16,11 @@ int quadrature_panels(double beta_max, double length) {
 namespace {
 
 // int_segment rhoA U^2 by the composite 12-point rule.
-double segment_mass(const BeamSegments& b, const Mode& md, bool tele, double L2e) {
-    const double rhoA = tele ? b.rhoA2 : b.rhoA1, EI = tele ? b.EI2 : b.EI1;
-    const double len = tele ? L2e : b.L1;
+double segment_mass(const BeamSegments& b, const Mode& md, int segment, double L2e) {
+    const double rhoA = segment_rhoA(b, segment), EI = segment_EI(b, segment);
+    const double len = segment_length(b, segment, L2e);
     const double beta = std::sqrt(md.omega * std::sqrt(rhoA / EI));
-    const int o = tele ? 4 : 0;
+    const int o = 4 * segment;
     const double c1 = md.coef[o], c2 = md.coef[o + 1], c3 = md.coef[o + 2], c4 = md.coef[o + 3];
     double mass = 0.0;
     for_each_rule_node(beta, len, quadrature_panels(beta, len),
@@ -34,7 +34,9 @@ double segment_mass(const BeamSegments& b, const Mode& md, bool tele, double L2e
 }  // namespace
 
 double modal_mass_of_shape(const BeamSegments& b, double L2e, const Mode& md) {
-    return segment_mass(b, md, false, L2e) + segment_mass(b, md, true, L2e);
+    double mass = segment_mass(b, md, 0, L2e);
+    for (int s = 1; s < b.stages; ++s) mass += segment_mass(b, md, s, L2e);
+    return mass;
 }
 
 }  // namespace tb

@@ -22,27 +22,29 @@ inline Jet sqrt(const Jet& a) {
     return {s, a.d / (2.0 * s), a.dd / (2.0 * s) - a.d * a.d / (4.0 * s * s * s)};
 }
 
-// A mode whose frequency and coefficients are functions of L2e, known to second order.
+// A mode whose frequency and coefficients are functions of L2e, known to second
+// order (the first 4 per segment of coef are used).
 struct ModeJet {
     Jet omega;
-    std::array<Jet, 8> coef;
+    std::array<Jet, kMaxCoefficients> coef;
 };
 
-// d^m U / dx^m, m = 0 .. orders-1, of the eigenfunction at x (x <= L1: constant
-// beam, else the exposed telescopic part), from one evaluation of the
-// transcendental functions. S is double or Jet; with Jet, l2 carries d/dL = 1
-// and x may move with L2e too (the tip: x = L1 + L2e).
+// d^m U / dx^m, m = 0 .. orders-1, of the eigenfunction at x on segment
+// `segment` (stepped_modes.h: 0 the constant beam, 1 the exposed telescopic
+// part, ...), from one evaluation of the transcendental functions. S is
+// double or Jet; with Jet, l2 carries d/dL = 1 and x may move with L2e too
+// (the tip: x = L1 + L2e; the joints beyond X_1 move with it as well).
 template <class S>
-void shape_derivatives(const BeamSegments& b, const S& omega, const std::array<S, 8>& coef, const S& l2, const S& x,
-                       bool telescopic, int orders, S* out) {
+void shape_derivatives(const BeamSegments& b, const S& omega, const std::array<S, kMaxCoefficients>& coef, const S& l2,
+                       const S& x, int segment, int orders, S* out) {
     using std::exp;
     using std::sqrt;
     // beta = (omega^2 rhoA / EI)^(1/4); two square roots instead of pow (hot path).
-    const double kappa = telescopic ? std::sqrt(std::sqrt(b.rhoA2 / b.EI2)) : std::sqrt(std::sqrt(b.rhoA1 / b.EI1));
+    const double kappa = std::sqrt(std::sqrt(segment_rhoA(b, segment) / segment_EI(b, segment)));
     const S beta = kappa * sqrt(omega);
-    const S xi = telescopic ? x - S(b.L1) : x;
-    const S len = telescopic ? l2 : S(b.L1);
-    const int o = telescopic ? 4 : 0;
+    const S xi = segment == 0 ? x : x - segment_start(b, segment, l2);
+    const S len = segment_length(b, segment, l2);
+    const int o = 4 * segment;
     S s, c;
     sincos(beta * xi, s, c);
     const S e3 = exp(-(beta * xi));
@@ -61,15 +63,15 @@ void shape_derivatives(const BeamSegments& b, const S& omega, const std::array<S
 }
 
 template <class S>
-S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, 8>& coef, const S& l2, const S& x,
-                   bool telescopic, int m) {
+S shape_derivative(const BeamSegments& b, const S& omega, const std::array<S, kMaxCoefficients>& coef, const S& l2,
+                   const S& x, int segment, int m) {
     S out[4];
-    shape_derivatives(b, omega, coef, l2, x, telescopic, m + 1, out);
+    shape_derivatives(b, omega, coef, l2, x, segment, m + 1, out);
     return out[m];
 }
 
 inline double mode_value(const BeamSegments& b, double L2e, const Mode& md, double x, int m) {
-    return shape_derivative<double>(b, md.omega, md.coef, L2e, x, x > b.L1, m);
+    return shape_derivative<double>(b, md.omega, md.coef, L2e, x, segment_of(b, x, L2e), m);
 }
 
 // Every node of the composite 12-point rule on a segment [0, len] split into

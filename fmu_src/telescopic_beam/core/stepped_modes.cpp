@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include "eigen_dense.h"
 #include "mode_shape.h"
@@ -36,31 +38,88 @@ MemberEnds member_ends(double b, double l) {
     return r;
 }
 
-using Mat8 = Eigen::Matrix<double, 8, 8>;
+template <int NS>
+using BoundaryMatrix = Eigen::Matrix<double, 4 * NS, 4 * NS>;
 
 // Rows: u(0), u'(0) on the constant beam; continuity of u, u', EI u'', EI u'''
-// at x = L1; u'' = u''' = 0 at the tip (paper Eq. 8). Each row is divided by
-// its largest physical scale so that all entries are O(1).
-Mat8 boundary_system(const BeamSegments& b, double L2e, double omega) {
-    const double b1 = std::sqrt(omega * std::sqrt(b.rhoA1 / b.EI1));
-    const double b2 = std::sqrt(omega * std::sqrt(b.rhoA2 / b.EI2));
-    const MemberEnds e1 = member_ends(b1, b.L1), e2 = member_ends(b2, L2e);
-    Mat8 A = Mat8::Zero();
+// at each joint; u'' = u''' = 0 at the tip (paper Eq. 8). Each row is divided
+// by its largest physical scale so that all entries are O(1). NS segments,
+// four coefficients each.
+template <int NS>
+BoundaryMatrix<NS> boundary_system(const BeamSegments& b, double L2e, double omega) {
+    std::array<double, NS> beta;
+    std::array<MemberEnds, NS> ends;
+    for (int s = 0; s < NS; ++s) {
+        beta[s] = std::sqrt(omega * std::sqrt(segment_rhoA(b, s) / segment_EI(b, s)));
+        ends[s] = member_ends(beta[s], segment_length(b, s, L2e));
+    }
+    BoundaryMatrix<NS> A = BoundaryMatrix<NS>::Zero();
     for (int m = 0; m < 2; ++m)
-        for (int k = 0; k < 4; ++k) A(m, k) = e1.start[m][k];
-    double p1 = 1.0, p2 = 1.0;  // b1^m, b2^m
-    for (int m = 0; m < 4; ++m, p1 *= b1, p2 *= b2) {
-        const double s1 = p1 * (m >= 2 ? b.EI1 : 1.0);
-        const double s2 = p2 * (m >= 2 ? b.EI2 : 1.0);
-        const double scale = std::max(s1, s2);
-        for (int k = 0; k < 4; ++k) {
-            A(2 + m, k) = e1.end[m][k] * s1 / scale;
-            A(2 + m, 4 + k) = -e2.start[m][k] * s2 / scale;
+        for (int k = 0; k < 4; ++k) A(m, k) = ends[0].start[m][k];
+    for (int j = 0; j + 1 < NS; ++j) {  // the joint between segments j and j + 1
+        const double EIa = segment_EI(b, j), EIb = segment_EI(b, j + 1);
+        double p1 = 1.0, p2 = 1.0;  // beta_j^m, beta_(j+1)^m
+        for (int m = 0; m < 4; ++m, p1 *= beta[j], p2 *= beta[j + 1]) {
+            const double s1 = p1 * (m >= 2 ? EIa : 1.0);
+            const double s2 = p2 * (m >= 2 ? EIb : 1.0);
+            const double scale = std::max(s1, s2);
+            for (int k = 0; k < 4; ++k) {
+                A(2 + 4 * j + m, 4 * j + k) = ends[j].end[m][k] * s1 / scale;
+                A(2 + 4 * j + m, 4 * (j + 1) + k) = -ends[j + 1].start[m][k] * s2 / scale;
+            }
         }
     }
     for (int m = 2; m < 4; ++m)
-        for (int k = 0; k < 4; ++k) A(4 + m, 4 + k) = e2.end[m][k];
+        for (int k = 0; k < 4; ++k) A(4 * NS - 4 + m, 4 * (NS - 1) + k) = ends[NS - 1].end[m][k];
     return A;
+}
+
+template <int NS>
+double determinant_of(const BeamSegments& b, double L2e, double omega) {
+    return boundary_system<NS>(b, L2e, omega).partialPivLu().determinant();
+}
+
+// The mode's coefficients: the null vector of the boundary system at its
+// root. A rank-revealing LU finds it at a tenth of the cost of an SVD.
+template <int NS>
+void null_vector(const BeamSegments& b, double L2e, double omega, Mode& md) {
+    const BoundaryMatrix<NS> A = boundary_system<NS>(b, L2e, omega);
+    Eigen::FullPivLU<BoundaryMatrix<NS>> lu(A);
+    lu.setThreshold(1e-10);
+    Eigen::Matrix<double, 4 * NS, 1> c;
+    if (lu.dimensionOfKernel() == 1) {
+        c = lu.kernel().col(0);
+    } else {
+        Eigen::JacobiSVD<BoundaryMatrix<NS>> svd(A, Eigen::ComputeFullV);
+        c = svd.matrixV().col(4 * NS - 1);
+    }
+    md.coef.fill(0.0);
+    for (int k = 0; k < 4 * NS; ++k) md.coef[k] = c[k];
+}
+
+// Negative eigenvalues of the global dynamic stiffness of the segments'
+// members (DOFs w, w' at each joint and at the tip; the root is clamped).
+template <int NS>
+int negative_eigenvalues(const std::array<Eigen::Matrix4d, NS>& member) {
+    using Global = Eigen::Matrix<double, 2 * NS, 2 * NS>;
+    Global K = Global::Zero();
+    K.template topLeftCorner<2, 2>() += member[0].template bottomRightCorner<2, 2>();
+    for (int s = 1; s < NS; ++s) K.template block<4, 4>(2 * (s - 1), 2 * (s - 1)) += member[s];
+    const auto ev = Eigen::SelfAdjointEigenSolver<Global>(K, Eigen::EigenvaluesOnly).eigenvalues();
+    int negative = 0;
+    for (int i = 0; i < 2 * NS; ++i) negative += ev[i] < 0.0;
+    return negative;
+}
+
+// Calls f(std::integral_constant<int, NS>{}) for the boom's segment count.
+template <class F>
+auto with_segments(const BeamSegments& b, F&& f) {
+    switch (b.stages) {
+        case 2: return f(std::integral_constant<int, 2>{});
+        case 3: return f(std::integral_constant<int, 3>{});
+        case 4: return f(std::integral_constant<int, 4>{});
+    }
+    throw std::invalid_argument("stepped beam: " + std::to_string(b.stages) + " stages, allowed 2 to 4");
 }
 
 // Clamped-clamped natural frequencies of a uniform member below lambda = b l:
@@ -213,22 +272,22 @@ bool bracket_near(const BeamSegments& b, double L2e, double g, double width, dou
 }  // namespace
 
 double frequency_determinant(const BeamSegments& b, double L2e, double omega) {
-    return boundary_system(b, L2e, omega).partialPivLu().determinant();
+    return with_segments(b, [&](auto ns) { return determinant_of<decltype(ns)::value>(b, L2e, omega); });
 }
 
 int modes_below(const BeamSegments& b, double L2e, double omega) {
     if (omega <= 0.0) return 0;
-    const Eigen::Matrix4d K1 = member_dynamic_stiffness(b.EI1, b.rhoA1, b.L1, omega);
-    const Eigen::Matrix4d K2 = member_dynamic_stiffness(b.EI2, b.rhoA2, L2e, omega);
-    // Global DOFs (w, w') at the joint and at the tip; the root is clamped.
-    Eigen::Matrix4d K = K2;
-    K.topLeftCorner<2, 2>() += K1.bottomRightCorner<2, 2>();
-    const Eigen::Vector4d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(K, Eigen::EigenvaluesOnly).eigenvalues();
-    int negative = 0;
-    for (int i = 0; i < 4; ++i) negative += ev[i] < 0.0;
-    const double b1 = std::pow(omega * omega * b.rhoA1 / b.EI1, 0.25);
-    const double b2 = std::pow(omega * omega * b.rhoA2 / b.EI2, 0.25);
-    return clamped_clamped_below(b1 * b.L1) + clamped_clamped_below(b2 * L2e) + negative;
+    return with_segments(b, [&](auto ns) {
+        constexpr int NS = decltype(ns)::value;
+        std::array<Eigen::Matrix4d, NS> member;
+        int count = 0;
+        for (int s = 0; s < NS; ++s) {
+            const double rhoA = segment_rhoA(b, s), EI = segment_EI(b, s), l = segment_length(b, s, L2e);
+            member[s] = member_dynamic_stiffness(EI, rhoA, l, omega);
+            count += clamped_clamped_below(std::pow(omega * omega * rhoA / EI, 0.25) * l);
+        }
+        return count + negative_eigenvalues<NS>(member);
+    });
 }
 
 std::vector<double> eigen_roots(const BeamSegments& b, double L2e, int n) {
@@ -296,19 +355,7 @@ std::vector<Mode> modes_at_roots(const BeamSegments& b, double L2e, const std::v
     for (int i = 0; i < n; ++i) {
         Mode& md = modes[i];
         md.omega = omegas[i];
-        // The mode is the null vector of the boundary system at its root; a
-        // rank-revealing LU finds it at a tenth of the cost of an SVD.
-        const Mat8 A = boundary_system(b, L2e, md.omega);
-        Eigen::FullPivLU<Mat8> lu(A);
-        lu.setThreshold(1e-10);
-        Eigen::Matrix<double, 8, 1> c;
-        if (lu.dimensionOfKernel() == 1) {
-            c = lu.kernel().col(0);
-        } else {
-            Eigen::JacobiSVD<Mat8> svd(A, Eigen::ComputeFullV);
-            c = svd.matrixV().col(7);
-        }
-        for (int k = 0; k < 8; ++k) md.coef[k] = c[k];
+        with_segments(b, [&](auto ns) { null_vector<decltype(ns)::value>(b, L2e, md.omega, md); });
         // Unit modal mass of the beam alone, then U''(0) > 0.
         const double mass = modal_mass_of_shape(b, L2e, md);
         const double sign = mode_value(b, L2e, md, 0.0, 2) >= 0.0 ? 1.0 : -1.0;

@@ -16,12 +16,13 @@ namespace {
 // The key as the bits of its fields: tables are shared only between inputs
 // that are equal to the last bit (no tolerance, so a shared table is the very
 // table the instance would have built for itself).
-constexpr std::size_t kKeyFields = 10;
+constexpr std::size_t kKeyFields = 19;
 using KeyBits = std::array<std::uint64_t, kKeyFields>;
 
 // A field added to BeamSegments or TableKey changes these sizes: add it to
-// key_bits, then update the sizes.
-static_assert(sizeof(BeamSegments) == 5 * sizeof(double), "BeamSegments changed: make key_bits cover it");
+// key_bits, then update the sizes. BeamSegments: five doubles, the stage
+// count (padded to a double) and four arrays of two (stages 3 and 4).
+static_assert(sizeof(BeamSegments) == 14 * sizeof(double), "BeamSegments changed: make key_bits cover it");
 static_assert(sizeof(TableKey) == sizeof(BeamSegments) + 5 * sizeof(double), "TableKey changed: make key_bits cover it");
 
 std::uint64_t bits(double x) {
@@ -30,11 +31,14 @@ std::uint64_t bits(double x) {
     return u;
 }
 
+std::uint64_t bits(int i) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(i)); }
+
 KeyBits key_bits(const TableKey& k) {
     const BeamSegments& s = k.segments;
-    return {bits(s.L1), bits(s.rhoA1), bits(s.EI1), bits(s.rhoA2), bits(s.EI2), bits(k.L2),
-            static_cast<std::uint64_t>(static_cast<std::int64_t>(k.n_modes)), bits(k.L2e_min), bits(k.L2e_max),
-            static_cast<std::uint64_t>(k.formulation)};
+    return {bits(s.L1), bits(s.rhoA1), bits(s.EI1), bits(s.rhoA2), bits(s.EI2), bits(s.stages),
+            bits(s.offset[0]), bits(s.offset[1]), bits(s.rhoA_more[0]), bits(s.rhoA_more[1]),
+            bits(s.EI_more[0]), bits(s.EI_more[1]), bits(s.L_more[0]), bits(s.L_more[1]), bits(k.L2),
+            bits(k.n_modes), bits(k.L2e_min), bits(k.L2e_max), static_cast<std::uint64_t>(k.formulation)};
 }
 
 // One key's table. `build` is held while the table is built, so a second

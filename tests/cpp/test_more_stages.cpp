@@ -1,0 +1,257 @@
+// The stepped basis of more than two stages (docs/model.md#more-stages): the
+// three-stage boom's joint masses, frequencies and static sags of
+// docs/model.md#more-stages-figures (a finite-element model of 80 or more
+// elements, not this code), reached as the mode count grows; three equal
+// stages fully extended are a uniform cantilever (closed forms of
+// docs/model.md#reference-figures); a stage retracting to nothing leaves the
+// two-stage boom with its hidden part as a tip mass; the L2e-derivatives of
+// the modes along the synchronous path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fundamental_frequency.h"
+#include "length_table.h"
+#include "modal_basis.h"
+#include "stepped_modes.h"
+
+namespace tb {
+namespace {
+
+const double kPi = std::acos(-1.0);
+constexpr double kG = 9.81, kMassP = 400.0;
+
+// docs/model.md#more-stages-figures: L = 7.5 / 7.2 / 6.9 m, rhoA = 85 / 55 / 35 kg/m,
+// EI = 3.5e7 / 2.2e7 / 1.3e7 N m^2. Stage 3's exposed length is L2e + (L3e - L2e).
+constexpr double kL2 = 7.2;
+BeamSegments three_stage(double L2e, double L3e) {
+    BeamSegments b{7.5, 85.0, 3.5e7, 55.0, 2.2e7};
+    b.stages = 3;
+    b.offset[0] = L3e - L2e;
+    b.rhoA_more[0] = 35.0;
+    b.EI_more[0] = 1.3e7;
+    b.L_more[0] = 6.9;
+    return b;
+}
+
+// The boom at rest in one configuration: its modes and every point mass of
+// docs/model.md#more-stages-equation (m_e at X_1, m_e,k at X_(k-1)).
+struct Loaded {
+    BasisAtLength basis;
+    LengthTerms t;
+    Mat M;  // I + sum of m U U^T over the joint masses
+};
+
+Loaded loaded(const BeamSegments& b, double L2e, int n) {
+    Loaded r{basis_at_length(b, L2e, n), {}, {}};
+    r.t = length_terms(b, kL2, r.basis);
+    r.M = r.t.Mb;
+    r.M.noalias() += r.t.m_e * r.t.UJ * r.t.UJ.transpose();
+    for (int k = 3; k <= b.stages; ++k)
+        r.M.noalias() += r.t.m_e_more[k - 3] * r.t.UK[k - 3] * r.t.UK[k - 3].transpose();
+    return r;
+}
+
+std::vector<double> frequencies_hz(const Loaded& r, int count) {
+    const Vec lambda = generalized_eigenvalues(r.t.Kb, r.M);
+    std::vector<double> f;
+    for (int i = 0; i < count; ++i) f.push_back(std::sqrt(lambda[i]) / (2.0 * kPi));
+    return f;
+}
+
+// Downward tip sag [mm] under self-weight, the joint masses and (x_P >= 0) m_P.
+double static_sag_mm(const BeamSegments& b, const Loaded& r, double xP) {
+    Vec F = -kG * (r.t.fb + r.t.m_e * r.t.UJ);
+    for (int k = 3; k <= b.stages; ++k) F += -kG * r.t.m_e_more[k - 3] * r.t.UK[k - 3];
+    if (xP >= 0.0) F += -kG * kMassP * point_terms(b, r.basis, xP).U;
+    return -1000.0 * r.t.Ut.dot(r.t.Kb.ldlt().solve(F));
+}
+
+struct Row {
+    double L2e, L3e, me2, me3, f[4], sag[6];
+};
+const Row kRows[] = {
+    {3.0, 2.5, 139.051, 107.017, {2.2947, 13.0315, 35.7288, 61.428}, {81.185, 83.950, 114.293, 126.964, 141.239, 167.607}},
+    {4.5, 4.0, 109.271, 83.282, {1.7361, 8.6009, 22.9279, 41.3144}, {146.976, 150.414, 189.545, 216.220, 248.538, 316.246}},
+    {6.0, 5.5, 58.114, 45.196, {1.3344, 6.3384, 16.1021, 32.6274}, {246.527, 250.637, 298.555, 345.452, 405.993, 543.291}},
+    {6.7, 5.8, 26.126, 36.265, {1.2166, 5.8726, 14.7827, 29.7900}, {292.572, 296.907, 347.753, 404.920, 480.403, 642.705}},
+};
+// The sags' columns: no m_P, then m_P at 2 m, X_1, mid segment 2, X_2, the tip.
+std::vector<double> sag_positions(const Row& r) {
+    const double X1 = 7.5, X2 = X1 + r.L2e;
+    return {-1.0, 2.0, X1, X1 + 0.5 * r.L2e, X2, X2 + r.L3e};
+}
+
+TEST(MoreStages, JointMassesAreTheTables) {
+    for (const Row& row : kRows) {
+        const BeamSegments b = three_stage(row.L2e, row.L3e);
+        EXPECT_NEAR(overlap_mass(7.5, kL2, 55.0, row.L2e), row.me2, 5e-4) << "L2e " << row.L2e;
+        EXPECT_NEAR(stage_joint_mass(b, 3, row.L2e), row.me3, 5e-4) << "L2e " << row.L2e;
+        const LengthTerms t = length_terms(b, kL2, basis_at_length(b, row.L2e, 4));
+        EXPECT_EQ(t.m_e_more[0], stage_joint_mass(b, 3, row.L2e));
+    }
+}
+
+TEST(MoreStages, FrequenciesConvergeInModeCount) {
+    for (const Row& row : kRows) {
+        const BeamSegments b = three_stage(row.L2e, row.L3e);
+        const std::vector<double> f4 = frequencies_hz(loaded(b, row.L2e, 4), 4);
+        const std::vector<double> f8 = frequencies_hz(loaded(b, row.L2e, 8), 4);
+        const std::vector<double> f16 = frequencies_hz(loaded(b, row.L2e, 16), 4);
+        for (int i = 0; i < 4; ++i) {
+            const double e4 = std::abs(f4[i] / row.f[i] - 1.0), e8 = std::abs(f8[i] / row.f[i] - 1.0);
+            const double e16 = std::abs(f16[i] / row.f[i] - 1.0);
+            // Rayleigh-Ritz: from above (to the table's rounding), closer with more modes.
+            EXPECT_GE(f16[i], row.f[i] * (1.0 - 5e-5)) << "L2e " << row.L2e << " f" << i + 1;
+            EXPECT_LE(f16[i], f8[i]);
+            EXPECT_LE(f8[i], f4[i]);
+            EXPECT_LE(e16, e8 + 5e-5);
+            EXPECT_LE(e8, e4 + 5e-5);
+            EXPECT_LT(e8, 2e-3) << "L2e " << row.L2e << " f" << i + 1;
+            EXPECT_LT(e16, 2e-4) << "L2e " << row.L2e << " f" << i + 1;
+        }
+        // f1, f2 at the default 8 modes.
+        EXPECT_LT(std::abs(f8[0] / row.f[0] - 1.0), 5e-5);
+        EXPECT_LT(std::abs(f8[1] / row.f[1] - 1.0), 5e-4);
+    }
+}
+
+TEST(MoreStages, StaticSagsConvergeInModeCount) {
+    for (const Row& row : kRows) {
+        const BeamSegments b = three_stage(row.L2e, row.L3e);
+        const Loaded r4 = loaded(b, row.L2e, 4), r8 = loaded(b, row.L2e, 8), r16 = loaded(b, row.L2e, 16);
+        const std::vector<double> xs = sag_positions(row);
+        for (int c = 0; c < 6; ++c) {
+            const double e4 = std::abs(static_sag_mm(b, r4, xs[c]) / row.sag[c] - 1.0);
+            const double e8 = std::abs(static_sag_mm(b, r8, xs[c]) / row.sag[c] - 1.0);
+            const double e16 = std::abs(static_sag_mm(b, r16, xs[c]) / row.sag[c] - 1.0);
+            EXPECT_LT(e8, 1e-3) << "L2e " << row.L2e << " column " << c;
+            EXPECT_LT(e16, 5e-5) << "L2e " << row.L2e << " column " << c;
+            EXPECT_LE(e16, e4 + 5e-5);
+        }
+    }
+}
+
+// Three equal stages of L/3 each, fully extended (no hidden part: every
+// m_e,k = 0), are one uniform cantilever (docs/model.md#reference-figures).
+TEST(MoreStages, ThreeEqualStagesFullyExtendedAreAUniformCantilever) {
+    const double rhoA = 30.0, EI = 4.0e6, l = 5.0, L = 3.0 * l;
+    BeamSegments b{l, rhoA, EI, rhoA, EI};
+    b.stages = 3;
+    b.rhoA_more[0] = rhoA;
+    b.EI_more[0] = EI;
+    b.L_more[0] = l;
+    const double betaL[] = {1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547};
+    const std::vector<double> w = eigen_roots(b, l, 4);
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(std::sqrt(w[i]) * std::pow(rhoA / EI, 0.25) * L / betaL[i], 1.0, 1e-6) << "mode " << i + 1;
+    // Unit modal mass: |U(L)| = 2 / sqrt(rhoA L) for every mode of a uniform cantilever.
+    for (const Mode& m : stepped_modes(b, l, 4))
+        EXPECT_NEAR(std::abs(mode_value(b, l, m, L, 0)), 2.0 / std::sqrt(rhoA * L), 1e-12);
+    // Self-weight q L^4 / (8 EI), and a point load P at a: P a^2 (3L - a) / (6 EI),
+    // at the joints X_1, X_2, from 16 modes.
+    const BasisAtLength basis = basis_at_length(b, l, 16);
+    const LengthTerms t = length_terms(b, l, basis);
+    EXPECT_EQ(t.m_e, 0.0);
+    EXPECT_EQ(t.m_e_more[0], 0.0);
+    const double q = rhoA * kG;
+    const double self = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-kG * t.fb)));
+    EXPECT_NEAR(self / (q * std::pow(L, 4) / (8.0 * EI)), 1.0, 1e-6);
+    for (double a : {l, 2.0 * l}) {
+        const double P = 1000.0;
+        const double sag = -t.Ut.dot(t.Kb.ldlt().solve(Vec(-P * point_terms(b, basis, a).U)));
+        EXPECT_NEAR(sag / (P * a * a * (3.0 * L - a) / (6.0 * EI)), 1.0, 1e-4) << "a " << a;
+    }
+}
+
+// Stage 3 retracting to nothing: its exposed part and its hidden part, lumped
+// at X_2, become a tip mass on the two-stage boom of the same two first
+// stages; the frequencies approach those continuously, about linearly in L3e.
+// (Below a few millimetres the count of roots loses its sign to round-off:
+// the short member's stiffness, EI / l^3, dwarfs the others.)
+TEST(MoreStages, ARetractingThirdStageBecomesATipMass) {
+    const double L2e = 5.0;
+    const BeamSegments two{7.5, 85.0, 3.5e7, 55.0, 2.2e7};
+    const BasisAtLength b2 = basis_at_length(two, L2e, 12);
+    const LengthTerms t2 = length_terms(two, kL2, b2);
+    double last = 1.0;
+    for (double L3e : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
+        const BeamSegments b = three_stage(L2e, L3e);
+        const Loaded r = loaded(b, L2e, 12);
+        const double tip_mass = r.t.m_e_more[0] + 35.0 * L3e;
+        Mat M = t2.Mb;
+        M.noalias() += t2.m_e * t2.UJ * t2.UJ.transpose();
+        M.noalias() += tip_mass * t2.Ut * t2.Ut.transpose();
+        const Vec lambda2 = generalized_eigenvalues(t2.Kb, M);
+        const std::vector<double> f3 = frequencies_hz(r, 4);
+        double worst = 0.0;
+        for (int i = 0; i < 4; ++i)
+            worst = std::max(worst, std::abs(f3[i] / (std::sqrt(lambda2[i]) / (2.0 * kPi)) - 1.0));
+        EXPECT_LT(worst, 0.7 * last) << "L3e " << L3e;  // closer at each shorter stage
+        last = worst;
+    }
+    EXPECT_LT(last, 3e-5);  // measured 1.9e-5 at 5 mm: about linear in L3e
+}
+
+// The modes' L2e-derivatives along the synchronous path (every exposed length
+// grows with L2e) against central differences of independent solves, at fixed
+// x on each segment, along the moving tip and along the moving joint X_2.
+TEST(MoreStages, DerivativesAlongTheSynchronousPath) {
+    const double L2e = 4.5, h = 1e-3;
+    const BeamSegments b = three_stage(L2e, 4.0);
+    const int n = 8;
+    const BasisAtLength at = basis_at_length(b, L2e, n);
+    const BasisAtLength lo = basis_at_length(b, L2e - h, n), hi = basis_at_length(b, L2e + h, n);
+    for (double x : {3.0, 7.5 + 0.3 * L2e, 7.5 + L2e + 2.0}) {  // segments 0, 1, 2
+        const PointTerms p = point_terms(b, at, x), pl = point_terms(b, lo, x), ph = point_terms(b, hi, x);
+        const double scale = p.U.cwiseAbs().maxCoeff();
+        for (int i = 0; i < n; ++i) {
+            EXPECT_NEAR(p.U_L[i], (ph.U[i] - pl.U[i]) / (2.0 * h), 1e-5 * scale) << "x " << x << " mode " << i;
+            EXPECT_NEAR(p.U_LL[i], (ph.U[i] - 2.0 * p.U[i] + pl.U[i]) / (h * h), 2e-3 * scale) << "x " << x << " mode " << i;
+        }
+    }
+    const LengthTerms t = length_terms(b, kL2, at), tl = length_terms(b, kL2, lo), th = length_terms(b, kL2, hi);
+    const Vec* along[][4] = {{&t.Ut, &t.Ut_L, &tl.Ut, &th.Ut}, {&t.UK[0], &t.UK_L[0], &tl.UK[0], &th.UK[0]}};
+    for (const auto& v : along) {
+        const double scale = v[0]->cwiseAbs().maxCoeff();
+        for (int i = 0; i < n; ++i)
+            EXPECT_NEAR((*v[1])[i], ((*v[3])[i] - (*v[2])[i]) / (2.0 * h), 1e-5 * scale) << "mode " << i;
+    }
+}
+
+// Orthonormality of the quadrature's M_b and K_b: the interface conditions at
+// every joint hold (K_b = diag(omega^2) needs EI u'' and EI u''' continuous),
+// for three and four stages of different sections.
+TEST(MoreStages, ModesAreOrthonormalOnThreeAndFourStages) {
+    BeamSegments four{6.0, 120.0, 6.0e7, 70.0, 3.0e7};
+    four.stages = 4;
+    four.offset = {-0.5, -1.2};
+    four.rhoA_more = {45.0, 25.0};
+    four.EI_more = {1.5e7, 6.0e6};
+    four.L_more = {5.5, 5.0};
+    for (const BeamSegments& b : {three_stage(4.5, 4.0), four}) {
+        const int n = 12;
+        const BasisAtLength basis = basis_at_length(b, 4.0, n);
+        const LengthTerms t = length_terms(b, kL2, basis);
+        Mat K = Mat::Zero(n, n);
+        for (int i = 0; i < n; ++i) K(i, i) = t.omega[i] * t.omega[i];
+        EXPECT_LT((t.Mb - Mat::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-10) << b.stages << " stages";
+        EXPECT_LT((t.Kb - K).cwiseAbs().maxCoeff() / K(n - 1, n - 1), 1e-10) << b.stages << " stages";
+        for (int i = 0; i + 1 < n; ++i) EXPECT_LT(t.omega[i], t.omega[i + 1]);
+    }
+}
+
+TEST(MoreStages, TheTableRefusesMoreThanTwoStagesForNow) {
+    try {
+        LengthTable table(three_stage(4.5, 4.0), kL2, 8, 1.0, 6.0);
+        FAIL() << "built";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("3 stages"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace tb
