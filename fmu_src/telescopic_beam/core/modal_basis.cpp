@@ -177,7 +177,7 @@ double joint_mass(double X, double a, double rhoA) {
 double stage_joint_mass(const BeamSegments& b, int k, double L2e) {
     if (k < 3 || k > b.stages) throw std::invalid_argument("stage_joint_mass: stage " + std::to_string(k));
     const double X = segment_start(b, k - 1, L2e);  // X_(k-1), where stage k comes out
-    const double hidden = b.L_more[k - 3] - segment_length(b, k - 1, L2e);
+    const double hidden = (k == 3 ? b.L_more[0] : b.L_more[1]) - segment_length(b, k - 1, L2e);
     return joint_mass(X, X - hidden, segment_rhoA(b, k - 1));
 }
 

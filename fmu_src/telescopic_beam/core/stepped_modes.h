@@ -37,12 +37,38 @@ struct BeamSegments {
     std::array<double, kMaxStages - 2> offset{}, rhoA_more{}, EI_more{}, L_more{};
 };
 
-inline double segment_rhoA(const BeamSegments& b, int s) { return s == 0 ? b.rhoA1 : s == 1 ? b.rhoA2 : b.rhoA_more[s - 2]; }
-inline double segment_EI(const BeamSegments& b, int s) { return s == 0 ? b.EI1 : s == 1 ? b.EI2 : b.EI_more[s - 2]; }
+// Exposed length of segment s >= 1 at L2e under synchronous telescoping.
+// (Switches on constant indices: GCC's bounds analysis misreads offset[s - 2].)
+static_assert(kMaxStages == 4, "the switches below name every stage");
+template <class S>
+S exposed_length(const std::array<double, kMaxStages - 2>& offset, int s, const S& L2e) {
+    switch (s) {
+        case 2: return L2e + S(offset[0]);
+        case 3: return L2e + S(offset[1]);
+        default: return L2e;
+    }
+}
+
+inline double segment_rhoA(const BeamSegments& b, int s) {
+    switch (s) {
+        case 0: return b.rhoA1;
+        case 1: return b.rhoA2;
+        case 2: return b.rhoA_more[0];
+        default: return b.rhoA_more[1];
+    }
+}
+inline double segment_EI(const BeamSegments& b, int s) {
+    switch (s) {
+        case 0: return b.EI1;
+        case 1: return b.EI2;
+        case 2: return b.EI_more[0];
+        default: return b.EI_more[1];
+    }
+}
 // Length of segment s at L2e (S: double, or a Jet carrying d/dL2e).
 template <class S>
 S segment_length(const BeamSegments& b, int s, const S& L2e) {
-    return s == 0 ? S(b.L1) : s == 1 ? L2e : L2e + S(b.offset[s - 2]);
+    return s == 0 ? S(b.L1) : exposed_length(b.offset, s, L2e);
 }
 // Where segment s starts along the boom: 0, X_1 = L1, X_2 = L1 + L2e, ...;
 // s = stages gives the tip.
