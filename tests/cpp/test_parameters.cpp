@@ -52,3 +52,81 @@ TEST(Parameters, EachBadValueIsNamed) {
 
 }  // namespace
 }  // namespace tb
+
+// docs/model.md#more-stages-parameters: the illustrative three-stage boom of
+// docs/model.md#more-stages-figures, started at its 16 m configuration.
+namespace tb {
+namespace {
+
+Parameters three_stage() {
+    Parameters p;
+    p.n_stages = 3;
+    p.L1 = 7.5, p.L2 = 7.2, p.rhoA1 = 85.0, p.rhoA2 = 55.0, p.EI1 = 3.5e7, p.EI2 = 2.2e7;
+    p.upper[0] = {6.9, 35.0, 1.3e7, 4.0, 0.5};
+    p.L2e0 = 4.5;
+    p.L2e_min = 0.5;
+    p.xP0 = 2.0;
+    return p;
+}
+
+TEST(Parameters, ThreeStagesHaveTheRangeOfTheirFirstLimits) {
+    const Parameters p = three_stage();
+    EXPECT_TRUE(parameter_errors(p).empty()) << first_error(p);
+    // L3e = L2e - 0.5 reaches its 0.5 m stop at L2e = 1.0; the tip 7.5 + 2 L2e - 0.5 reaches 20 m at 6.5.
+    EXPECT_DOUBLE_EQ(p.L2e_lower(), 1.0);
+    EXPECT_DOUBLE_EQ(p.L2e_max(), 6.5);
+    const BeamSegments b = beam_segments(p);
+    EXPECT_EQ(b.stages, 3);
+    EXPECT_DOUBLE_EQ(b.offset[0], -0.5);
+    EXPECT_EQ(b.offset[1], 0.0);  // stage 4 does not exist: left zero
+    EXPECT_DOUBLE_EQ(segment_start(b, 3, 4.5), 16.0);
+    const DriveLimits lim = drive_limits(p);
+    EXPECT_DOUBLE_EQ(joint_position(lim, 3, 4.5), 16.0);
+    EXPECT_DOUBLE_EQ(lim.L2e_min, 1.0);
+    // Two stages: the parameters of stages 3 and 4 are ignored.
+    Parameters two;
+    two.upper[0].L = -5.0;
+    EXPECT_TRUE(parameter_errors(two).empty());
+    EXPECT_EQ(beam_segments(two).rhoA_more[0], 0.0);
+    EXPECT_DOUBLE_EQ(two.L2e_lower(), two.L2e_min);
+}
+
+TEST(Parameters, EachBadStageValueIsNamedWithItsRule) {
+    struct Case { void (*set)(Parameters&); const char* says; };
+    const Case cases[] = {
+        {[](Parameters& p) { p.n_stages = 5; }, "n_stages = 5 is out of range [2, 4]"},
+        {[](Parameters& p) { p.n_stages = 1; }, "n_stages = 1 is out of range [2, 4]"},
+        {[](Parameters& p) { p.upper[0].EI = 0.0; }, "EI3 = 0 is out of range"},
+        {[](Parameters& p) { p.upper[0].Le0 = 7.0; }, "L3e0 = 7 is out of range [L3e_min, L3] = [0.5, 6.9]"},
+        {[](Parameters& p) { p.upper[0].Le0 = 0.4; }, "L3e0 = 0.4 is out of range [L3e_min, L3]"},
+        {[](Parameters& p) { p.upper[0].Le_min = 0.0; }, "L3e_min = 0 is out of range"},
+        // A 12 m stage 3 whose hidden part (12 - 4 = 8 m) does not fit in the 7.2 m stage 2.
+        {[](Parameters& p) { p.upper[0].L = 12.0; }, "stage 3 would leave stage 2 (rule a_3 >= a_2)"},
+        {[](Parameters& p) { p.L2e0 = 7.0, p.upper[0].Le0 = 6.5; }, "the start tip L1 + L2e0 + L3e0 = 21 is beyond L_max = 20"},
+        {[](Parameters& p) { p.formulation = Formulation::printed; }, "formulation = 2 is not allowed with n_stages = 3"},
+        {[](Parameters& p) { p.xP0 = 16.5; }, "xP0 = 16.5 is out of range [0, 16]"},
+    };
+    for (const Case& c : cases) {
+        Parameters p = three_stage();
+        c.set(p);
+        const std::string e = first_error(p);
+        EXPECT_NE(e.find(c.says), std::string::npos) << "got: " << e << "\nwanted: " << c.says;
+    }
+    // A fourth stage's rules, with its own names.
+    Parameters p = three_stage();
+    p.n_stages = 4;
+    p.upper[1] = {6.0, 25.0, 0.8e7, 0.3, 0.5};
+    EXPECT_NE(first_error(p).find("L4e0 = 0.3 is out of range [L4e_min, L4]"), std::string::npos) << first_error(p);
+}
+
+TEST(Parameters, TheModelRefusesMoreStagesUntilItsStepKnowsThem) {
+    try {
+        BeamModel m(three_stage(), DriveInputs{});
+        FAIL() << "built";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("n_stages = 3 is not simulated yet"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace tb

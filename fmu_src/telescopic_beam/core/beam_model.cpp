@@ -42,10 +42,10 @@ struct BeamModel::Impl : IntegratorState {
 
     explicit Impl(const Parameters& prm)
         : p(prm),
-          seg{prm.L1, prm.rhoA1, prm.EI1, prm.rhoA2, prm.EI2},
-          lim{prm.L1, prm.L2e_min, prm.L2e_max()},
+          seg(beam_segments(prm)),
+          lim(drive_limits(prm)),
           load{prm.m_P, prm.g, prm.zeta, prm.formulation, prm.L1},
-          source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_min, prm.L2e_max(), prm.formulation) {}
+          source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_lower(), prm.L2e_max(), prm.formulation) {}
 
     // Commanded drive velocities and base motion at tau after the start of the communication step.
     static void commanded(const DriveInputs& in, double tau, double& vP, double& vB, BaseMotion& base) {
@@ -302,6 +302,11 @@ const Parameters& checked(const Parameters& p) {
         for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
         throw std::invalid_argument(all);
     }
+    // docs/model.md#more-stages: the basis, the drives and the parameters know
+    // more stages; the step, the table and the loads do not yet.
+    if (p.n_stages > 2)
+        throw std::invalid_argument("n_stages = " + std::to_string(p.n_stages) +
+                                    " is not simulated yet: the step, its table and the loads are two-stage");
     return p;
 }
 }  // namespace

@@ -1,10 +1,14 @@
-// Parameters of the two-stage telescopic boom (docs/model.md#geometry) and the
-// numerical options (sections 4-5). Defaults are the paper's XCMG QJS20A values.
+// Parameters of the telescopic boom (docs/model.md#geometry, more stages:
+// docs/model.md#more-stages-parameters) and the numerical options (sections
+// 4-5). Defaults are the paper's XCMG QJS20A values, two stages.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 #include "hidden_symbols.h"
+#include "kinematics.h"
+#include "stepped_modes.h"
 #include "xml_ranges.h"
 
 namespace tb TB_HIDDEN {
@@ -22,6 +26,12 @@ static_assert(int(InitialState::static_equilibrium) == xml_range::initial_state_
 // it); the modal arrays are sized by its maximum.
 constexpr int kMinModes = xml_range::n_modes_min;
 constexpr int kMaxModes = xml_range::n_modes_max;
+
+// Stage 3 or 4: its length, section, start and least exposed length.
+struct UpperStage {
+    double L = 0.0, rhoA = 0.0, EI = 0.0;  // [m], [kg/m], [N m^2]
+    double Le0 = 0.0, Le_min = 0.0;        // exposed length at the start, retraction stop [m]
+};
 
 struct Parameters {
     double L1 = 10.7;       // constant beam length [m]
@@ -42,10 +52,26 @@ struct Parameters {
     Formulation formulation = Formulation::consistent;
     InitialState initial_state = InitialState::static_equilibrium;
     bool tabulate = true;   // interpolate L2e-only quantities from a table built at start
+    // docs/model.md#more-stages: 2 to 4 stages; those of stages that do not
+    // exist are accepted and ignored. Defaults: the illustrative boom's stage 3
+    // and a lighter stage 4, each at 0.5 m out.
+    int n_stages = 2;
+    std::array<UpperStage, kMaxStages - 2> upper{{{6.9, 35.0, 1.3e7, 0.5, 0.5}, {6.0, 25.0, 0.8e7, 0.5, 0.5}}};
 
-    // Upper end of the extension: min(L2, L_max - L1) (docs/model.md#kinematics).
+    // Upper end of the extension: min(L2, L_max - L1) for two stages
+    // (docs/model.md#kinematics); for more, the first limit of any stage
+    // (docs/model.md#more-stages-kinematics).
     double L2e_max() const;
+    // Lower end: L2e_min for two stages, for more the first limit of any stage.
+    double L2e_lower() const;
 };
+
+// The exposed segments of the boom these parameters describe (stepped_modes.h):
+// stage k's exposed length is L2e + (L_ke0 - L2e0). Stages that do not exist
+// are left zero, so booms that differ only there share their tables.
+BeamSegments beam_segments(const Parameters& p);
+// The drives' geometry and L2e's range [L2e_lower, L2e_max].
+DriveLimits drive_limits(const Parameters& p);
 
 // One message per offending parameter, each naming the variable, its value and
 // the allowed range. Empty when the set is physically admissible.
