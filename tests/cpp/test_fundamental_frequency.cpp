@@ -54,3 +54,54 @@ TEST(BendingSolve, MatchesTheFactorization) {
 
 }  // namespace
 }  // namespace tb
+
+// docs/model.md#more-stages: f1 with every point mass (m_e at X_1, m_e,3 at X_2,
+// m_P), against the dense solver, on the illustrative three-stage boom.
+namespace tb {
+namespace {
+
+TEST(FundamentalFrequency, EveryPointMassOfThreeStages) {
+    BeamSegments b{7.5, 85.0, 3.5e7, 55.0, 2.2e7};
+    b.stages = 3;
+    b.offset[0] = -0.5;
+    b.rhoA_more[0] = 35.0;
+    b.EI_more[0] = 1.3e7;
+    b.L_more[0] = 6.9;
+    for (int n : {4, 8, 16})
+        for (double L : {1.0, 4.5, 6.5})
+            for (double xP : {0.0, 2.0, 7.5, 7.5 + L, 7.5 + 2.0 * L - 0.5}) {
+                const BasisAtLength basis = basis_at_length(b, L, n);
+                const LengthTerms t = length_terms(b, 7.2, basis);
+                const Vec U = point_terms(b, basis, xP).U;
+                for (double mP : {0.0, 400.0, 1e5}) {
+                    Mat M = t.Mb;
+                    M.noalias() += t.m_e * t.UJ * t.UJ.transpose();
+                    M.noalias() += t.m_e_more[0] * t.UK[0] * t.UK[0].transpose();
+                    M.noalias() += mP * U * U.transpose();
+                    const double dense = generalized_eigenvalues(t.Kb, M)[0];
+                    const double bound = 50.0 * 2.2e-16 * t.Kb.diagonal().maxCoeff() / dense;
+                    LoadedModes lm{t.Kb, M, t.UJ, t.m_e, U, mP};
+                    lm.more = 1;
+                    lm.UK[0] = &t.UK[0];
+                    lm.m_more[0] = t.m_e_more[0];
+                    EXPECT_NEAR(lowest_eigenvalue(lm) / dense, 1.0, std::max(bound, 1e-13))
+                        << "n " << n << " L2e " << L << " x_P " << xP << " m_P " << mP;
+                }
+            }
+    // Without m_P at the table's 16 m configuration: f1 = 1.7361 Hz
+    // (docs/model.md#more-stages-figures), from 8 modes to 5e-5.
+    const BasisAtLength basis = basis_at_length(b, 4.5, 8);
+    const LengthTerms t = length_terms(b, 7.2, basis);
+    const Vec zero = Vec::Zero(8);
+    Mat M = t.Mb;
+    M.noalias() += t.m_e * t.UJ * t.UJ.transpose();
+    M.noalias() += t.m_e_more[0] * t.UK[0] * t.UK[0].transpose();
+    LoadedModes lm{t.Kb, M, t.UJ, t.m_e, zero, 0.0};
+    lm.more = 1;
+    lm.UK[0] = &t.UK[0];
+    lm.m_more[0] = t.m_e_more[0];
+    EXPECT_NEAR(std::sqrt(lowest_eigenvalue(lm)) / (2.0 * std::acos(-1.0)) / 1.7361, 1.0, 5e-5);
+}
+
+}  // namespace
+}  // namespace tb

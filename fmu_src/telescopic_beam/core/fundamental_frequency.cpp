@@ -54,6 +54,92 @@ Secular secular(const LoadedModes& m, double lambda) {
     return s;
 }
 
+// The same for r point masses (more stages): A(lambda) = lambda W^T (Kd -
+// lambda)^-1 W with W's columns sqrt(m_j) u_j, its largest eigenvalue by the
+// symmetric eigensolver of the r x r matrix.
+constexpr int kMaxPointMasses = 4;
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPointMasses, kMaxPointMasses>;
+
+struct PointMasses {
+    int r = 0;
+    std::array<const Vec*, kMaxPointMasses> u{};
+    std::array<double, kMaxPointMasses> m{};
+};
+
+PointMasses point_masses(const LoadedModes& m) {
+    PointMasses p;
+    p.u[p.r] = &m.UJ, p.m[p.r++] = m.m_e;
+    for (int k = 0; k < m.more; ++k) p.u[p.r] = m.UK[k], p.m[p.r++] = m.m_more[k];
+    p.u[p.r] = &m.U, p.m[p.r++] = m.m_P;
+    return p;
+}
+
+struct SecularMany {
+    double mu = 0.0, slope = 0.0;
+    std::array<double, kMaxPointMasses> s{};  // the eigenvector, per point mass
+};
+
+SecularMany secular_many(const LoadedModes& m, const PointMasses& pm, double lambda) {
+    const int r = pm.r;
+    Small A = Small::Zero(r, r), D = Small::Zero(r, r);
+    const Eigen::Index n = m.Kb.rows();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double k = m.Kb(i, i), gap = k - lambda;
+        const double q = lambda / gap, dq = k / (gap * gap);
+        for (int a = 0; a < r; ++a)
+            for (int b = a; b < r; ++b) {
+                const double uu = (*pm.u[a])[i] * (*pm.u[b])[i];
+                A(a, b) += q * uu;
+                D(a, b) += dq * uu;
+            }
+    }
+    for (int a = 0; a < r; ++a)
+        for (int b = a; b < r; ++b) {
+            const double w = a == b ? pm.m[a] : std::sqrt(pm.m[a] * pm.m[b]);
+            A(a, b) *= w, D(a, b) *= w;
+            A(b, a) = A(a, b), D(b, a) = D(a, b);
+        }
+    const Eigen::SelfAdjointEigenSolver<Small> es(A);
+    SecularMany out;
+    out.mu = es.eigenvalues()[r - 1] - 1.0;
+    const auto v = es.eigenvectors().col(r - 1);
+    for (int a = 0; a < r; ++a) out.s[a] = v[a];
+    out.slope = v.dot(D * v);
+    return out;
+}
+
+// lowest_eigenvalue for more than two point masses: the same Newton descent
+// and Rayleigh quotient as the two-mass path below.
+double lowest_eigenvalue_many(const LoadedModes& m) {
+    const PointMasses pm = point_masses(m);
+    const Eigen::Index n = m.Kb.rows();
+    Eigen::Index first = 0;
+    for (Eigen::Index i = 1; i < n; ++i)
+        if (m.Kb(i, i) < m.Kb(first, first)) first = i;
+    double lambda = m.Kb(first, first) / m.M(first, first);
+    SecularMany s;
+    bool converged = false;
+    for (int it = 0; it < 40 && !converged; ++it) {
+        s = secular_many(m, pm, lambda);
+        if (!std::isfinite(s.mu) || !std::isfinite(s.slope)) break;
+        if (s.mu <= 0.0 || s.slope <= 0.0) {
+            converged = true;
+            break;
+        }
+        const double step = s.mu / s.slope;
+        lambda -= step;
+        converged = step <= 4.0 * std::numeric_limits<double>::epsilon() * lambda;
+    }
+    if (converged && lambda > 0.0) {
+        Vec x = Vec::Zero(n);
+        for (int a = 0; a < pm.r; ++a) x += (std::sqrt(pm.m[a]) * s.s[a]) * *pm.u[a];
+        for (Eigen::Index i = 0; i < n; ++i) x[i] /= m.Kb(i, i) - lambda;
+        const double rq = x.dot(m.Kb * x) / x.dot(m.M * x);
+        if (std::isfinite(rq) && rq > 0.0 && std::abs(rq - lambda) <= 1e-8 * lambda) return rq;
+    }
+    return generalized_eigenvalues(m.Kb, m.M)[0];
+}
+
 }  // namespace
 
 Vec generalized_eigenvalues(const Mat& K, const Mat& M) {
@@ -62,6 +148,7 @@ Vec generalized_eigenvalues(const Mat& K, const Mat& M) {
 }
 
 double lowest_eigenvalue(const LoadedModes& m) {
+    if (m.more > 0) return lowest_eigenvalue_many(m);
     const Eigen::Index n = m.Kb.rows();
     Eigen::Index first = 0;
     for (Eigen::Index i = 1; i < n; ++i)

@@ -2,6 +2,8 @@
 // with m_e and m_P, and the static solve of u_static, once per communication step.
 #pragma once
 
+#include <array>
+
 #include "hidden_symbols.h"
 #include "modal_types.h"
 
@@ -18,10 +20,16 @@ struct LoadedModes {
     double m_e;
     const Vec& U;    // the modes at the mass
     double m_P;
+    // docs/model.md#more-stages: the joint masses m_e,k of stages 3 and 4 and
+    // the modes at their joints (none for two stages).
+    int more = 0;
+    std::array<const Vec*, 2> UK{};
+    std::array<double, 2> m_more{};
 };
 
 // Lowest eigenvalue w^2 of Kb x = w^2 M x. The structure above makes it the
-// smallest root of a 2 x 2 secular equation below the lowest bare w_i^2: a
+// smallest root of a 2 x 2 secular equation (r x r for r point masses, up to
+// 4 with more stages) below the lowest bare w_i^2: a
 // handful of Newton steps on n terms each, where a dense solve needs
 // factorizations. The root's eigenvector then gives the Rayleigh quotient of
 // the full Kb and M, so that the result is that of the matrices as assembled
