@@ -318,7 +318,8 @@ def band_average(t, x, window=LOAD_WINDOW):
     return np.convolve(np.asarray(x, float), np.ones(n) / n, mode="valid")
 
 
-def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None, like_step=None):
+def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elements=None, like_step=None,
+                  every=1):
     """The reference solver on the same exact profile the harness's master
     feeds the FMU (drive and base values and slopes at the same communication
     points), sampled at the same output times.
@@ -326,7 +327,9 @@ def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elemen
     like_step: the base's samples are those of a run at communication step
     like_step (>= step, a multiple of it), joined linearly as the master feeds
     them; a finer `step` then follows the same input history, and only dt
-    differs between the two runs."""
+    differs between the two runs. every: keep only every every-th output time
+    (the run still steps through all of them); the reference computes its
+    outputs only at the times kept."""
     from harness.reference.solver import DEFAULT_ELEMENTS, simulate_reference
     profile = motion_profile(motion, step, base_step=like_step)
     params = dict(parameters)
@@ -334,9 +337,9 @@ def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elemen
     values, slopes = profile.values, profile.slopes
     base = {name: values.get(name, 0.0) for name in BASE_INPUTS + AXIAL_INPUTS}
     rates = {"d" + name: slopes.get(name, 0.0) for name in BASE_INPUTS + AXIAL_INPUTS}
-    out = simulate_reference(params, profile.times, values["v_P"], values["v_B"], n_elements or DEFAULT_ELEMENTS,
-                             dt=dt, dv_P=slopes["v_P"], dv_B=slopes["v_B"], **base, **rates)
-    return {key: value[profile.outputs] for key, value in out.items()}
+    return simulate_reference(params, profile.times, values["v_P"], values["v_B"], n_elements or DEFAULT_ELEMENTS,
+                              dt=dt, dv_P=slopes["v_P"], dv_B=slopes["v_B"], **base, **rates,
+                              keep=profile.outputs[::every])
 
 
 def _job(args):
@@ -407,13 +410,14 @@ def load_convergence(fmu, ramp, names=LOAD_CONVERGENCE_RUNS):
         t = np.asarray(default["time"])
         like = LOAD_CONVERGENCE_DEFAULT[1]
         for n, dt in LOAD_CONVERGENCE_GRID:
-            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n, like_step=like)
-            idx = np.rint(t / dt).astype(int)
-            if np.max(np.abs(np.asarray(r["time"])[idx] - t)) > 1e-9:
+            # sampled at the default's points only: the outputs cost more than the steps between them
+            r = reference_run(parameters, motion, step=dt, dt=dt, n_elements=n, like_step=like,
+                              every=int(round(like / dt)))
+            if len(r["time"]) != len(t) or np.max(np.abs(np.asarray(r["time"]) - t)) > 1e-9:
                 raise ValueError("load convergence grids do not nest")
 
             def on_default(key):
-                return np.asarray(r[key])[idx]
+                return np.asarray(r[key])
 
             rows.append((name, n, dt)
                         + tuple(float(np.max(np.abs(band_average(t, on_default(k)) - band_average(t, default[k]))))

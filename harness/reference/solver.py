@@ -420,7 +420,7 @@ def energy(run):
 def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=None, *,
                        initial_velocity="quasi_static", dv_P=0.0, dv_B=0.0, a_base=0.0, omega_base=0.0,
                        alpha_base=0.0, da_base=0.0, domega_base=0.0, dalpha_base=0.0, ax_base=0.0,
-                       theta_base=0.0, dax_base=0.0, dtheta_base=0.0):
+                       theta_base=0.0, dax_base=0.0, dtheta_base=0.0, keep=None):
     """Run the reference through the master's communication grid.
 
     params: FMU parameter names (missing ones take the defaults);
@@ -434,8 +434,11 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
     alpha_base: the base inputs set at each t_k (docs/model.md#base-coupling), and
     da_base, domega_base, dalpha_base their slopes, like v_P and v_B; ax_base,
     theta_base and dax_base, dtheta_base the same for the axial inputs
-    (docs/model.md#axial-load). Returns one
-    array per output (OUTPUT_KEYS), one value per entry of times."""
+    (docs/model.md#axial-load). keep: the indices of times whose outputs are wanted, increasing
+    (default: all); the run still steps through every entry of times, and the outputs are the same
+    as those at the same indices of a run that keeps all (but f1, whose inverse iteration starts
+    from the last output's mode and agrees to its tolerance). Returns one array per output
+    (OUTPUT_KEYS), one value per entry of times (of keep, when given)."""
     params = dict(params or {})
     if dt is not None:
         params["dt"] = dt
@@ -454,13 +457,22 @@ def simulate_reference(params, times, v_P, v_B, n_elements=DEFAULT_ELEMENTS, dt=
     v_P, v_B, dv_P, dv_B = drives
     states = [BaseState(*(float(x) for x in row)) for row in zip(*base[:5])]
     rates = [BaseState(*(float(x) for x in row)) for row in zip(*base[5:])]
+    wanted = np.ones(times.size, dtype=bool)
+    if keep is not None:
+        keep = np.asarray(keep, dtype=int)
+        if keep.ndim != 1 or np.any(np.diff(keep) <= 0) or keep[0] < 0 or keep[-1] >= times.size:
+            raise ValueError("keep must be increasing indices of times")
+        wanted[:] = False
+        wanted[keep] = True
     run = start_run(None, v_P[0], v_B[0], n_elements, t0=times[0], p=p,
                     initial_velocity=initial_velocity, base0=states[0])
-    rows = [outputs(run)]
+    # the outputs (loads, static deflection, f1) cost more than a step: only where they are wanted
+    rows = [outputs(run)] if wanted[0] else []
     for k in range(times.size - 1):
         advance(run, times[k + 1] - times[k], v_P[k], v_B[k], dv_P[k], dv_B[k], states[k], rates[k])
         run.time = times[k + 1]
-        rows.append(outputs(run))
+        if wanted[k + 1]:
+            rows.append(outputs(run))
     out = {key: np.array([r[key] for r in rows]) for key in OUTPUT_KEYS}
-    out["time"] = times.copy()
+    out["time"] = times[wanted].copy()
     return out

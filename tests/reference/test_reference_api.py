@@ -51,6 +51,23 @@ def test_communication_grid_does_not_change_the_solution():
     assert np.allclose(a["x_P"][::25], b["x_P"], rtol=0, atol=1e-12)
 
 
+def test_kept_outputs_are_those_of_the_full_run():
+    """keep: the outputs at the kept times only, those of a run that keeps all (f1's inverse
+    iteration starts elsewhere, so it agrees to its tolerance); the beam and the mass moving."""
+    times = np.arange(0.0, 0.0305, 1e-3)
+    v_P, v_B = np.full(times.size, 1.5), np.full(times.size, 0.5)
+    full = R.simulate_reference({}, times, v_P, v_B, n_elements=3, dt=5e-4)
+    keep = np.arange(1, times.size, 3)
+    part = R.simulate_reference({}, times, v_P, v_B, n_elements=3, dt=5e-4, keep=keep)
+    for key in R.OUTPUT_KEYS:
+        if key == "f1":
+            np.testing.assert_allclose(part[key], full[key][keep], rtol=1e-12)
+        else:
+            assert np.array_equal(part[key], full[key][keep]), key
+    with pytest.raises(ValueError, match="keep"):
+        R.simulate_reference({}, times, v_P, v_B, n_elements=3, keep=[2, 1])
+
+
 def test_tip_velocity_is_the_total_derivative_of_the_tip_deflection():
     """Newmark's trapezoid: u(t+h) - u(t) = h/2 (v(t) + v(t+h)) at the material tip."""
     t = np.round(np.arange(0, 0.5001, 0.001), 12)
