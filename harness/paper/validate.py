@@ -54,7 +54,7 @@ import math
 
 from harness.motion.base import AXIAL_INPUTS, BASE_INPUTS, HeaveStep, PitchOscillation
 from harness.motion.profiles import DEFAULT_RAMP, DEFAULT_SETTLE, motion_profile
-from harness.motion.profiles import plan_motion
+from harness.motion.profiles import communication_times, plan_motion
 from harness.motion.metrics import figures_of_merit
 from harness.master.simulate import COMMUNICATION_STEP, check_step, load_fmu, run_parameters, simulate_motion
 from harness.paper.table import plan_case, plan_table
@@ -344,13 +344,14 @@ def reference_run(parameters, motion, step=COMMUNICATION_STEP, dt=None, n_elemen
 
 def _job(args):
     """One run (in a worker process): the FMU's figures of merit and, when asked,
-    its comparison with the reference."""
+    its comparison with the reference, and the study that shares its reference
+    (_shared_study: its name and rows, or None)."""
     fmu_path, motion, formulation, group, step = args
     fmu = load_fmu(fmu_path)
     motion = _with_parameters(motion, formulation=formulation)
     fmu_series = simulate_motion(fmu, motion, step)
     metrics = figures_of_merit(fmu_series, motion)
-    comparison = ref_metrics = None
+    comparison = ref_metrics = study = None
     if group in GROUPS:
         ref = reference_run(run_parameters(fmu, {}), motion, step)
         comparison = compare(motion.name, formulation, fmu_series, ref, group, motion)
@@ -359,7 +360,26 @@ def _job(args):
             held = simulate_motion(fmu, motion, step, sample_and_hold=True)
             comparison.held_du_ramp = ramp_difference(held, ref, motion)
             comparison.held_du_tip = float(np.max(np.abs(np.asarray(held["u_tip"]) - np.asarray(ref["u_tip"]))))
-    return motion.name, formulation, group, metrics, comparison, ref_metrics
+        study = _shared_study(fmu, motion, formulation, group, step, fmu_series, ref)
+    return motion.name, formulation, group, metrics, comparison, ref_metrics, study
+
+
+# Two studies are made on a run's own reference instead of computing the same reference again
+# (the reference solver, the same inputs, the same output times): the loads' convergence in
+# n_modes on LOAD_MODES_RUN's base run, and u_tip's convergence in n_modes on the first
+# CONVERGENCE_SETTLE seconds of CONVERGENCE_CASE's Table 1 run (a run's start does not depend on
+# how long it goes on, and its drives are the same up to there).
+SHARED_STUDIES = {("base", LOAD_MODES_RUN): "load_modes", ("table", CONVERGENCE_CASE): "convergence_modes"}
+
+
+def _shared_study(fmu, motion, formulation, group, step, fmu_series, ref):
+    """(Validation field, rows) of the study SHARED_STUDIES gives this run, or None."""
+    name = SHARED_STUDIES.get((group, motion.name)) if formulation == 1 else None
+    if name == "load_modes":
+        return name, load_modes_convergence(fmu, motion, ref, step, {BASE_N_MODES: fmu_series})
+    if name == "convergence_modes":
+        return name, convergence_in_modes(fmu, motion.ramp, step, longer_ref=ref)
+    return None
 
 
 def compare_standards(fmu2_path, fmu3_path, motion):
@@ -446,12 +466,8 @@ def run_jobs(pool, jobs, progress=False, desc="validate"):
     return [done[(j[1].name, j[2], j[3])] for j in jobs]
 
 
-# The studies, each split into tasks of a few runs so that none of them holds
-# back the end of the validation when there are many workers.
-def _modes_study_job(fmu_path, ramp):
-    return convergence_in_modes(load_fmu(fmu_path), ramp)
-
-
+# The studies that have no run of their own to share, each split into tasks of a few runs so that
+# none of them holds back the end of the validation when there are many workers.
 def _steps_study_job(fmu_path, ramp):
     return convergence_in_steps(load_fmu(fmu_path), ramp)
 
@@ -460,28 +476,23 @@ def _load_convergence_job(fmu_path, ramp, name):
     return load_convergence(load_fmu(fmu_path), ramp, names=(name,))
 
 
-def _load_modes_job(fmu_path, ramp, settle):
-    return load_modes_convergence(load_fmu(fmu_path), ramp, settle)
-
-
-def start_studies(pool, fmu_path, ramp, settle):
-    """The convergence studies as tasks on the pool; returns a function that
-    waits for them: (convergence_modes, convergence_steps, load_convergence, load_modes)."""
-    modes = pool.apply_async(_modes_study_job, (fmu_path, ramp))
+def start_studies(pool, fmu_path, ramp):
+    """The convergence studies of their own as tasks on the pool; returns a function that
+    waits for them: (convergence_steps, load_convergence)."""
     steps = pool.apply_async(_steps_study_job, (fmu_path, ramp))
     loads = [pool.apply_async(_load_convergence_job, (fmu_path, ramp, n)) for n in LOAD_CONVERGENCE_RUNS]
-    load_modes = pool.apply_async(_load_modes_job, (fmu_path, ramp, settle))
-    return lambda: (modes.get(), steps.get(), [row for r in loads for row in r.get()], load_modes.get())
+    return lambda: (steps.get(), [row for r in loads for row in r.get()])
 
 
-def load_modes_convergence(fmu, ramp, settle):
-    """LOAD_MODES_RUN through the FMU at each n_modes of LOAD_MODES against one reference run:
-    rows (n_modes, max |du_tip|, averaged max |dF_root|, |dM_root|, raw max |dF_root|)."""
-    motion = next(m for m in base_motions(fmu, ramp, settle) if m.name == LOAD_MODES_RUN)
-    ref = reference_run(run_parameters(fmu, {}), motion)
+def load_modes_convergence(fmu, motion, ref, step=COMMUNICATION_STEP, made=None):
+    """LOAD_MODES_RUN's motion through the FMU at each n_modes of LOAD_MODES against its reference
+    run `ref`: rows (n_modes, max |du_tip|, averaged max |dF_root|, |dM_root|, raw max |dF_root|).
+    made: {n_modes: series} of the runs already made."""
+    made = made or {}
     rows = []
     for n in LOAD_MODES:
-        c = compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n)), ref, "base")
+        series = made[n] if n in made else simulate_motion(fmu, _with_parameters(motion, n_modes=n), step)
+        c = compare(motion.name, 1, series, ref, "base")
         rows.append((n, c.max_du_tip, c.max_dF_root, c.max_dM_root, c.raw_dF_root))
     return rows
 
@@ -493,24 +504,32 @@ def _convergence_motion(fmu, ramp):
     return base, plan_case(case_by_name(CONVERGENCE_CASE), base, ramp, CONVERGENCE_SETTLE)
 
 
-def convergence_in_modes(fmu, ramp):
-    """[(n_modes, max |du_tip|)] against the reference at its default discretisation."""
+def convergence_in_modes(fmu, ramp, step=COMMUNICATION_STEP, longer_ref=None):
+    """[(n_modes, max |du_tip|)] against the reference at its default discretisation; longer_ref:
+    the reference of the same case with a settle window at least as long (its Table 1 run),
+    whose first samples are this run's."""
     base, motion = _convergence_motion(fmu, ramp)
-    ref = reference_run(base, motion)
-    return [(n, compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n)),
+    samples = len(communication_times(motion, step))
+    if longer_ref is not None and len(longer_ref["time"]) >= samples:
+        ref = {key: np.asarray(value)[:samples] for key, value in longer_ref.items()}
+    else:
+        ref = reference_run(base, motion, step)
+    return [(n, compare(motion.name, 1, simulate_motion(fmu, _with_parameters(motion, n_modes=n), step),
                         ref).max_du_tip) for n in CONVERGENCE_MODES]
 
 
 def convergence_in_steps(fmu, ramp):
     """[(dt, max |du_tip|)]: the FMU at communication step = dt against a reference at a finer dt."""
     base, motion = _convergence_motion(fmu, ramp)
-    fine = reference_run(base, motion, CONVERGENCE_REFERENCE_DT, dt=CONVERGENCE_REFERENCE_DT)
+    # the fine run's outputs at the shortest FMU step's points only (the others would go unread)
+    every = int(round(min(CONVERGENCE_STEPS) / CONVERGENCE_REFERENCE_DT))
+    fine = reference_run(base, motion, CONVERGENCE_REFERENCE_DT, dt=CONVERGENCE_REFERENCE_DT, every=every)
     fine_t = np.asarray(fine["time"])
     by_steps = []
     for dt in CONVERGENCE_STEPS:
         s = simulate_motion(fmu, _with_parameters(motion, n_modes=CONVERGENCE_DT_MODES, dt=dt), step=dt)
-        # compare at the FMU's communication points, all of which lie on the fine grid
-        idx = np.rint(np.asarray(s["time"]) / CONVERGENCE_REFERENCE_DT).astype(int)
+        # compare at the FMU's communication points, all of which lie on the fine run's sampled grid
+        idx = np.rint(np.asarray(s["time"]) / (every * CONVERGENCE_REFERENCE_DT)).astype(int)
         if np.max(np.abs(fine_t[idx] - s["time"])) > 1e-9:
             raise ValueError("convergence grids do not nest")
         du = np.abs(np.asarray(s["u_tip"]) - np.asarray(fine["u_tip"])[idx])
@@ -542,7 +561,7 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
                                 + (f", zeta = {r[3]:g}" if r[3] else "") for r, m in zip(BASE_RUNS, bases)}
     with process_pool(workers) as pool:
         # the convergence studies run on workers beside the others
-        studies = start_studies(pool, fmu_path, ramp, settle)
+        studies = start_studies(pool, fmu_path, ramp)
         outcomes = run_jobs(pool, jobs, progress, "validate")
         # the start-up check of the worst failing Table 1 runs, same drives and formulation, from rest
         by_name = {m.name: m for m in table}
@@ -557,9 +576,10 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
             standards = [(fmu_path, fmu3_path, m) for m in table]
             result.standards = list(tqdm(pool.imap(_standards_job, standards), total=len(standards),
                                          desc="FMI 2.0 vs 3.0", unit="run", disable=not progress))
-        (result.convergence_modes, result.convergence_steps, result.load_convergence,
-         result.load_modes) = studies()
-    for name, formulation, group, metrics, comparison, ref_metrics in outcomes:
+        result.convergence_steps, result.load_convergence = studies()
+    for name, formulation, group, metrics, comparison, ref_metrics, study in outcomes:
+        if study is not None:
+            setattr(result, *study)
         if group in CLAIM_VARIANTS:
             result.metrics.setdefault(group, {})[name] = metrics
         if ref_metrics is not None:
