@@ -165,11 +165,15 @@ def run_vehicle(fmu_path, out, chassis=Chassis(), step=DEFAULT_STEP, coupling=CO
     study_jobs = [(fmu_path, truck_path, by_name[STEP_STUDY_CASE], chassis, H, c, STEP_STUDY_END, "fmu")
                   for c in COUPLINGS for H in steps]
     with process_pool(workers) as pool:
+        # The masters' comparison goes to the pool first: its few cases run far longer than the
+        # many vehicle runs, which then fill the workers around them, so that the workers finish
+        # together instead of the comparison starting on the last vehicle run's heels.
+        comparison = masters_jobs(fmu_path, chassis, zeta)
+        compared = pool.imap(_masters_job, comparison)
         all_jobs = jobs + rigid_jobs + study_jobs
         results = list(tqdm(pool.imap(_job, all_jobs), total=len(all_jobs),
                             desc="vehicle", unit="run", disable=not progress))
-        comparison = masters_jobs(fmu_path, chassis, zeta)
-        masters = [row for rows in tqdm(pool.imap(_masters_job, comparison), total=len(comparison),
+        masters = [row for rows in tqdm(compared, total=len(comparison),
                                         desc="masters", unit="case", disable=not progress) for row in rows]
     runs, rigid_runs = results[:len(jobs)], results[len(jobs):len(jobs) + len(rigid_jobs)]
     study = results[len(jobs) + len(rigid_jobs):]
