@@ -395,7 +395,8 @@ def run_sweep(fmu_path, out, vP="0", vB="0", assignments=(), list_path=None, sta
     if figures:
         from harness.sweep.maps import draw_sweep
         f1_stop = _f1_at_stop(fmu, plans) if units is not None else None
-        drawn = draw_sweep(rows, names, front, vibration, out, f1_stop=f1_stop)
+        drawn = draw_sweep(rows, names, front, vibration, out, f1_stop=f1_stop,
+                           workers=None if scheduler else workers)
     return {"rows": rows, "front": front, "names": names, "paths": [csv_path, pareto_path] + drawn,
             "executed": len(pending)}
 

@@ -20,6 +20,7 @@ import os
 import numpy as np
 
 from harness.io import atomic_path
+from harness.workers import default_workers, process_pool
 from harness.motion.metrics import METRICS
 
 DRIVES = ("v_P", "v_B")
@@ -180,21 +181,35 @@ def _save(fig, path):
     plt.close(fig)
 
 
-def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destination", f1_stop=None):
+def _draw(task):
+    """One figure of draw_sweep's (in a worker process): its function and arguments."""
+    function, arguments = task
+    return function(*arguments)
+
+
+def draw_sweep(rows, names, front, vibration_key, out, time_key="time_to_destination", f1_stop=None,
+               workers=None):
     """Every map and the front figure; returns their paths. A sweep over stop
-    ramps also gets the residual against the stop ramp (harness.sweep.ramp_maps)."""
+    ramps also gets the residual against the stop ramp (harness.sweep.ramp_maps).
+    The figures are drawn on `workers` processes (harness.workers.process_pool: None, one per
+    core; 0, one after the other here): each is its own file, written whole by one process
+    (docs/performance.md#make-demos-time)."""
     rows = [r for r in rows if r is not None]
-    paths = []
+    tasks = []
     if not rows:
-        return paths
+        return []
     if "stop_ramp" in names and len({r["stop_ramp"] for r in rows}) > 1 and f1_stop:
         from harness.sweep.ramp_maps import STOP_RAMP_MAP, draw_stop_ramp_map
-        paths.append(draw_stop_ramp_map(rows, names, f1_stop, os.path.join(out, STOP_RAMP_MAP)))
+        tasks.append((draw_stop_ramp_map, (rows, names, f1_stop, os.path.join(out, STOP_RAMP_MAP))))
     one_cell = len({r["v_P"] for r in rows}) == 1 and len({r["v_B"] for r in rows}) == 1
     for key, label, unit, factor in METRICS:
         if one_cell:
             break  # one (v_P, v_B) cell: a map of it says nothing (a ramp sweep, say)
-        paths.append(draw_map(rows, names, key, label, unit, factor, front, vibration_key,
-                              os.path.join(out, f"sweep_map_{key}.png")))
-    paths.append(draw_front(rows, front, time_key, vibration_key, os.path.join(out, "sweep_pareto.png")))
-    return paths
+        tasks.append((draw_map, (rows, names, key, label, unit, factor, front, vibration_key,
+                                 os.path.join(out, f"sweep_map_{key}.png"))))
+    tasks.append((draw_front, (rows, front, time_key, vibration_key, os.path.join(out, "sweep_pareto.png"))))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401  imported once here, not in every worker
+    with process_pool(min(workers if workers is not None else default_workers(), len(tasks))) as pool:
+        return list(pool.imap(_draw, tasks))
