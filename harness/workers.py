@@ -22,17 +22,23 @@ def default_workers():
         return os.cpu_count() or 1
 
 
-def process_pool(workers=None):
-    """A pool of `workers` forked processes (None: one per core; 0: the runs in
+def start_method():
+    """How worker processes start: forked where the platform can (they inherit the loaded modules),
+    spawned where it cannot (Windows), which imports the harness again in each worker."""
+    return "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+
+
+def process_pool(workers=None, method=None):
+    """A pool of `workers` processes (None: one per core; 0: the runs in
     this process, one after the other, as the sweep's and the planner's
-    --workers 0 do)."""
+    --workers 0 do), started by `method` (None: start_method())."""
     if workers is None:
         workers = default_workers()
     if workers < 0:
         raise HarnessError(f"--workers must be 0 (serial) or more, got {workers}")
     if workers == 0:
         return SerialPool()
-    return multiprocessing.get_context("fork").Pool(workers)
+    return multiprocessing.get_context(method or start_method()).Pool(workers)
 
 
 class _Done:
