@@ -15,6 +15,8 @@
 
 #include "fundamental_frequency.h"
 #include "length_table.h"
+#include "modal_matrices.h"
+#include "step_terms.h"
 #include "modal_basis.h"
 #include "stepped_modes.h"
 
@@ -244,12 +246,93 @@ TEST(MoreStages, ModesAreOrthonormalOnThreeAndFourStages) {
     }
 }
 
-TEST(MoreStages, TheTableRefusesMoreThanTwoStagesForNow) {
-    try {
-        LengthTable table(three_stage(4.5, 4.0), kL2, 8, 1.0, 6.0);
-        FAIL() << "built";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("3 stages"), std::string::npos) << e.what();
+// The table of three and four stages against direct evaluation: the
+// assembled M, C, K and F (with the mass on every segment and the joint
+// masses of stages 3 and 4) at random lengths, as test_table.cpp holds two.
+TEST(MoreStages, TheTableMatchesDirectEvaluation) {
+    BeamSegments four{6.0, 120.0, 6.0e7, 70.0, 3.0e7};
+    four.stages = 4;
+    four.offset = {-0.5, -1.2};
+    four.rhoA_more = {45.0, 25.0};
+    four.EI_more = {1.5e7, 6.0e6};
+    four.L_more = {5.5, 5.0};
+    struct Boom { BeamSegments b; double L2, lo, hi; };
+    for (const Boom& boom : {Boom{three_stage(4.5, 4.0), kL2, 1.0, 6.5}, Boom{four, 5.8, 1.7, 4.5}}) {
+        const int n = 8;
+        const LengthTable table(boom.b, boom.L2, n, boom.lo, boom.hi);
+        EXPECT_TRUE(table.has_grid());
+        EXPECT_FALSE(table.has_load_grid());
+        double worst = 0.0;
+        for (int k = 0; k < 23; ++k) {
+            const double L = boom.lo + (boom.hi - boom.lo) * std::fmod(0.137 + 0.618034 * k, 1.0);
+            const BasisAtLength direct = basis_at_length(boom.b, L, n);
+            const LengthTerms td = length_terms(boom.b, boom.L2, direct);
+            BasisAtLength tabulated;
+            LengthTerms tt;
+            table.evaluate(L, tabulated, tt);
+            worst = std::max(worst, length_data_deviation(boom.b, direct, td, tabulated, tt));
+            // The joints' data itself.
+            for (int j = 0; j + 2 < boom.b.stages; ++j) {
+                EXPECT_NEAR(tt.m_e_more[j], td.m_e_more[j], 1e-8 * td.m_e_more[j]);
+                EXPECT_LT((tt.UK[j] - td.UK[j]).cwiseAbs().maxCoeff(), 1e-8 * td.UK[j].cwiseAbs().maxCoeff());
+                EXPECT_EQ(tt.X_more[j], td.X_more[j]);
+            }
+        }
+        EXPECT_LT(worst, 1e-8) << boom.b.stages << " stages";
+        LoadTerms loads;
+        EXPECT_THROW(table.evaluate_loads(boom.lo, loads), std::invalid_argument);
+    }
+}
+
+// The step's own arithmetic (step_terms.h: the point terms from the
+// coefficient jets of the mass's segment; Newmark's system from the factors)
+// against the basis' jets and the assembled system, on every segment of
+// three stages and with the joint mass of stage 3.
+TEST(MoreStages, StepTermsMatchTheBasisOnEverySegment) {
+    const double L2e = 4.5;
+    const BeamSegments b = three_stage(L2e, 4.0);
+    const int n = 8;
+    const BasisAtLength basis = basis_at_length(b, L2e, n);
+    const LengthTerms terms = length_terms(b, kL2, basis);
+    StepTerms st;
+    step_terms_of(basis, terms, Formulation::consistent, st);
+    EXPECT_EQ(st.stages, 3);
+    EXPECT_EQ(st.m_e_more[0], terms.m_e_more[0]);
+    const LoadCase lc{400.0, 9.81, 0.01, Formulation::consistent, 7.5};
+    const Motion mo{0.4, 0.7, 1.2, 0.3, BaseMotion{0.5, 0.02, 0.01, 0.0, 0.0}};
+    for (double x : {3.0, 7.5, 7.5 + 0.3 * L2e, 7.5 + L2e, 7.5 + L2e + 2.0, 7.5 + 2.0 * L2e - 0.5}) {
+        const PointTerms exact = point_terms(b, basis, x);
+        PointTerms fast;
+        point_terms(b, st, x, fast);
+        EXPECT_EQ(fast.telescopic, exact.telescopic);
+        const Vec* pairs[][2] = {{&exact.U, &fast.U}, {&exact.U_L, &fast.U_L}, {&exact.U_LL, &fast.U_LL},
+                                 {&exact.Ux, &fast.Ux}, {&exact.Ux_L, &fast.Ux_L}, {&exact.Uxx, &fast.Uxx}};
+        for (const auto& pr : pairs)
+            EXPECT_LT((*pr[0] - *pr[1]).cwiseAbs().maxCoeff(), 1e-11 * std::max(1.0, pr[0]->cwiseAbs().maxCoeff()))
+                << "x " << x;
+        // Newmark's matrix and right-hand side from the factors against M + h/2 C + h^2/4 K
+        // and F - C qd - K q of the assembled system.
+        ModalSystem s;
+        assemble_system(terms, exact, mo, lc, s);
+        Vec q(n), qd(n);
+        for (int i = 0; i < n; ++i) q[i] = 1e-3 * std::cos(1.0 + i), qd[i] = 1e-2 * std::sin(2.0 + i);
+        const double h = 5e-4;
+        Mat A;
+        Vec rhs;
+        newmark_system(st, fast, mo, lc, h, q, qd, A, rhs);
+        const Mat A_ref = s.M + 0.5 * h * s.C + 0.25 * h * h * s.K;
+        const Vec r_ref = s.F - s.C * qd - s.K * q;
+        EXPECT_LT((A - A_ref).cwiseAbs().maxCoeff(), 1e-10 * A_ref.cwiseAbs().maxCoeff()) << "x " << x;
+        EXPECT_LT((rhs - r_ref).cwiseAbs().maxCoeff(), 1e-10 * r_ref.cwiseAbs().maxCoeff()) << "x " << x;
+        // M holds the joint mass of stage 3 at X_2: its share of the kinetic energy.
+        Mat M;
+        mass_matrix(st, fast, lc.m_P, M);
+        EXPECT_LT((M - s.M).cwiseAbs().maxCoeff(), 1e-12 * s.M.cwiseAbs().maxCoeff());
+        Mat M_ref = terms.Mb;
+        M_ref.noalias() += terms.m_e * terms.UJ * terms.UJ.transpose();
+        M_ref.noalias() += terms.m_e_more[0] * terms.UK[0] * terms.UK[0].transpose();
+        M_ref.noalias() += lc.m_P * exact.U * exact.U.transpose();
+        EXPECT_LT((s.M - M_ref).cwiseAbs().maxCoeff(), 1e-12 * M_ref.cwiseAbs().maxCoeff());
     }
 }
 

@@ -58,7 +58,7 @@ struct BeamModel::Impl : IntegratorState {
     }
 
     // What the step interpolates at L2e, with the jets of x's segment.
-    const StepTerms& step_terms(double L2e, double x) { return source.step_terms(L2e, x > p.L1); }
+    const StepTerms& step_terms(double L2e, double x) { return source.step_terms(L2e, segment_of(seg, x, L2e)); }
 
     // K_bend = diag(omega^2): the modes are K_bend-orthonormal (docs/model.md#galerkin).
     // The direct path keeps the quadrature's K_bend (step_terms.h).
@@ -330,7 +330,7 @@ StepReport BeamModel::advance_from(double t_from, double h, const DriveInputs& i
 void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
     Impl& m = *impl_;
     const double tip = m.p.L1 + m.drive.L2e;
-    const StepTerms& st = m.source.step_terms(m.drive.L2e, false, true);
+    const StepTerms& st = m.source.step_terms(m.drive.L2e, 0, true);
     PointTerms pt;
     for (std::size_t i = 0; i < n; ++i) {
         if (x[i] == tip) {

@@ -21,8 +21,11 @@ double joint_position(const DriveLimits& lim, int j, double L2e) {
 }
 
 int mass_segment(const DriveLimits& lim, double x, double L2e) {
-    for (int s = 0; s + 1 < lim.stages; ++s)
-        if (x <= joint_position(lim, s + 1, L2e)) return s;
+    double X = lim.L1;  // X_(s+1), the outer end of segment s
+    for (int s = 0; s + 1 < lim.stages; ++s) {
+        if (x <= X) return s;
+        X += exposed_length(lim.offset, s + 1, L2e);
+    }
     return lim.stages - 1;
 }
 

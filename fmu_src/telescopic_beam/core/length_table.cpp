@@ -37,10 +37,15 @@ double length_data_deviation(const BeamSegments& seg, const BasisAtLength& b0, c
     // the same values whatever the base does (the base's terms fx, f2 are
     // checked by the tests).
     const Motion mo{0.5, 1.0, 2.0, 1.0, BaseMotion{}};
-    for (double x : {0.3 * seg.L1, seg.L1, seg.L1 + 0.6 * t0.L2e}) {
+    // The mass on every segment: 0.3 L1, L1, 0.6 of the way along each exposed part.
+    double xs[2 + kMaxStages - 1] = {0.3 * seg.L1, seg.L1};
+    int count = 2;
+    for (int s = 1; s < seg.stages; ++s)
+        xs[count++] = segment_start(seg, s, t0.L2e) + 0.6 * segment_length(seg, s, t0.L2e);
+    for (int k = 0; k < count; ++k) {
         ModalSystem s0, s1;
-        assemble_system(t0, point_terms(seg, b0, x), mo, lc, s0);
-        assemble_system(t1, point_terms(seg, b1, x), mo, lc, s1);
+        assemble_system(t0, point_terms(seg, b0, xs[k]), mo, lc, s0);
+        assemble_system(t1, point_terms(seg, b1, xs[k]), mo, lc, s1);
         err = std::max({err, rel(s0.M, s1.M), rel(s0.C, s1.C), rel(s0.K, s1.K), rel(s0.F, s1.F)});
     }
     return err;
@@ -50,7 +55,7 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
     std::vector<double> f;
     for (const ModeJet& md : basis.modes) {
         f.insert(f.end(), {md.omega.v, md.omega.d, md.omega.dd});
-        for (int k = 0; k < kTabulatedCoefficients; ++k) f.insert(f.end(), {md.coef[k].v, md.coef[k].d, md.coef[k].dd});
+        for (int k = 0; k < 4 * t.stages; ++k) f.insert(f.end(), {md.coef[k].v, md.coef[k].d, md.coef[k].dd});
     }
     f.push_back(t.m_e);
     // Mb = I and Kb = diag(omega^2) by orthonormality of the eigenfunctions
@@ -58,6 +63,10 @@ std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTer
     for (const Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) add_matrix(f, *m);
     for (const Vec* v : {&t.omega, &t.fb, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.Ut, &t.Ut_L, &t.Ut_LL, &t.fx, &t.f2})
         add_vector(f, *v);
+    for (int j = 0; j + 2 < t.stages; ++j) {
+        f.push_back(t.m_e_more[j]);
+        for (const Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) add_vector(f, *v);
+    }
     return f;
 }
 
@@ -87,17 +96,18 @@ void unpack_load_data(const double* p, int n, double L2e, LoadTerms& loads) {
 
 namespace {
 
-// The flat layout after the mode jets (27 n values) and m_e: where each
-// matrix and vector of LengthTerms lies, sized for n modes, so that values
-// are written straight into them (no second copy on the step's path).
+// The flat layout after the mode jets and m_e: where each matrix and vector
+// of LengthTerms lies, sized for n modes, so that values are written straight
+// into them (no second copy on the step's path); returns how many.
 struct Span {
     double* dst;
     std::size_t size;
 };
-constexpr int kTermSpans = 15;
+constexpr int kTermSpans = 15 + 4 * (kMaxStages - 2);
 
-void term_spans(int n, LengthTerms& t, Span (&spans)[kTermSpans]) {
+int term_spans(int n, int stages, LengthTerms& t, Span (&spans)[kTermSpans]) {
     int k = 0;
+    t.stages = stages;
     for (Mat* m : {&t.S1, &t.S2, &t.G1, &t.G2, &t.G3}) {
         m->resize(n, n);
         spans[k++] = {m->data(), static_cast<std::size_t>(n) * n};
@@ -106,16 +116,24 @@ void term_spans(int n, LengthTerms& t, Span (&spans)[kTermSpans]) {
         v->resize(n);
         spans[k++] = {v->data(), static_cast<std::size_t>(n)};
     }
+    for (int j = 0; j + 2 < stages; ++j) {
+        spans[k++] = {&t.m_e_more[j], 1};
+        for (Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) {
+            v->resize(n);
+            spans[k++] = {v->data(), static_cast<std::size_t>(n)};
+        }
+    }
+    return k;
 }
 
-// Mode jets from their 27 n flat values; the parts of LengthTerms not stored.
-void set_modes(const double* p, int n, double L2e, BasisAtLength& basis) {
+// Mode jets from their flat values; the parts of LengthTerms not stored.
+void set_modes(const double* p, int n, int stages, double L2e, BasisAtLength& basis) {
     basis.L2e = L2e;
     basis.modes.resize(n);
     for (ModeJet& md : basis.modes) {
         md.omega = Jet(p[0], p[1], p[2]);
         p += 3;
-        for (int k = 0; k < kTabulatedCoefficients; ++k) {  // the rest stay zero
+        for (int k = 0; k < 4 * stages; ++k) {  // the rest stay zero
             Jet& c = md.coef[k];
             c = Jet(p[0], p[1], p[2]);
             p += 3;
@@ -131,26 +149,23 @@ void finish_terms(int n, double L2e, LengthTerms& t) {
 
 }  // namespace
 
-void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis, LengthTerms& t) {
-    set_modes(p, n, L2e, basis);
-    p += 27 * n;
+void unpack_length_data(const double* p, int n, double L2e, BasisAtLength& basis, LengthTerms& t, int stages) {
+    set_modes(p, n, stages, L2e, basis);
+    p += mode_jet_width(stages) * n;
     t.m_e = *p++;
     Span spans[kTermSpans];
-    term_spans(n, t, spans);
-    for (const Span& sp : spans) {
-        std::copy(p, p + sp.size, sp.dst);
-        p += sp.size;
+    const int count = term_spans(n, stages, t, spans);
+    for (int k = 0; k < count; ++k) {
+        std::copy(p, p + spans[k].size, spans[k].dst);
+        p += spans[k].size;
     }
     finish_terms(n, L2e, t);
 }
 
 LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L2e_min, double L2e_max,
                          Formulation formulation)
-    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes)),
-      step_layout_{n_modes, formulation == Formulation::printed} {
-    if (b.stages != 2)
-        throw std::invalid_argument("LengthTable: " + std::to_string(b.stages) +
-                                    " stages; the table holds two stages only so far (docs/model.md#more-stages)");
+    : b_(b), L2_(L2), n_(n_modes), width_(packed_width(n_modes, b.stages)),
+      step_layout_{n_modes, formulation == Formulation::printed, b.stages} {
     // March the panels up the range. Each panel is judged by the estimate of
     // its interpolation error (estimate_error: no extra mode solves) and the
     // next width is predicted from it: measured, the error of a 16-node panel
@@ -161,8 +176,10 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
     while (lo < L2e_max) {
         double hi = std::min(lo + width, L2e_max);
         if (L2e_max - hi < 0.25 * width) hi = L2e_max;  // no sliver at the top
+        // The loads of more stages are not written yet (modal_basis.h): their
+        // table holds the steps' data only.
         std::vector<double> loads;
-        std::vector<double> samples = sample_panel(lo, hi, &loads);
+        std::vector<double> samples = sample_panel(lo, hi, b_.stages == 2 ? &loads : nullptr);
         const double error = estimate_error(samples, lo, hi);
         if (!std::isfinite(error))
             throw std::runtime_error("L2e table: the modes are not finite between L2e = " + std::to_string(lo) +
@@ -214,7 +231,7 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         error = grid_deviation(kGridChecks);
         grid_error_ = *std::max_element(error.begin(), error.end());
         if (grid_error_ < kGridTolerance) {
-            build_load_grid();
+            if (b_.stages == 2) build_load_grid();
             build_step_grid();
             return;
         }
@@ -262,8 +279,8 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
     Eigen::MatrixXd D1, D2;
     panel.differentiation(D1, D2);
     for (int i = 0; i < n_; ++i)
-        for (int q = 0; q < 9; ++q) {  // omega and 8 coefficients, each (value, d, dd)
-            const Eigen::Index c = 27 * i + 3 * q;
+        for (int q = 0; q <= 4 * b_.stages; ++q) {  // omega and the coefficients, each (value, d, dd)
+            const Eigen::Index c = static_cast<Eigen::Index>(mode_jet_width(b_.stages)) * i + 3 * q;
             const Eigen::RowVectorXd v = R.row(c);
             R.row(c + 1) = v * D1.transpose();
             R.row(c + 2) = v * D2.transpose();
@@ -277,8 +294,8 @@ double LengthTable::estimate_error(const std::vector<double>& samples, double lo
         for (std::size_t k = 0; k < width_; ++k) g[k] += f[k];
         BasisAtLength b0, b1;
         LengthTerms t0, t1;
-        unpack_length_data(f, n_, L, b0, t0);
-        unpack_length_data(g, n_, L, b1, t1);
+        unpack_length_data(f, n_, L, b0, t0, b_.stages);
+        unpack_length_data(g, n_, L, b1, t1, b_.stages);
         err = std::max(err, length_data_deviation(b_, b0, t0, b1, t1));
     }
     return err;
@@ -436,19 +453,20 @@ void LengthTable::evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms)
         const double* __restrict db = b + w + from;
         for (std::size_t j = 0; j < size; ++j) dst[j] = h00 * fa[j] + h10 * da[j] + h01 * fb[j] + h11 * db[j];
     };
-    const std::size_t jets = 27 * static_cast<std::size_t>(n_);
-    double modes[27 * kMaxModes];
+    const std::size_t jets = mode_jet_width(b_.stages) * static_cast<std::size_t>(n_);
+    double modes[mode_jet_width(kMaxStages) * kMaxModes];
     hermite(0, jets, modes);
-    set_modes(modes, n_, L2e, basis);
+    set_modes(modes, n_, b_.stages, L2e, basis);
     hermite(jets, 1, &terms.m_e);
     Span spans[kTermSpans];
-    term_spans(n_, terms, spans);
+    const int count = term_spans(n_, b_.stages, terms, spans);
     std::size_t at = jets + 1;
-    for (const Span& sp : spans) {
-        hermite(at, sp.size, sp.dst);
-        at += sp.size;
+    for (int k = 0; k < count; ++k) {
+        hermite(at, spans[k].size, spans[k].dst);
+        at += spans[k].size;
     }
     finish_terms(n_, L2e, terms);
+    set_joint_positions(b_, L2e, terms.X_more.data());
 }
 
 namespace {
@@ -462,7 +480,7 @@ void hermite_rows(const Cell& c, const double* __restrict fa, const double* __re
 }
 }  // namespace
 
-void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& t) const {
+void LengthTable::evaluate_step(double L2e, int segment, bool all_segments, StepTerms& t) const {
     const StepLayout& s = step_layout_;
     if (step_grid_.empty()) {
         const std::size_t p = panel_of(L2e);
@@ -471,6 +489,7 @@ void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments,
         interpolate_panel(samples_.data() + p * kNodes * width_, lo_[p], hi_[p], L, flat);
         step_rows(flat, s, rows);
         unpack_step_terms(rows, s, L, t);
+        set_joint_positions(b_, L, t.X_more);
         return;
     }
     const GridPanel& g = grid_panels_[panel_of(L2e)];
@@ -501,13 +520,19 @@ void LengthTable::evaluate_step(double L2e, bool telescopic, bool both_segments,
         if (s.printed) next(NN{}, t.Cm.data());
         for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(N{}, v->data());
         next(std::integral_constant<std::size_t, 3 * n>{}, t.omega_jets);
-        for (int seg = 0; seg < 2; ++seg)
-            if (both_segments || seg == (telescopic ? 1 : 0)) {
+        for (int seg = 0; seg < s.stages; ++seg)
+            if (all_segments || seg == segment) {
                 at = s.segment(seg);
                 next(std::integral_constant<std::size_t, 12 * n>{}, t.coef_jets[seg]);
                 t.segments |= 1u << seg;
             }
+        for (int j = 0; j + 2 < s.stages; ++j) {  // the joints of stages 3 and 4
+            at = s.joint(j);
+            next(One{}, &t.m_e_more[j]);
+            for (Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) next(N{}, v->data());
+        }
     });
+    set_joint_positions(b_, L2e, t.X_more);
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {
@@ -517,6 +542,9 @@ void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms&
 }
 
 void LengthTable::evaluate_loads(double L2e, LoadTerms& loads) const {
+    if (b_.stages != 2)
+        throw std::invalid_argument("L2e table: the root loads of " + std::to_string(b_.stages) +
+                                    " stages are not implemented (two stages only so far)");
     const std::size_t p = panel_of(L2e);
     if (!load_grid_.empty()) {
         const GridPanel& g = grid_panels_[p];
@@ -550,7 +578,8 @@ void LengthTable::evaluate_panel(const double* base, double lo, double hi, doubl
                                  LengthTerms& terms) const {
     double flat[kMaxWidth];
     interpolate_panel(base, lo, hi, L, flat);
-    unpack_length_data(flat, n_, L, basis, terms);
+    unpack_length_data(flat, n_, L, basis, terms, b_.stages);
+    set_joint_positions(b_, L, terms.X_more.data());
 }
 
 void LengthTable::interpolate_panel(const double* base, double lo, double hi, double L, double* flat) const {

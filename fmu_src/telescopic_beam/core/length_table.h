@@ -23,22 +23,23 @@
 namespace tb TB_HIDDEN {
 
 // Flat layout of (BasisAtLength, LengthTerms) so one interpolation serves all:
-// the mode jets (27 per mode), m_e, S1, S2, G1, G2, G3, then omega, fb, UJ,
-// UJ_L, UJ_LL, Ut, Ut_L, Ut_LL, fx, f2.
-// The table holds the two segments of the two-stage boom: the coefficients
-// of segments 0 and 1, 4 jets each.
-constexpr int kTabulatedCoefficients = 8;
-constexpr std::size_t packed_width(int n) {
-    return static_cast<std::size_t>(27 * n + 1 + 5 * n * n + 10 * n);
+// the mode jets (per mode omega and the 4 coefficients of each segment, each a
+// jet: 27 numbers for two stages), m_e, S1, S2, G1, G2, G3, then omega, fb,
+// UJ, UJ_L, UJ_LL, Ut, Ut_L, Ut_LL, fx, f2, then for each joint of stages 3
+// and 4 (docs/model.md#more-stages) m_e,k, UK, UK_L, UK_LL.
+constexpr std::size_t mode_jet_width(int stages) { return static_cast<std::size_t>(3 + 12 * stages); }
+constexpr std::size_t packed_width(int n, int stages = 2) {
+    return mode_jet_width(stages) * n + static_cast<std::size_t>(1 + 5 * n * n + 10 * n + (stages - 2) * (1 + 3 * n));
 }
 // LoadTerms in the order of its declaration, kept apart: the steps never
 // interpolate them, the outputs do once per communication step.
 constexpr std::size_t packed_load_width(int n) { return static_cast<std::size_t>(kLoadVectors * n); }
 std::vector<double> pack_load_data(const LoadTerms& loads);
 void unpack_load_data(const double* flat, int n, double L2e, LoadTerms& loads);
-constexpr std::size_t kMaxWidth = packed_width(kMaxModes);
+constexpr std::size_t kMaxWidth = packed_width(kMaxModes, kMaxStages);
 std::vector<double> pack_length_data(const BasisAtLength& basis, const LengthTerms& terms);
-void unpack_length_data(const double* flat, int n, double L2e, BasisAtLength& basis, LengthTerms& terms);
+void unpack_length_data(const double* flat, int n, double L2e, BasisAtLength& basis, LengthTerms& terms,
+                        int stages = 2);
 
 // Largest deviation of the modal systems assembled from (b1, t1) from those
 // assembled from (b0, t0) at representative mass positions and paper-scale
@@ -55,10 +56,11 @@ public:
     // The fast path of every step: cubic Hermite on the panel's grid (the
     // panels themselves when the grids would exceed kMaxGridBytes).
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
-    // What a step needs (step_terms.h), x's segment only (telescopic: x > L1)
-    // or both: cubic Hermite on the step rows' grid, which holds the step
-    // rows of the grid above, else the step rows of the panels.
-    void evaluate_step(double L2e, bool telescopic, bool both_segments, StepTerms& terms) const;
+    // What a step needs (step_terms.h), the coefficient jets of one segment
+    // (stepped_modes.h: segment_of) or of all: cubic Hermite on the step rows'
+    // grid, which holds the step rows of the grid above, else the step rows
+    // of the panels.
+    void evaluate_step(double L2e, int segment, bool all_segments, StepTerms& terms) const;
     StepLayout step_layout() const { return step_layout_; }
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;

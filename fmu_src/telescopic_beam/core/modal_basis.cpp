@@ -170,6 +170,10 @@ double overlap_mass(double L1, double L2, double rhoA2, double L2e) {
     return joint_mass(L1, L1 - L2 + L2e, rhoA2);
 }
 
+void set_joint_positions(const BeamSegments& b, double L2e, double* X) {
+    for (int k = 3; k <= b.stages; ++k) X[k - 3] = segment_start(b, k - 1, L2e);
+}
+
 double joint_mass(double X, double a, double rhoA) {
     return rhoA * (3.0 * std::pow(X, 4) - 4.0 * X * a * a * a + std::pow(a, 4)) / (8.0 * std::pow(X, 3));
 }
@@ -317,6 +321,8 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
     const double L = basis.L2e;
     LengthTerms t;
     t.L2e = L;
+    t.stages = b.stages;
+    set_joint_positions(b, L, t.X_more.data());
     t.m_e = overlap_mass(b.L1, L2, b.rhoA2, L);
     t.omega.resize(n);
     for (int i = 0; i < n; ++i) t.omega[i] = basis.modes[i].omega.v;

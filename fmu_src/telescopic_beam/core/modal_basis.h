@@ -93,9 +93,14 @@ struct LengthTerms {
     // segment) with its total L2e-derivatives along the moving joint. The
     // convective matrices G1, G2, G3 and f2 above carry each segment's speed
     // factor: s for G1, G2, f2 and s^2 for G3 on segment s (1 for two stages).
+    int stages = 2;
     std::array<double, kMaxStages - 2> m_e_more{};
     std::array<Vec, kMaxStages - 2> UK, UK_L, UK_LL;
+    std::array<double, kMaxStages - 2> X_more{};  // where those joints are (for alpha_base x)
 };
+
+// X_2, X_3 at L2e into X[0], X[1], for the joints of stages that exist.
+void set_joint_positions(const BeamSegments& b, double L2e, double* X);
 
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);
 

@@ -19,7 +19,39 @@ struct SystemTerms {
     const Mat& Cv;
     double m_e;
     const Vec &omega, &UJ, &UJ_L, &UJ_LL, &fb, &fx, &f2;
+    // docs/model.md#more-stages-equation: the lumped hidden parts of stages 3
+    // and 4, point masses riding on their joints X_(k-1) at (k - 2) v_B. The
+    // modes' jets along the moving joint (UK_L, UK_LL: total derivatives) give
+    // the acceleration of the point that follows it, as UJ's do at the fixed
+    // joint: M += m UK UK^T, C += 2 m v_B UK UK_L^T, K += m UK (v_B^2 UK_LL +
+    // a_B UK_L)^T, F -= m UK (g + a_base + alpha_base X + 2 omega_base (k - 2) v_B).
+    struct Joint {
+        double m, X;
+        int k;  // the stage, 3 or 4
+        const Vec *U, *U_L, *U_LL;
+    };
+    int joints = 0;
+    Joint joint[kMaxStages - 2] = {};
 };
+
+template <class Terms>
+void add_joints(SystemTerms& s, const Terms& t, const double* m_more, const double* X_more) {
+    s.joints = t.stages - 2;
+    for (int j = 0; j < s.joints; ++j) s.joint[j] = {m_more[j], X_more[j], j + 3, &t.UK[j], &t.UK_L[j], &t.UK_LL[j]};
+}
+
+// The joints' rank-one terms of M, C and K (two stages: none).
+void add_joint_terms(const SystemTerms& t, const Motion& mo, ModalSystem& s) {
+    const double vB = mo.v_B, aB = mo.a_B;
+    for (int j = 0; j < t.joints; ++j) {
+        const SystemTerms::Joint& J = t.joint[j];
+        const Vec c = (2.0 * J.m * vB) * *J.U_L;
+        const Vec k = J.m * (vB * vB * *J.U_LL + aB * *J.U_L);
+        s.M.noalias() += J.m * *J.U * J.U->transpose();
+        s.C.noalias() += *J.U * c.transpose();
+        s.K.noalias() += *J.U * k.transpose();
+    }
+}
 
 // Column j of the L2e-only matrices, and the modes at the joint and at the mass.
 struct ColumnTerms {
@@ -85,6 +117,7 @@ void assemble(const SystemTerms& t, const PointTerms& p, const Motion& mo, const
                                1.0, t.omega[j] * t.omega[j]};
         assemble_column(n, j, c, wt, s.M.col(j).data(), s.C.col(j).data(), s.K.col(j).data());
     }
+    add_joint_terms(t, mo, s);
     if (lc.zeta > 0.0) s.C.diagonal() += (2.0 * lc.zeta) * t.omega;
 }
 
@@ -98,6 +131,11 @@ Vec load(const SystemTerms& t, const PointTerms& p, const Motion& mo, const Load
     Vec F = -(lc.g + b.a) * (t.fb + me * t.UJ + mP * p.U);
     if (b.alpha != 0.0) F -= b.alpha * (t.fx + (me * lc.L1) * t.UJ + (mP * p.x) * p.U);
     if (b.omega != 0.0) F -= (2.0 * b.omega) * (mo.v_B * t.f2 + (mP * mo.v) * p.U);
+    for (int j = 0; j < t.joints; ++j) {
+        const SystemTerms::Joint& J = t.joint[j];
+        const double c = (J.k - 2) * mo.v_B;  // the joint's speed
+        F -= (J.m * (lc.g + b.a + b.alpha * J.X + 2.0 * b.omega * c)) * *J.U;
+    }
     return F;
 }
 
@@ -113,13 +151,17 @@ struct Combined {
 };
 
 SystemTerms of(const LengthTerms& t, const Combined& c) {
-    return {&t.Mb, &t.Kb, c.A, c.K2, c.Cv, t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
+    SystemTerms s{&t.Mb, &t.Kb, c.A, c.K2, c.Cv, t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
+    add_joints(s, t, t.m_e_more.data(), t.X_more.data());
+    return s;
 }
 
 SystemTerms of(const StepTerms& t, const LoadCase& lc) {
     if (t.printed != (lc.formulation == Formulation::printed))
         throw std::logic_error("step terms combined for another formulation");
-    return {t.Mb, t.Kb, t.A, t.K2, t.C_matrix(), t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
+    SystemTerms s{t.Mb, t.Kb, t.A, t.K2, t.C_matrix(), t.m_e, t.omega, t.UJ, t.UJ_L, t.UJ_LL, t.fb, t.fx, t.f2};
+    add_joints(s, t, t.m_e_more, t.X_more);
+    return s;
 }
 
 // Column j of the step matrix: a_A A + a_K2 K2 + U_J rJ_j + U rP_j, over n
@@ -191,6 +233,27 @@ void newmark_system_fixed(const SystemTerms& st, const StepTerms& t, const Point
     for (int i = 0; i < n; ++i) r[i] -= dJ * UJ[i] + dP * U[i];
 }
 
+// The joints of stages 3 and 4 in Newmark's matrix and right-hand side, as
+// m_e in newmark_system_fixed (kept apart: two stages run that as it was).
+void add_joints_to_newmark(const SystemTerms& st, const Motion& mo, double h, const double* q, const double* qd,
+                           int n, double* A, double* r) {
+    const double vB = mo.v_B, aB = mo.a_B, vB2 = vB * vB, hc = 0.5 * h, hk = 0.25 * h * h;
+    for (int k = 0; k < st.joints; ++k) {
+        const SystemTerms::Joint& J = st.joint[k];
+        const double *UK = J.U->data(), *UK_L = J.U_L->data(), *UK_LL = J.U_LL->data();
+        double rK[kMaxModes], dK = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const double cK = (2.0 * J.m * vB) * UK_L[i];
+            const double kK = J.m * (vB2 * UK_LL[i] + aB * UK_L[i]);
+            rK[i] = J.m * UK[i] + hc * cK + hk * kK;
+            dK += cK * qd[i] + kK * q[i];
+        }
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) A[j * n + i] += rK[j] * UK[i];
+        for (int i = 0; i < n; ++i) r[i] -= dK * UK[i];
+    }
+}
+
 }  // namespace
 
 void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc, double h,
@@ -202,6 +265,7 @@ void newmark_system(const StepTerms& t, const PointTerms& p, const Motion& mo, c
     with_fixed_size(static_cast<int>(n), [&](auto size) {
         newmark_system_fixed<decltype(size)::value>(st, t, p, mo, lc, h, q.data(), qd.data(), A.data(), rhs.data());
     });
+    if (st.joints > 0) add_joints_to_newmark(st, mo, h, q.data(), qd.data(), static_cast<int>(n), A.data(), rhs.data());
 }
 
 namespace {
@@ -218,11 +282,12 @@ void mass_matrix(const StepTerms& t, const PointTerms& p, double m_P, Mat& M) {
         M = *t.Mb;
         for (Eigen::Index j = 0; j < n; ++j)
             for (Eigen::Index i = 0; i < n; ++i) M(i, j) = M(i, j) + t.UJ[i] * (t.m_e * t.UJ[j]) + p.U[i] * (m_P * p.U[j]);
-        return;
+    } else {
+        M.resize(n, n);
+        for (Eigen::Index j = 0; j < n; ++j)
+            mass_column(n, j, t.UJ.data(), t.m_e * t.UJ[j], p.U.data(), m_P * p.U[j], M.col(j).data());
     }
-    M.resize(n, n);
-    for (Eigen::Index j = 0; j < n; ++j)
-        mass_column(n, j, t.UJ.data(), t.m_e * t.UJ[j], p.U.data(), m_P * p.U[j], M.col(j).data());
+    for (int j = 0; j + 2 < t.stages; ++j) M.noalias() += t.m_e_more[j] * t.UK[j] * t.UK[j].transpose();
 }
 
 void assemble_system(const LengthTerms& t, const PointTerms& p, const Motion& mo, const LoadCase& lc,

@@ -30,11 +30,18 @@ struct StepTerms {
     Mat A, K2, Cm;                           // above; Cm empty unless printed
     Vec Ut, Ut_L, Ut_LL;                     // the tip, for the outputs
     // The modes' jets (value, d/dL2e, d^2/dL2e^2): omega of mode i at 3 i,
-    // the coefficients of segment s (0 constant beam, 1 telescopic) of mode
-    // i at 12 i: c1 .. c4, each a jet. segments: which of the two are filled.
+    // the coefficients of segment s (0 constant beam, 1 telescopic, 2, 3 the
+    // stages beyond) of mode i at 12 i: c1 .. c4, each a jet. segments: which
+    // are filled.
     double omega_jets[3 * kMaxModes] = {};
-    double coef_jets[2][12 * kMaxModes] = {};
+    double coef_jets[kMaxStages][12 * kMaxModes] = {};
     unsigned segments = 0;  // bit s: segment s filled
+    // docs/model.md#more-stages: the joints X_2, X_3 of stages 3 and 4 (as in
+    // LengthTerms), with where they are now (for alpha_base x).
+    int stages = 2;
+    double m_e_more[kMaxStages - 2] = {};
+    double X_more[kMaxStages - 2] = {};
+    Vec UK[kMaxStages - 2], UK_L[kMaxStages - 2], UK_LL[kMaxStages - 2];
     // The direct path (no table) keeps the quadrature's M_b and K_b, which
     // are I and diag(omega^2) to 1e-12 only; null: exactly those (the table's).
     const Mat* Mb = nullptr;
@@ -46,25 +53,32 @@ struct StepTerms {
 
 // Numbers per L2e in the packed layout, and where its parts start: m_e and the
 // vectors omega, UJ, UJ_L, UJ_LL, fb, fx, f2 and the matrices A, K2, [Cm]
-// (the common part), the tip's Ut, Ut_L, Ut_LL, the omega jets, then the
-// coefficient jets of segment 0 and of segment 1.
+// (the common part), the tip's Ut, Ut_L, Ut_LL, the omega jets, the
+// coefficient jets of each segment, then for each joint of stages 3 and 4
+// m_e,k, UK, UK_L, UK_LL (none for two stages).
 struct StepLayout {
     int n;
     bool printed;
-    std::size_t matrices() const { return printed ? 3 : 2; }
-    std::size_t common() const { return 1 + 7 * static_cast<std::size_t>(n) + matrices() * n * n; }
-    std::size_t tip() const { return common(); }
-    std::size_t omega_jets() const { return tip() + 3 * static_cast<std::size_t>(n); }
-    std::size_t segment(int s) const { return omega_jets() + 3 * static_cast<std::size_t>(n) + 12 * s * n; }
-    std::size_t width() const { return segment(2); }
+    int stages = 2;
+    constexpr std::size_t matrices() const { return printed ? 3 : 2; }
+    constexpr std::size_t common() const { return 1 + 7 * static_cast<std::size_t>(n) + matrices() * n * n; }
+    constexpr std::size_t tip() const { return common(); }
+    constexpr std::size_t omega_jets() const { return tip() + 3 * static_cast<std::size_t>(n); }
+    constexpr std::size_t segment(int s) const {
+        return omega_jets() + 3 * static_cast<std::size_t>(n) + 12 * static_cast<std::size_t>(s) * n;
+    }
+    constexpr std::size_t joint(int j) const {  // j = 0: stage 3's
+        return segment(stages) + static_cast<std::size_t>(j) * (1 + 3 * static_cast<std::size_t>(n));
+    }
+    constexpr std::size_t width() const { return joint(stages - 2); }
 };
-constexpr std::size_t kMaxStepWidth = 1 + 37 * kMaxModes + 3 * kMaxModes * kMaxModes;
+constexpr std::size_t kMaxStepWidth = StepLayout{kMaxModes, true, kMaxStages}.width();
 
 // The step rows from one packed row of (BasisAtLength, LengthTerms)
 // (length_table.h, pack_length_data): a linear map, so it also maps the
 // rows' L2e-derivatives.
 void step_rows(const double* full, const StepLayout& layout, double* out);
-// StepTerms from step rows; both segments.
+// StepTerms from step rows; every segment.
 void unpack_step_terms(const double* rows, const StepLayout& layout, double L2e, StepTerms& t);
 // Sizes t's vectors and matrices for the layout (no heap: fixed-size storage).
 void size_step_terms(const StepLayout& layout, double L2e, StepTerms& t);
@@ -73,7 +87,7 @@ void step_terms_of(const BasisAtLength& basis, const LengthTerms& terms, Formula
 
 // The point terms at x from the jets of x's segment (point_terms of
 // modal_basis.h, in the arithmetic its jets need and no more). x's
-// segment must be filled.
+// segment (segment_of) must be filled.
 void point_terms(const BeamSegments& b, const StepTerms& t, double x, PointTerms& p);
 
 }  // namespace tb
