@@ -39,6 +39,18 @@ BeamSegments three_stage(double L2e, double L3e) {
     return b;
 }
 
+// A four-stage boom of different sections (not from a table: for the checks
+// that hold on any boom).
+BeamSegments four_stage() {
+    BeamSegments b{6.0, 120.0, 6.0e7, 70.0, 3.0e7};
+    b.stages = 4;
+    b.offset = {-0.5, -1.2};
+    b.rhoA_more = {45.0, 25.0};
+    b.EI_more = {1.5e7, 6.0e6};
+    b.L_more = {5.5, 5.0};
+    return b;
+}
+
 // The boom at rest in one configuration: its modes and every point mass of
 // docs/model.md#more-stages-equation (m_e at X_1, m_e,k at X_(k-1)).
 struct Loaded {
@@ -228,12 +240,7 @@ TEST(MoreStages, DerivativesAlongTheSynchronousPath) {
 // every joint hold (K_b = diag(omega^2) needs EI u'' and EI u''' continuous),
 // for three and four stages of different sections.
 TEST(MoreStages, ModesAreOrthonormalOnThreeAndFourStages) {
-    BeamSegments four{6.0, 120.0, 6.0e7, 70.0, 3.0e7};
-    four.stages = 4;
-    four.offset = {-0.5, -1.2};
-    four.rhoA_more = {45.0, 25.0};
-    four.EI_more = {1.5e7, 6.0e6};
-    four.L_more = {5.5, 5.0};
+    const BeamSegments four = four_stage();
     for (const BeamSegments& b : {three_stage(4.5, 4.0), four}) {
         const int n = 12;
         const BasisAtLength basis = basis_at_length(b, 4.0, n);
@@ -250,12 +257,7 @@ TEST(MoreStages, ModesAreOrthonormalOnThreeAndFourStages) {
 // assembled M, C, K and F (with the mass on every segment and the joint
 // masses of stages 3 and 4) at random lengths, as test_table.cpp holds two.
 TEST(MoreStages, TheTableMatchesDirectEvaluation) {
-    BeamSegments four{6.0, 120.0, 6.0e7, 70.0, 3.0e7};
-    four.stages = 4;
-    four.offset = {-0.5, -1.2};
-    four.rhoA_more = {45.0, 25.0};
-    four.EI_more = {1.5e7, 6.0e6};
-    four.L_more = {5.5, 5.0};
+    const BeamSegments four = four_stage();
     struct Boom { BeamSegments b; double L2, lo, hi; };
     for (const Boom& boom : {Boom{three_stage(4.5, 4.0), kL2, 1.0, 6.5}, Boom{four, 5.8, 1.7, 4.5}}) {
         const int n = 8;
