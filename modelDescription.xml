@@ -5,7 +5,7 @@
   fmiVersion="2.0"
   modelName="TelescopicBeam"
   guid="{8fba75e9-aa95-47c4-8265-4bf12f487d86}"
-  description="Two-stage telescopic Euler-Bernoulli boom (constant beam + axially moving telescopic beam) under a moving mass; modal Galerkin with a time-dependent stepped-beam basis, Newmark average acceleration. u is positive upward."
+  description="Telescopic Euler-Bernoulli boom of 2 to 4 stages (constant beam + axially moving telescopic beams, synchronous telescoping) under a moving mass; modal Galerkin with a time-dependent stepped-beam basis, Newmark average acceleration. u is positive upward."
   version="1.0.0"
   generationTool="TelescopicBeam CMake build"
   variableNamingConvention="structured"
@@ -139,12 +139,12 @@
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="L_tip" valueReference="18" causality="output" variability="continuous" initial="calculated"
-      description="Tip position L1 + L2e">
+      description="Tip position X_N: L1 + L2e with two stages, L1 + L2e + L3e (+ L4e) with more">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="f1" valueReference="19" causality="output" variability="continuous" initial="calculated"
-      description="Lowest natural frequency of the current configuration, with m_e and m_P">
+      description="Lowest natural frequency of the current configuration, with every lumped hidden part m_e,k and m_P">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -204,7 +204,7 @@
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="L2e_min" valueReference="109" causality="parameter" variability="fixed" initial="exact"
-      description="Retraction stop of the exposed length (the extension stop is L2e_max = min(L2, L_max - L1))">
+      description="Retraction stop of the exposed length (the extension stop is L2e_max = min(L2, L_max - L1) with two stages; with more, the first limit of any stage stops the extension)">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
     <!-- index 25 -->
@@ -214,7 +214,7 @@
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="xP0" valueReference="111" causality="parameter" variability="fixed" initial="exact"
-      description="Initial ground position of the mass, 0 &lt;= xP0 &lt;= L1 + L2e0">
+      description="Initial ground position of the mass, 0 &lt;= xP0 &lt;= the start tip (L1 + L2e0 with two stages)">
       <Real unit="m" start="2"/>
     </ScalarVariable>
     <!-- index 27 -->
@@ -317,6 +317,80 @@
       description="Force of the extension drive on the telescopic beam along +x, including the mass's drive force while the mass rides on it; the mean over the last communication step">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- More stages (docs/model.md#more-stages), appended so that the indices
+         above stay as they were: stage k slides out of stage k - 1, all at
+         the one rate v_B (synchronous telescoping). The parameters of a stage
+         beyond n_stages are accepted and ignored. -->
+    <!-- index 46 -->
+    <ScalarVariable name="n_stages" valueReference="123" causality="parameter" variability="fixed" initial="exact"
+      description="Number of stages: the constant beam and n_stages - 1 telescopic beams">
+      <Integer start="2" min="2" max="4"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="L3" valueReference="140" causality="parameter" variability="fixed" initial="exact"
+      description="Length of stage 3 (n_stages &gt;= 3)">
+      <Real unit="m" start="6.9"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="rhoA3" valueReference="141" causality="parameter" variability="fixed" initial="exact"
+      description="Mass per length of stage 3">
+      <Real unit="kg/m" start="35"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="EI3" valueReference="142" causality="parameter" variability="fixed" initial="exact"
+      description="Bending stiffness of stage 3">
+      <Real unit="N.m2" start="1.3e7"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="L3e0" valueReference="143" causality="parameter" variability="fixed" initial="exact"
+      description="Initial exposed length of stage 3: L3e - L2e stays L3e0 - L2e0">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="L3e_min" valueReference="144" causality="parameter" variability="fixed" initial="exact"
+      description="Retraction stop of stage 3's exposed length">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="L4" valueReference="150" causality="parameter" variability="fixed" initial="exact"
+      description="Length of stage 4 (n_stages &gt;= 4)">
+      <Real unit="m" start="6"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="rhoA4" valueReference="151" causality="parameter" variability="fixed" initial="exact"
+      description="Mass per length of stage 4">
+      <Real unit="kg/m" start="25"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="EI4" valueReference="152" causality="parameter" variability="fixed" initial="exact"
+      description="Bending stiffness of stage 4">
+      <Real unit="N.m2" start="8e6"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="L4e0" valueReference="153" causality="parameter" variability="fixed" initial="exact"
+      description="Initial exposed length of stage 4: L4e - L2e stays L4e0 - L2e0">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="L4e_min" valueReference="154" causality="parameter" variability="fixed" initial="exact"
+      description="Retraction stop of stage 4's exposed length">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="L3e" valueReference="30" causality="output" variability="continuous" initial="calculated"
+      description="Exposed length of stage 3 (0 with fewer than 3 stages)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="L4e" valueReference="31" causality="output" variability="continuous" initial="calculated"
+      description="Exposed length of stage 4 (0 with fewer than 4 stages)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="stage_P" valueReference="32" causality="output" variability="discrete" initial="calculated"
+      description="The stage the mass is on: 1 the constant beam, k the stage k (a mass on a joint is on the inner stage)">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -350,10 +424,14 @@
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
     </Outputs>
     <!-- At initialization the outputs depend on the parameters and, through the drives already at speed and the
          base's motion at the start (static equilibrium under g + A), on the inputs. The rigid inertia depends
-         on the geometry and masses alone: L1, L2, rhoA1, rhoA2, m_P and, for S_root and J_root, L2e0, xP0. -->
+         on the geometry and masses alone: L1, L2, rhoA1, rhoA2, m_P, n_stages, L3, rhoA3, L4, rhoA4 and, for S_root
+         and J_root, L2e0, xP0, L3e0, L4e0. -->
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -369,12 +447,15 @@
       <Unknown index="14"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
-      <Unknown index="38" dependencies="15 16 17 18 21"/>
-      <Unknown index="39" dependencies="15 16 17 18 21 25 26"/>
-      <Unknown index="40" dependencies="15 16 17 18 21 25 26"/>
+      <Unknown index="38" dependencies="15 16 17 18 21 46 47 48 52 53"/>
+      <Unknown index="39" dependencies="15 16 17 18 21 25 26 46 47 48 50 52 53 55"/>
+      <Unknown index="40" dependencies="15 16 17 18 21 25 26 46 47 48 50 52 53 55"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
     </InitialUnknowns>
   </ModelStructure>
 

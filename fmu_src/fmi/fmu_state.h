@@ -22,8 +22,9 @@ namespace tb_fmi TB_HIDDEN {
 constexpr std::uint32_t kStateMagic = 0x53464254u;  // the bytes "TBFS"
 // 2: the base's motion in the inputs and the integrator; 3: ax_base, theta_base
 // and the slope of v_P (the drive forces of docs/model.md#axial-load); 4: the
-// axial loads' impulses over the interval their outputs are the means of.
-constexpr std::uint32_t kStateFormatVersion = 4;
+// axial loads' impulses over the interval their outputs are the means of; 5:
+// the boom's parameters of stages 3 and 4 (docs/model.md#more-stages).
+constexpr std::uint32_t kStateFormatVersion = 5;
 
 struct Experiment {
     double start_time = 0.0;

@@ -58,6 +58,18 @@ struct ParameterTable {
         f(vr::formulation, p.formulation);
         f(vr::initial_state, p.initial_state);
         f(vr::tabulate, p.tabulate);
+        // docs/model.md#more-stages-parameters
+        f(vr::n_stages, p.n_stages);
+        f(vr::L3, p.upper[0].L);
+        f(vr::rhoA3, p.upper[0].rhoA);
+        f(vr::EI3, p.upper[0].EI);
+        f(vr::L3e0, p.upper[0].Le0);
+        f(vr::L3e_min, p.upper[0].Le_min);
+        f(vr::L4, p.upper[1].L);
+        f(vr::rhoA4, p.upper[1].rhoA);
+        f(vr::EI4, p.upper[1].EI);
+        f(vr::L4e0, p.upper[1].Le0);
+        f(vr::L4e_min, p.upper[1].Le_min);
     }
 };
 
@@ -99,6 +111,9 @@ void visit_outputs(const tb::Outputs& o, F&& f) {
     f(vr::F_drive_B, o.F_drive_B);
     f(vr::on_telescopic, o.on_telescopic);
     f(vr::at_end_stop, o.at_end_stop);
+    f(vr::L3e, o.L3e);
+    f(vr::L4e, o.L4e);
+    f(vr::stage_P, o.stage_P);
 }
 
 // The Real outputs that are not finite ("" when all are): the FMU never hands
@@ -152,9 +167,10 @@ void read_integrator(ByteReader& r, const tb::Parameters& p, tb::IntegratorState
     // The same ranges as tb::BeamModel::restore, checked here already so that
     // fmi2DeSerializeFMUstate rejects such bytes instead of fmi2SetFMUstate.
     const tb::DriveState& d = s.drive;
-    if (!(d.L2e >= p.L2e_min && d.L2e <= p.L2e_max()))
+    const tb::DriveLimits lim = tb::drive_limits(p);
+    if (!(d.L2e >= lim.L2e_min && d.L2e <= lim.L2e_max))
         r.fail("L2e = " + std::to_string(d.L2e) + " is outside [L2e_min, L2e_max]");
-    else if (!(d.x_P >= 0.0 && d.x_P <= p.L1 + d.L2e))
+    else if (!(d.x_P >= 0.0 && d.x_P <= tb::joint_position(lim, lim.stages, d.L2e)))
         r.fail("x_P = " + std::to_string(d.x_P) + " is off the boom");
     else if (!(s.axial.span >= 0.0))
         r.fail("the axial outputs' interval = " + std::to_string(s.axial.span) + " s is negative (allowed >= 0)");
@@ -228,7 +244,7 @@ public:
 
     int get_integer(ValueRef vr) const override {
         int value = 0;
-        if (get_field<ParameterTable>(params_, vr, value)) return value;
+        if (get_output(vr, value) || get_field<ParameterTable>(params_, vr, value)) return value;
         throw std::logic_error("get_integer: no Integer with value reference " + std::to_string(vr));
     }
 
@@ -304,7 +320,7 @@ public:
         // A drive reaching its end stop is normal operation (at_end_stop reports
         // it): an event, not an fmi2Warning, since strict masters end the run
         // at the first warning from fmi2DoStep.
-        if (log.enabled(LogCategory::events)) log_events(log, was_on_telescopic, was_at_stop, report);
+        if (log.enabled(LogCategory::events)) log_events(log, was_on_telescopic, before.stage_P, was_at_stop, report);
         return result;
     }
 
@@ -464,7 +480,7 @@ private:
         steep_pitch_logged_ = steep;
     }
 
-    void log_events(const Logger& log, bool was_on_telescopic, bool was_at_stop,
+    void log_events(const Logger& log, bool was_on_telescopic, int was_stage, bool was_at_stop,
                     const tb::StepReport& report) const {
         const tb::Outputs& o = beam_->outputs();
         const std::string at = "t = " + std::to_string(beam_->time()) + " s: ";
@@ -473,15 +489,23 @@ private:
             while (!what.empty() && what.back() == ' ') what.pop_back();
             log.log(Status::ok, LogCategory::events, what);
         }
-        if (o.on_telescopic != was_on_telescopic)
+        if (beam_->parameters().n_stages == 2) {
+            if (o.on_telescopic != was_on_telescopic)
+                log.log(Status::ok, LogCategory::events,
+                        at + "the mass crossed the joint x = L1 onto the " +
+                            (o.on_telescopic ? "telescopic" : "constant") + " beam (x_P = " + std::to_string(o.x_P) +
+                            " m)");
+        } else if (o.stage_P != was_stage) {
             log.log(Status::ok, LogCategory::events,
-                    at + "the mass crossed the joint x = L1 onto the " +
-                        (o.on_telescopic ? "telescopic" : "constant") + " beam (x_P = " + std::to_string(o.x_P) +
-                        " m)");
+                    at + "the mass moved from stage " + std::to_string(was_stage) + " onto stage " +
+                        std::to_string(o.stage_P) + " (x_P = " + std::to_string(o.x_P) + " m)");
+        }
         if (report.joint_impulse_crossed)
             log.log(Status::ok, LogCategory::events,
-                    at + "the mass crossed the joint x = L1 with the telescopic beam moving: its ground speed "
-                         "stepped by v_B, an impulse m_P v_B = " + std::to_string(report.joint_impulse) +
+                    at + (report.impulse_joint == 1 ? std::string("the mass crossed the joint x = L1 with the telescopic beam moving")
+                                                     : "the mass crossed the joint X_" + std::to_string(report.impulse_joint) +
+                                                           " at t = " + std::to_string(report.impulse_time) + " s with the stages moving") +
+                        ": its ground speed stepped by v_B, an impulse m_P v_B = " + std::to_string(report.joint_impulse) +
                         " N s along +x, left out of F_drive_P, F_drive_B and N_root");
         if (was_at_stop && !o.at_end_stop)
             log.log(Status::ok, LogCategory::events, at + "the drives left the end stop");

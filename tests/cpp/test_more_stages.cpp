@@ -257,14 +257,19 @@ TEST(MoreStages, ModesAreOrthonormalOnThreeAndFourStages) {
 // assembled M, C, K and F (with the mass on every segment and the joint
 // masses of stages 3 and 4) at random lengths, as test_table.cpp holds two.
 TEST(MoreStages, TheTableMatchesDirectEvaluation) {
+    // a_3 = X_2 - L3 + L3e = 2 L2e + 0.1 passes X_1 = 7.5 at L2e = 3.7: the
+    // loads' panels end there (their integrals change pieces).
+    const std::vector<double> breaks = hidden_start_crossings(three_stage(4.5, 4.0), kL2, 1.0, 6.5);
+    ASSERT_EQ(breaks.size(), 1u);
+    EXPECT_NEAR(breaks[0], 3.7, 1e-12);
     const BeamSegments four = four_stage();
     struct Boom { BeamSegments b; double L2, lo, hi; };
     for (const Boom& boom : {Boom{three_stage(4.5, 4.0), kL2, 1.0, 6.5}, Boom{four, 5.8, 1.7, 4.5}}) {
         const int n = 8;
         const LengthTable table(boom.b, boom.L2, n, boom.lo, boom.hi);
         EXPECT_TRUE(table.has_grid());
-        EXPECT_FALSE(table.has_load_grid());
-        double worst = 0.0;
+        EXPECT_TRUE(table.has_load_grid());
+        double worst = 0.0, worst_loads = 0.0;
         for (int k = 0; k < 23; ++k) {
             const double L = boom.lo + (boom.hi - boom.lo) * std::fmod(0.137 + 0.618034 * k, 1.0);
             const BasisAtLength direct = basis_at_length(boom.b, L, n);
@@ -273,6 +278,14 @@ TEST(MoreStages, TheTableMatchesDirectEvaluation) {
             LengthTerms tt;
             table.evaluate(L, tabulated, tt);
             worst = std::max(worst, length_data_deviation(boom.b, direct, td, tabulated, tt));
+            // The loads' integrals, held as test_base_coupling.cpp holds two stages'.
+            const LoadTerms ld = load_terms(boom.b, boom.L2, direct);
+            LoadTerms lt;
+            table.evaluate_loads(L, lt);
+            const Vec* a[] = {&lt.P0, &lt.P1, &lt.T0x, &lt.T0x_L, &lt.T0xx, &lt.T1x, &lt.T1x_L, &lt.T1xx};
+            const Vec* e[] = {&ld.P0, &ld.P1, &ld.T0x, &ld.T0x_L, &ld.T0xx, &ld.T1x, &ld.T1x_L, &ld.T1xx};
+            for (int i = 0; i < 8; ++i)
+                worst_loads = std::max(worst_loads, (*a[i] - *e[i]).cwiseAbs().maxCoeff() / e[i]->cwiseAbs().maxCoeff());
             // The joints' data itself.
             for (int j = 0; j + 2 < boom.b.stages; ++j) {
                 EXPECT_NEAR(tt.m_e_more[j], td.m_e_more[j], 1e-8 * td.m_e_more[j]);
@@ -281,8 +294,7 @@ TEST(MoreStages, TheTableMatchesDirectEvaluation) {
             }
         }
         EXPECT_LT(worst, 1e-8) << boom.b.stages << " stages";
-        LoadTerms loads;
-        EXPECT_THROW(table.evaluate_loads(boom.lo, loads), std::invalid_argument);
+        EXPECT_LT(worst_loads, 1e-8) << boom.b.stages << " stages";
     }
 }
 
@@ -335,6 +347,83 @@ TEST(MoreStages, StepTermsMatchTheBasisOnEverySegment) {
         M_ref.noalias() += terms.m_e_more[0] * terms.UK[0] * terms.UK[0].transpose();
         M_ref.noalias() += lc.m_P * exact.U * exact.U.transpose();
         EXPECT_LT((s.M - M_ref).cwiseAbs().maxCoeff(), 1e-12 * M_ref.cwiseAbs().maxCoeff());
+    }
+}
+
+
+// docs/model.md#more-stages-loads: the loads' integrals over the real mass
+// distribution, every stage k over its whole [a_k, X_k] at its speed k - 1.
+// The convective ones are integrals of derivatives in x, so they are the
+// end values (U, U_L and U' are continuous along the boom); the local ones
+// come from an independent composite Simpson rule over the mode shapes at
+// points, cut at every joint and hidden start.
+struct StageSpanOf { double rhoA, a, X, speed; };
+
+std::vector<StageSpanOf> spans(const BeamSegments& b, double L2, double L2e) {
+    std::vector<StageSpanOf> out;
+    double X = b.L1;
+    for (int k = 2; k <= b.stages; ++k) {
+        const double Le = k == 2 ? L2e : L2e + b.offset[k - 3];
+        const double L = k == 2 ? L2 : b.L_more[k - 3];
+        const double rho = k == 2 ? b.rhoA2 : b.rhoA_more[k - 3];
+        out.push_back({rho, X - L + Le, X + Le, k - 1.0});
+        X += Le;
+    }
+    return out;
+}
+
+// int_lo^hi rho x^power U(x) dx by Simpson on pieces cut at the joints.
+Vec simpson(const BeamSegments& b, const BasisAtLength& basis, double rho, double lo, double hi, int power) {
+    std::vector<double> cuts{lo};
+    for (int s = 1; s < b.stages; ++s) {
+        const double X = segment_start(b, s, basis.L2e);
+        if (X > lo && X < hi) cuts.push_back(X);
+    }
+    cuts.push_back(hi);
+    Vec sum = Vec::Zero(static_cast<Eigen::Index>(basis.modes.size()));
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+        const int m = 400;  // intervals per piece (even)
+        const double h = (cuts[c + 1] - cuts[c]) / m;
+        for (int i = 0; i <= m; ++i) {
+            // Nodes strictly inside a piece or at its ends, evaluated on its own segment.
+            const double x = i == m ? cuts[c + 1] : cuts[c] + i * h;
+            const double inside = i == 0 ? x + 1e-12 : (i == m ? x - 1e-12 : x);
+            const PointTerms pt = point_terms(b, basis, inside);
+            const double w = (i == 0 || i == m) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+            sum += (w * h / 3.0 * rho * std::pow(x, power)) * pt.U;
+        }
+    }
+    return sum;
+}
+
+TEST(MoreStages, LoadIntegralsWeighEveryStageWhereItLies) {
+    struct Boom { BeamSegments b; double L2, L2e; };
+    for (const Boom& boom : {Boom{three_stage(4.5, 4.0), kL2, 4.5}, Boom{three_stage(3.0, 2.5), kL2, 3.0},
+                             Boom{four_stage(), 5.8, 3.0}}) {
+        const int n = 8;
+        const BasisAtLength basis = basis_at_length(boom.b, boom.L2e, n);
+        const LoadTerms ld = load_terms(boom.b, boom.L2, basis);
+        Vec T0x = Vec::Zero(n), T0x_L = Vec::Zero(n), T0xx = Vec::Zero(n), T1x = Vec::Zero(n);
+        Vec P0 = simpson(boom.b, basis, boom.b.rhoA1, 0.0, boom.b.L1, 0);
+        Vec P1 = simpson(boom.b, basis, boom.b.rhoA1, 0.0, boom.b.L1, 1);
+        for (const StageSpanOf& s : spans(boom.b, boom.L2, boom.L2e)) {
+            const PointTerms end = point_terms(boom.b, basis, s.X), start = point_terms(boom.b, basis, s.a);
+            T0x += s.speed * s.rhoA * (end.U - start.U);
+            T0x_L += s.speed * s.rhoA * (end.U_L - start.U_L);
+            T0xx += s.speed * s.speed * s.rhoA * (end.Ux - start.Ux);
+            // int x U' = [x U] - int U
+            const Vec intU = simpson(boom.b, basis, s.rhoA, s.a, s.X, 0);
+            T1x += s.speed * (s.rhoA * (s.X * end.U - s.a * start.U) - intU);
+            P0 += intU;
+            P1 += simpson(boom.b, basis, s.rhoA, s.a, s.X, 1);
+        }
+        auto rel = [](const Vec& x, const Vec& y) { return (x - y).cwiseAbs().maxCoeff() / y.cwiseAbs().maxCoeff(); };
+        EXPECT_LT(rel(ld.T0x, T0x), 1e-9) << boom.b.stages;
+        EXPECT_LT(rel(ld.T0x_L, T0x_L), 1e-7) << boom.b.stages;
+        EXPECT_LT(rel(ld.T0xx, T0xx), 1e-9) << boom.b.stages;
+        EXPECT_LT(rel(ld.T1x, T1x), 1e-8) << boom.b.stages;
+        EXPECT_LT(rel(ld.P0, P0), 1e-8) << boom.b.stages;
+        EXPECT_LT(rel(ld.P1, P1), 1e-8) << boom.b.stages;
     }
 }
 

@@ -119,13 +119,21 @@ TEST(Parameters, EachBadStageValueIsNamedWithItsRule) {
     EXPECT_NE(first_error(p).find("L4e0 = 0.3 is out of range [L4e_min, L4]"), std::string::npos) << first_error(p);
 }
 
-TEST(Parameters, TheModelRefusesMoreStagesUntilItsStepKnowsThem) {
-    try {
-        BeamModel m(three_stage(), DriveInputs{});
-        FAIL() << "built";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("n_stages = 3 is not simulated yet"), std::string::npos) << e.what();
-    }
+TEST(Parameters, TheModelRunsThreeAndFourStages) {
+    // docs/model.md#more-stages-geometry: X_N = L1 + sum of the exposed lengths.
+    Parameters p = three_stage();
+    BeamModel three(p, DriveInputs{});
+    const Outputs& o = three.outputs();
+    EXPECT_DOUBLE_EQ(o.L3e, p.upper[0].Le0);
+    EXPECT_EQ(o.L4e, 0.0);
+    EXPECT_DOUBLE_EQ(o.L_tip, p.L1 + p.L2e0 + p.upper[0].Le0);
+    p.n_stages = 4;
+    p.upper[1] = {6.0, 25.0, 0.8e7, 1.0, 0.5};
+    p.xP0 = p.L1 + p.L2e0 + p.upper[0].Le0 + 0.5;  // on stage 4
+    BeamModel four(p, DriveInputs{});
+    EXPECT_EQ(four.outputs().stage_P, 4);
+    EXPECT_DOUBLE_EQ(four.outputs().L4e, 1.0);
+    EXPECT_TRUE(std::isfinite(four.outputs().u_tip) && four.outputs().u_tip < 0.0);
 }
 
 }  // namespace

@@ -65,6 +65,16 @@ def test_intermediate_update_feeds_the_profile_as_input_derivatives_do(new_slave
     assert fmi3.errors() == []
 
 
+def _scalar(slave, name):
+    """A scalar output by its type (Float64, Int32 or Boolean)."""
+    kind = slave.var[name].type
+    if kind == "Float64":
+        return slave.real(name)[0]
+    if kind == "Int32":
+        return slave.fmu.getInt32([slave.vr[name]])[0]
+    return slave.fmu.getBoolean([slave.vr[name]])[0]
+
+
 def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, md3):
     """What fmusim's --record-intermediate-values does: every output as a
     requiredIntermediateVariable, each read whenever intermediateVariableGetAllowed.
@@ -79,8 +89,7 @@ def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, 
 
     def read(t, set_requested, get_allowed):
         if get_allowed:
-            recorded.append((t, [rec.real(n)[0] if rec.var[n].type == "Float64" else
-                                 rec.fmu.getBoolean([rec.vr[n]])[0] for n in scalars],
+            recorded.append((t, [_scalar(rec, n) for n in scalars],
                              rec.line("u_line", 21)))
     hooks["action"] = read
     rec.initialize(v_P=1.0, v_B=0.3, dt=DT)
@@ -96,8 +105,7 @@ def test_outputs_are_readable_as_fmusim_records_intermediate_values(new_slave3, 
     for (t_rec, values, line), t_next in zip(recorded, times):
         ref.step(t, t_next - t)
         t = t_next
-        expected = [ref.real(n)[0] if ref.var[n].type == "Float64" else ref.fmu.getBoolean([ref.vr[n]])[0]
-                    for n in scalars]
+        expected = [_scalar(ref, n) for n in scalars]
         assert values == pytest.approx(expected, abs=SAME_HISTORY, rel=1e-12), t_rec
         assert line[-1] == values[scalars.index("u_tip")]
     assert recorded[0][1] != recorded[1][1]  # the outputs follow the internal steps

@@ -23,6 +23,11 @@ PAPER_DEFAULTS = {
     "a_base": 0.0, "omega_base": 0.0, "alpha_base": 0.0,
     # ... and level, still along its axis (docs/model.md#axial-load).
     "ax_base": 0.0, "theta_base": 0.0,
+    # Two stages, as the paper; stage 3 of the illustrative boom of docs/model.md#more-stages-figures and a
+    # lighter stage 4, each 0.5 m out (used only with n_stages = 3 or 4).
+    "n_stages": 2,
+    "L3": 6.9, "rhoA3": 35.0, "EI3": 1.3e7, "L3e0": 0.5, "L3e_min": 0.5,
+    "L4": 6.0, "rhoA4": 25.0, "EI4": 8e6, "L4e0": 0.5, "L4e_min": 0.5,
 }
 
 

@@ -78,7 +78,7 @@ def modal_coordinate_offset(data):
     (the layout documented in fmu_src/fmi/fmu_state.h and fmu_src/telescopic_beam/model.cpp)."""
     (guid_length,) = struct.unpack_from("<I", data, 16)
     envelope = 16 + 4 + guid_length + 4 + 8 + 1 + 8
-    parameters = 14 * 8 + 3 * 4 + 1
+    parameters = 14 * 8 + 3 * 4 + 1 + 4 + 10 * 8  # the two-stage boom's, then n_stages and stages 3 and 4
     inputs = 14 * 8 + 1  # v_P, v_B, their derivatives, the base's motion (5) and its derivatives, a flag
     integrator_head = 1 + 8 + 9 * 8 + 5 * 8 + 4  # stepping flag, start time, 9 scalars, the base's motion, n
     return envelope + parameters + inputs + integrator_head

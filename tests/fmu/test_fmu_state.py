@@ -132,7 +132,7 @@ def test_serialized_layout_has_magic_version_length_guid_checksum(new_slave, mod
     data = serialized(new_slave())
     magic, version, length = struct.unpack_from("<4sIQ", data, 0)
     (guid_length,) = struct.unpack_from("<I", data, 16)
-    assert magic == b"TBFS" and version == 4 and length == len(data)
+    assert magic == b"TBFS" and version == 5 and length == len(data)
     assert data[20:20 + guid_length].decode() == model_description.guid
     # CRC-32 (IEEE) of everything before it, as zlib computes it.
     assert struct.unpack_from("<I", data, len(data) - 4)[0] == zlib.crc32(data[:-4])
@@ -151,7 +151,7 @@ def damaged(data, how):
     if how == "empty":
         return b""
     if how == "other version":
-        return with_checksum(body[:4] + struct.pack("<I", 3) + body[8:])  # the layout before the axial means
+        return with_checksum(body[:4] + struct.pack("<I", 4) + body[8:])  # the layout before more stages
     if how == "other GUID":
         return with_checksum(body[:21] + (b"0" if body[21:22] != b"0" else b"1") + body[22:])
     if how == "flipped bit":
@@ -164,7 +164,7 @@ def damaged(data, how):
     raise ValueError(how)
 
 
-EXPECTED_WORD = {"truncated": "truncated", "padded": "padded", "empty": "truncated", "other version": "version 3, this FMU reads version 4",
+EXPECTED_WORD = {"truncated": "truncated", "padded": "padded", "empty": "truncated", "other version": "version 4, this FMU reads version 5",
                  "other GUID": "GUID", "flipped bit": "checksum", "random": "magic number",
                  "another FMU's header": "magic number"}
 

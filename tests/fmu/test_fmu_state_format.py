@@ -7,6 +7,11 @@ dropped, added, reordered or written with another width fails here; the
 values in them need not be what today's step computes, only what today's
 FMU reads back.
 
+Format 5 added the boom's stages 3 and 4 to its parameters (docs/model.md#more-stages); the bytes of
+format 4 (tests/fmu/data/state_blobs_v4.json, the builds before it) are refused with a message
+naming both versions. The version is the shared wrapper's, so the chassis's format-4 bytes are
+refused too, although its own fields did not change.
+
     python tests/fmu/test_fmu_state_format.py BUILD_DIR   # rewrites tests/fmu/data/state_blobs.json
 """
 
@@ -19,6 +24,7 @@ from pathlib import Path
 import pytest
 
 BLOBS = Path(__file__).resolve().parent / "data" / "state_blobs.json"
+BLOBS_V4 = Path(__file__).resolve().parent / "data" / "state_blobs_v4.json"
 H = 0.01
 
 
@@ -43,6 +49,18 @@ def _boom2_defaults(slave, vr):
     slave.setReal([vr["v_P"], vr["v_B"]], [-1.5, 0.5])
     slave.exitInitializationMode()
     for k in range(40):
+        slave.doStep(k * H, H)
+
+
+def _boom2_three_stages(slave, vr):
+    """The boom (FMI 2.0) of three stages, taken stepping with the mass on stage 2."""
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setInteger([vr["n_stages"]], [3])
+    slave.setReal([vr[n] for n in ("L1", "L2", "rhoA2", "EI2", "L2e0", "L3e0", "xP0", "v_P", "v_B")],
+                  [7.5, 7.2, 55.0, 2.2e7, 4.5, 4.0, 7.0, 1.0, 0.3])
+    slave.exitInitializationMode()
+    for k in range(30):
         slave.doStep(k * H, H)
 
 
@@ -83,6 +101,7 @@ SCENARIOS = {
     "boom2_stepping": ("TelescopicBeam.fmu", 2, _boom2),
     "boom2_defaults": ("TelescopicBeam.fmu", 2, _boom2_defaults),
     "boom2_initialization": ("TelescopicBeam.fmu", 2, _boom2_initialization),
+    "boom2_three_stages": ("TelescopicBeam.fmu", 2, _boom2_three_stages),
     "chassis_stepping": ("TruckChassis.fmu", 2, _chassis),
     "boom3_stepping": ("TelescopicBeam-fmi3.fmu", 3, _boom3),
 }
@@ -166,6 +185,23 @@ def test_earlier_state_bytes_are_read_and_written_again_unchanged(name, unzipped
         fmu.freeInstance()
     assert len(again) == len(blob)
     assert again == blob
+
+
+@pytest.mark.parametrize("name", sorted(json.loads(BLOBS_V4.read_text())))
+def test_format_4_bytes_are_refused_with_a_message(name, unzipped, capfd):
+    from fmpy.fmi1 import FMICallException
+    fmu_file, version, _ = SCENARIOS[name]
+    blob = bytes.fromhex(json.loads(BLOBS_V4.read_text())[name])
+    assert int.from_bytes(blob[4:8], "little") == 4
+    u = unzipped(fmu_file, version)
+    fmu = u.instance()
+    try:
+        with pytest.raises(FMICallException):
+            u.deserialize_into(fmu, blob)
+    finally:
+        fmu.freeInstance()
+    # fmpy's default logger prints the FMU's message
+    assert "state format version 4, this FMU reads version 5" in capfd.readouterr().out
 
 
 def test_every_scenario_has_its_bytes():

@@ -2,6 +2,8 @@
 // (docs/model.md#axial-load): momentum balances of the rigid bodies along x.
 #pragma once
 
+#include <array>
+
 #include "hidden_symbols.h"
 #include "modal_matrices.h"
 #include "parameters.h"
@@ -21,13 +23,29 @@ struct AxialLoads {
     double F_drive_B = 0.0;  // of the extension drive on the telescopic beam, along +x [N]
 };
 
+// The rigid bodies' constants of one parameter set, what the axial balances
+// read every internal step: the stages' masses, lengths and speed factors
+// (stage k's material moves at (k - 1) v_B) and the offsets L_ke0 - L2e0 of
+// their exposed lengths (docs/model.md#more-stages-loads).
+struct AxialBodies {
+    double L1 = 0.0, g = 0.0, m_P = 0.0;
+    double m_boom = 0.0;         // the whole boom with the mass
+    double S1 = 0.0;             // the constant beam's first moment
+    double momentum_rate = 0.0;  // sum over the telescopic stages of m_k (k - 1)
+    int count = 0;               // telescopic stages, n_stages - 1
+    std::array<double, kMaxStages - 1> rhoA{}, L{}, half_L{}, mass{}, speed{}, offset{};
+    explicit AxialBodies(const Parameters& p);
+};
+
 // Rigid bodies: the deflection's axial effects are of second order and left
 // out. S_root is the first moment of docs/model.md#base-coupling at this
 // configuration (the centripetal term of the whole boom).
+AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b, double S_root);
 AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b, double S_root);
 
 // The first moment of the boom's mass about the root at (L2e, x_P)
-// (docs/model.md#base-coupling: S_root, the overlap included).
+// (docs/model.md#base-coupling: S_root, the hidden parts included).
+double first_moment(const AxialBodies& bodies, double L2e, double x_P);
 double first_moment(const Parameters& p, double L2e, double x_P);
 
 // The axial loads' impulses since the outputs were last evaluated. A master

@@ -12,6 +12,7 @@
 #include "kinematics.h"
 #include "modal_matrices.h"
 #include "newmark.h"
+#include "rigid_stages.h"
 
 namespace tb TB_HIDDEN {
 namespace {
@@ -34,6 +35,7 @@ struct BeamModel::Impl : IntegratorState {
     BeamSegments seg;
     DriveLimits lim;
     LoadCase load;
+    AxialBodies bodies;  // the rigid stages, for the axial balances of every internal step
     BasisSource source;
 
     ModalSystem sys;
@@ -45,6 +47,7 @@ struct BeamModel::Impl : IntegratorState {
           seg(beam_segments(prm)),
           lim(drive_limits(prm)),
           load{prm.m_P, prm.g, prm.zeta, prm.formulation, prm.L1},
+          bodies(prm),
           source(seg, prm.L2, prm.n_modes, prm.tabulate, prm.L2e_lower(), prm.L2e_max(), prm.formulation) {}
 
     // Commanded drive velocities and base motion at tau after the start of the communication step.
@@ -108,7 +111,7 @@ struct BeamModel::Impl : IntegratorState {
         Vec rate = Vec::Zero(n);
         if (d.v_B != 0.0) {
             const double delta = 1e-4;  // [m]: truncation delta^2, round-off eps/delta, both < 1e-8
-            const double lo = std::max(p.L2e_min, d.L2e - delta), hi = std::min(lim.L2e_max, d.L2e + delta);
+            const double lo = std::max(lim.L2e_min, d.L2e - delta), hi = std::min(lim.L2e_max, d.L2e + delta);
             // The mass keeps its ground position while only the extension changes.
             rate += (static_solution(hi, d.x_P, b, d.v_B, d.v) - static_solution(lo, d.x_P, b, d.v_B, d.v)) /
                     (hi - lo) * d.v_B;
@@ -164,17 +167,25 @@ struct BeamModel::Impl : IntegratorState {
         o.v_tip = lt.Ut.dot(nm.qd) + vB * lt.Ut_L.dot(nm.q);
         o.a_tip = lt.Ut.dot(nm.qdd) + 2.0 * vB * lt.Ut_L.dot(nm.qd) + (vB * vB * lt.Ut_LL + a_B * lt.Ut_L).dot(nm.q);
         // Gravity alone (docs/model.md#base-coupling): u_dyn then holds the response to the base's motion too.
-        const Vec F_gravity = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
+        Vec F_gravity = -p.g * (lt.fb + lt.m_e * lt.UJ + p.m_P * pt.U);
+        for (int j = 0; j + 2 < lt.stages; ++j) F_gravity -= (p.g * lt.m_e_more[j]) * lt.UK[j];  // docs/model.md#more-stages-equation
         const Mat Kb = bending_stiffness(lt);
         o.u_static = lt.Ut.dot(solve_bending(Kb, F_gravity));
         o.u_dyn = o.u_tip - o.u_static;
         o.u_P = pt.U.dot(nm.q);
         o.x_P = drive.x_P;
         o.L2e = drive.L2e;
-        o.L_tip = p.L1 + drive.L2e;
+        o.L_tip = joint_position(lim, lim.stages, drive.L2e);
+        if (lim.stages >= 3) o.L3e = exposed_length(lim.offset, 2, drive.L2e);
+        if (lim.stages >= 4) o.L4e = exposed_length(lim.offset, 3, drive.L2e);
+        o.stage_P = mass_segment(lim, drive.x_P, drive.L2e) + 1;
         Mat M;
         mass_matrix(lt, pt, p.m_P, M);
-        const double w2 = lowest_eigenvalue(LoadedModes{Kb, M, lt.UJ, lt.m_e, pt.U, p.m_P});
+        LoadedModes loaded{Kb, M, lt.UJ, lt.m_e, pt.U, p.m_P};
+        // f1 with every point mass (docs/model.md#more-stages-equation).
+        loaded.more = lt.stages - 2;
+        for (int j = 0; j < loaded.more; ++j) loaded.UK[j] = &lt.UK[j], loaded.m_more[j] = lt.m_e_more[j];
+        const double w2 = lowest_eigenvalue(loaded);
         o.f1 = std::sqrt(std::max(0.0, w2)) / (2.0 * std::acos(-1.0));
         o.on_telescopic = drive.x_P > p.L1;
         o.at_end_stop = drive.extension_stopped || drive.mass_stopped;
@@ -189,7 +200,8 @@ struct BeamModel::Impl : IntegratorState {
     // The axial balances of the last internal step: its drive accelerations
     // are constant over it, the configuration and the base's motion those at its end.
     AxialLoads axial_loads_now() const {
-        return axial_loads(p, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base, first_moment(p, drive.L2e, drive.x_P));
+        return axial_loads(bodies, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base,
+                           first_moment(bodies, drive.L2e, drive.x_P));
     }
 
     // docs/model.md#base-coupling: the rigid inertia about the root, and F_root,
@@ -197,18 +209,20 @@ struct BeamModel::Impl : IntegratorState {
     // g + A(x, w) and the acceleration of its deflection. Integrals of the
     // modal accelerations converge with the modes like the displacement does;
     // EI u''(0) would converge like the curvature at the clamp, far slower.
+    // With more stages every stage's material moves at its own (k - 1) v_B
+    // (docs/model.md#more-stages-loads).
     void loads_on_base(Outputs& o) {
-        const double L1 = p.L1, Lt = L1 + drive.L2e, La = L1 - p.L2 + drive.L2e, xP = drive.x_P, mP = p.m_P;
+        const double xP = drive.x_P, mP = p.m_P;
         const double vB = drive.v_B, v = drive.v, aB = a_B;
-        o.m_boom = p.rhoA1 * L1 + p.rhoA2 * p.L2 + mP;
-        o.S_root = first_moment(p, drive.L2e, xP);
-        o.J_root = p.rhoA1 * L1 * L1 * L1 / 3.0 + p.rhoA2 * (Lt * Lt * Lt - La * La * La) / 3.0 + mP * xP * xP;
+        const RigidInertia r = rigid_inertia(p, drive.L2e, xP);
+        o.m_boom = r.m_boom;
+        o.S_root = r.S_root;
+        o.J_root = r.J_root;
         const double gz = p.g + base.a;
         // Rigid part: the uniform g + a_base, alpha_base x, and 2 omega_base w
-        // of the telescopic material (all of it moves at v_B) and of the mass.
-        double F = o.m_boom * gz + base.alpha * o.S_root + 2.0 * base.omega * (p.rhoA2 * p.L2 * vB + mP * v);
-        double M = o.S_root * gz + base.alpha * o.J_root +
-                   2.0 * base.omega * (p.rhoA2 * (Lt * Lt - La * La) / 2.0 * vB + mP * v * xP);
+        // of the telescopic material and of the mass.
+        double F = o.m_boom * gz + base.alpha * o.S_root + 2.0 * base.omega * (r.momentum * vB + mP * v);
+        double M = o.S_root * gz + base.alpha * o.J_root + 2.0 * base.omega * (r.momentum_moment * vB + mP * v * xP);
         // The deflection's accelerations: u_tt everywhere, D_B u - u_tt on the
         // telescopic material, D_v u at the mass (sections 3 and 9).
         const Vec &q = nm.q, &qd = nm.qd, &qdd = nm.qdd;
@@ -256,11 +270,13 @@ struct BeamModel::Impl : IntegratorState {
             if (ds.mass_stop_hit) {
                 rep.end_stop_hit = true;
                 append(msg, "the mass reached the end of the boom at t = ", t_next, " s (x_P = ", ds.next.x_P,
-                       " m, allowed [0, ", p.L1 + ds.next.L2e, "]); v_P held at 0. ");
+                       " m, allowed [0, ", joint_position(lim, lim.stages, ds.next.L2e), "]); v_P held at 0. ");
             }
             if (ds.crossed_joint && ds.joint_step != 0.0) {
                 rep.joint_impulse_crossed = true;
                 rep.joint_impulse = p.m_P * ds.joint_step;
+                rep.impulse_joint = ds.joint;
+                rep.impulse_time = t_next;
             }
             drive = ds.next;
             a_B = ds.a_B;
@@ -302,11 +318,6 @@ const Parameters& checked(const Parameters& p) {
         for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
         throw std::invalid_argument(all);
     }
-    // docs/model.md#more-stages: the basis, the drives and the parameters know
-    // more stages; the step, the table and the loads do not yet.
-    if (p.n_stages > 2)
-        throw std::invalid_argument("n_stages = " + std::to_string(p.n_stages) +
-                                    " is not simulated yet: the step, its table and the loads are two-stage");
     return p;
 }
 }  // namespace
@@ -329,7 +340,7 @@ StepReport BeamModel::advance_from(double t_from, double h, const DriveInputs& i
 
 void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
     Impl& m = *impl_;
-    const double tip = m.p.L1 + m.drive.L2e;
+    const double tip = joint_position(m.lim, m.lim.stages, m.drive.L2e);
     const StepTerms& st = m.source.step_terms(m.drive.L2e, 0, true);
     PointTerms pt;
     for (std::size_t i = 0; i < n; ++i) {
@@ -353,12 +364,13 @@ std::string BeamModel::restore(const IntegratorState& s) {
     if (s.nm.q.size() != n || s.nm.qd.size() != n || s.nm.qdd.size() != n)
         return "state has " + std::to_string(s.nm.q.size()) + " modes, this instance has n_modes = " +
                std::to_string(n);
-    const double L2e = s.drive.L2e, x_P = s.drive.x_P, L2e_max = m.p.L2e_max();
-    if (!(std::isfinite(L2e) && L2e >= m.p.L2e_min && L2e <= L2e_max))
-        return "state L2e = " + std::to_string(L2e) + " is out of range [" + std::to_string(m.p.L2e_min) + ", " +
+    const double L2e = s.drive.L2e, x_P = s.drive.x_P, L2e_lo = m.lim.L2e_min, L2e_max = m.lim.L2e_max;
+    if (!(std::isfinite(L2e) && L2e >= L2e_lo && L2e <= L2e_max))
+        return "state L2e = " + std::to_string(L2e) + " is out of range [" + std::to_string(L2e_lo) + ", " +
                std::to_string(L2e_max) + "]";
-    if (!(std::isfinite(x_P) && x_P >= 0.0 && x_P <= m.p.L1 + L2e))
-        return "state x_P = " + std::to_string(x_P) + " is off the boom [0, " + std::to_string(m.p.L1 + L2e) + "]";
+    const double tip = joint_position(m.lim, m.lim.stages, L2e);
+    if (!(std::isfinite(x_P) && x_P >= 0.0 && x_P <= tip))
+        return "state x_P = " + std::to_string(x_P) + " is off the boom [0, " + std::to_string(tip) + "]";
     std::string non_finite;
     struct FiniteCheck {
         std::string& found;

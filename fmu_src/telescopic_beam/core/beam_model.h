@@ -35,6 +35,10 @@ struct Outputs {
     double u_tip = 0.0, v_tip = 0.0, a_tip = 0.0;
     double u_static = 0.0, u_dyn = 0.0, u_P = 0.0;
     double x_P = 0.0, L2e = 0.0, L_tip = 0.0, f1 = 0.0;
+    // docs/model.md#more-stages: the exposed lengths of stages 3 and 4 (0 where
+    // the stage does not exist) and the stage the mass is on (1: the constant beam).
+    double L3e = 0.0, L4e = 0.0;
+    int stage_P = 1;
     // Loads on the base by force summation: F_root along -u [N], M_root about
     // the root, tip-down positive [N m]; the rigid inertia about the root.
     double F_root = 0.0, M_root = 0.0;
@@ -98,11 +102,14 @@ void visit_state_fields(State& s, F&& f) {
 struct StepReport {
     bool ok = true;               // false: the state became non-finite; outputs keep their last finite values
     bool end_stop_hit = false;    // a drive reached an end stop during this step (newly)
-    // The mass crossed the joint x = L1 with the telescopic beam moving: the
+    // The mass crossed a joint X_j (1: x = L1) with the stages moving: the
     // step of its ground speed, m_P v_B along +x, is an impulse that
-    // F_drive_P, F_drive_B and N_root leave out (docs/model.md#axial-load).
+    // F_drive_P, F_drive_B and N_root leave out (docs/model.md#axial-load,
+    // #more-stages-kinematics).
     bool joint_impulse_crossed = false;
     double joint_impulse = 0.0;   // [N s], of the last such crossing within the step
+    int impulse_joint = 1;        // its joint j
+    double impulse_time = 0.0;    // [s], the end of its internal step
     std::string message;          // what happened, for the log
 };
 

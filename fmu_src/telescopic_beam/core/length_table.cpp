@@ -171,15 +171,23 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
     // next width is predicted from it: measured, the error of a 16-node panel
     // falls like width^10 or faster, so a width scaled by (tol / error)^(1/10)
     // lands near the tolerance and few panels are sampled in vain.
+    // Panels end where a hidden part's start passes a joint: the loads'
+    // integrals are smooth only on either side (modal_basis.h,
+    // hidden_start_crossings); two stages have no such point.
+    const std::vector<double> breaks = hidden_start_crossings(b, L2, L2e_min, L2e_max);
     const double range = L2e_max - L2e_min;
     double lo = L2e_min, width = std::min(range, kStartWidth);
     while (lo < L2e_max) {
-        double hi = std::min(lo + width, L2e_max);
-        if (L2e_max - hi < 0.25 * width) hi = L2e_max;  // no sliver at the top
-        // The loads of more stages are not written yet (modal_basis.h): their
-        // table holds the steps' data only.
+        double stop = L2e_max;
+        for (double x : breaks)
+            if (x > lo) {
+                stop = x;
+                break;
+            }
+        double hi = std::min(lo + width, stop);
+        if (stop - hi < 0.25 * width) hi = stop;  // no sliver before a break or at the top
         std::vector<double> loads;
-        std::vector<double> samples = sample_panel(lo, hi, b_.stages == 2 ? &loads : nullptr);
+        std::vector<double> samples = sample_panel(lo, hi, &loads);
         const double error = estimate_error(samples, lo, hi);
         if (!std::isfinite(error))
             throw std::runtime_error("L2e table: the modes are not finite between L2e = " + std::to_string(lo) +
@@ -231,7 +239,7 @@ LengthTable::LengthTable(const BeamSegments& b, double L2, int n_modes, double L
         error = grid_deviation(kGridChecks);
         grid_error_ = *std::max_element(error.begin(), error.end());
         if (grid_error_ < kGridTolerance) {
-            if (b_.stages == 2) build_load_grid();
+            build_load_grid();
             build_step_grid();
             return;
         }
@@ -542,9 +550,6 @@ void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms&
 }
 
 void LengthTable::evaluate_loads(double L2e, LoadTerms& loads) const {
-    if (b_.stages != 2)
-        throw std::invalid_argument("L2e table: the root loads of " + std::to_string(b_.stages) +
-                                    " stages are not implemented (two stages only so far)");
     const std::size_t p = panel_of(L2e);
     if (!load_grid_.empty()) {
         const GridPanel& g = grid_panels_[p];

@@ -258,15 +258,12 @@ SegmentFields segment_fields(const BeamSegments& b, const BasisAtLength& basis, 
 
 namespace {
 
-// The constant beam's fields on the overlap [a, L1], where the telescopic
-// beam's hidden part rides on it (fixed x, like point_terms).
-SegmentFields overlap_fields(const BeamSegments& b, const BasisAtLength& basis, double a, int panels) {
-    return segment_fields(b, basis, 0, panels, a, b.L1);
-}
-
-// Adds one stretch of material of density rhoA: its local acceleration
-// terms, and for telescopic material (moving at v_B) the convective ones.
-void add_load_material(const SegmentFields& f, double rhoA, bool moving, LoadTerms& t) {
+// Adds one stretch of material of density rhoA whose material moves at
+// speed v_B (speed = k - 1 for stage k, 0 for the constant beam): its local
+// acceleration terms and its convective ones, those of u_xt weighted by the
+// speed and of u_xx by its square (docs/model.md#more-stages-loads), as
+// G1, G2 and G3 are in the equation of motion.
+void add_load_material(const SegmentFields& f, double rhoA, double speed, LoadTerms& t) {
     const Eigen::VectorXd w0 = rhoA * f.w;
     const Eigen::VectorXd w1 = w0.cwiseProduct(f.x);
     t.P0 += f.U * w0;
@@ -275,18 +272,15 @@ void add_load_material(const SegmentFields& f, double rhoA, bool moving, LoadTer
     t.P1 += f.U * w1;
     t.P1_L += f.U_L * w1;
     t.P1_LL += f.U_LL * w1;
-    if (!moving) return;
-    t.T0x += f.Ux * w0;
-    t.T0x_L += f.Ux_L * w0;
-    t.T0xx += f.Uxx * w0;
-    t.T1x += f.Ux * w1;
-    t.T1x_L += f.Ux_L * w1;
-    t.T1xx += f.Uxx * w1;
+    if (speed == 0.0) return;
+    const double s2 = speed * speed;
+    t.T0x += speed * (f.Ux * w0);
+    t.T0x_L += speed * (f.Ux_L * w0);
+    t.T0xx += s2 * (f.Uxx * w0);
+    t.T1x += speed * (f.Ux * w1);
+    t.T1x_L += speed * (f.Ux_L * w1);
+    t.T1xx += s2 * (f.Uxx * w1);
 }
-
-}  // namespace
-
-namespace {
 
 void zero_loads(int n, double L2e, LoadTerms& t) {
     t.L2e = L2e;
@@ -295,13 +289,26 @@ void zero_loads(int n, double L2e, LoadTerms& t) {
         v->setZero(n);
 }
 
-// The overlap's share of the loads: the rest comes with the segments' fields.
-void add_overlap_loads(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms& t) {
-    const double a = b.L1 - L2 + basis.L2e;  // where the telescopic beam starts (docs/model.md#geometry)
-    if (!(a < b.L1)) return;
-    const double wmax = basis.modes.back().omega.v;
-    add_load_material(overlap_fields(b, basis, a, quadrature_panels(beta(b, wmax, 0), b.L1 - a)), b.rhoA2,
-                      true, t);
+// The hidden parts' share of the loads (the exposed parts come with the
+// segments' fields): stage k's hidden part [a_k, X_(k-1)] lies over the
+// segments inside its joint and takes their deflection at fixed x, with
+// stage k's density and speed (docs/model.md#more-stages-loads). For two
+// stages this is the overlap [a, L1] on the constant beam.
+void add_hidden_loads(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms& t) {
+    const double L = basis.L2e, wmax = basis.modes.back().omega.v;
+    for (int k = 2; k <= b.stages; ++k) {
+        const double X = segment_start(b, k - 1, L);  // X_(k-1)
+        const double whole = k == 2 ? L2 : (k == 3 ? b.L_more[0] : b.L_more[1]);
+        const double a = X - whole + segment_length(b, k - 1, L);  // a_k
+        for (int seg = 0; seg + 1 < k; ++seg) {
+            const double x0 = segment_start(b, seg, L), x1 = segment_start(b, seg + 1, L);
+            const double lo = std::max(a, x0);
+            if (!(lo < x1)) continue;
+            const int panels = quadrature_panels(beta(b, wmax, seg), x1 - lo);
+            add_load_material(segment_fields(b, basis, seg, panels, lo - x0, x1 - x0), segment_rhoA(b, k - 1), k - 1.0,
+                              t);
+        }
+    }
 }
 
 }  // namespace
@@ -311,12 +318,6 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
 }
 
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms* loads) {
-    // The loads' integrals over the real mass distribution of more stages (the
-    // hidden parts where they lie, docs/model.md#more-stages-loads) are not
-    // written yet: refused rather than computed for the two-stage overlap.
-    if (loads && b.stages > 2)
-        throw std::invalid_argument("load_terms: the root loads of " + std::to_string(b.stages) +
-                                    " stages are not implemented (two stages only so far)");
     const int n = static_cast<int>(basis.modes.size());
     const double L = basis.L2e;
     LengthTerms t;
@@ -344,7 +345,7 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
         t.S2 += UW * f.U_LL.transpose();
         t.fb += UW.rowwise().sum();
         t.fx += UW * f.x;
-        if (loads) add_load_material(f, rhoA, seg > 0, *loads);
+        if (loads) add_load_material(f, rhoA, seg, *loads);
         if (seg > 0) {
             // Segment s's material moves at s v_B and accelerates at s a_B
             // (docs/model.md#more-stages-equation): G1, G2 and f2 carry s, G3 s^2.
@@ -355,7 +356,7 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
             t.G3 += w2 * (UW * f.Uxx.transpose());
         }
     }
-    if (loads) add_overlap_loads(b, L2, basis, *loads);
+    if (loads) add_hidden_loads(b, L2, basis, *loads);
     t.UJ.resize(n); t.UJ_L.resize(n); t.UJ_LL.resize(n);
     t.Ut.resize(n); t.Ut_L.resize(n); t.Ut_LL.resize(n);
     const Jet L_jet(L, 1.0, 0.0);
@@ -383,6 +384,25 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
         }
     }
     return t;
+}
+
+std::vector<double> hidden_start_crossings(const BeamSegments& b, double L2, double lo, double hi) {
+    // a_k and X_j are linear in L2e (synchronous telescoping), with slopes
+    // k - 1 and j - 1: each pair meets once.
+    auto hidden_start = [&](int k, double L) {
+        const double whole = k == 2 ? L2 : (k == 3 ? b.L_more[0] : b.L_more[1]);
+        return segment_start(b, k - 1, L) - whole + segment_length(b, k - 1, L);
+    };
+    std::vector<double> out;
+    for (int k = 3; k <= b.stages; ++k)
+        for (int j = 1; j + 1 < k; ++j) {
+            const double a0 = hidden_start(k, 0.0), X0 = segment_start(b, j, 0.0);
+            const double slope = (hidden_start(k, 1.0) - a0) - (segment_start(b, j, 1.0) - X0);
+            const double L = (X0 - a0) / slope;
+            if (L > lo && L < hi) out.push_back(L);
+        }
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis) {

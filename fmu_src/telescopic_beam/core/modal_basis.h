@@ -120,6 +120,11 @@ struct LoadTerms {
 constexpr int kLoadVectors = 12;
 
 LoadTerms load_terms(const BeamSegments& b, double L2, const BasisAtLength& basis);
+// The L2e strictly inside (lo, hi) where a hidden part's start a_k passes a
+// joint X_j (j < k - 1), ascending: there the loads' integrals change their
+// pieces and are smooth only on either side (a table's panels end there).
+// None for two stages, whose a_2 stays on the constant beam.
+std::vector<double> hidden_start_crossings(const BeamSegments& b, double L2, double lo, double hi);
 // Both from one evaluation of the modes' fields (loads may be null).
 LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms* loads);
 

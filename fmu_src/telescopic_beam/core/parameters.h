@@ -27,6 +27,9 @@ static_assert(int(InitialState::static_equilibrium) == xml_range::initial_state_
 constexpr int kMinModes = xml_range::n_modes_min;
 constexpr int kMaxModes = xml_range::n_modes_max;
 
+static_assert(kMinStages == xml_range::n_stages_min && kMaxStages == xml_range::n_stages_max,
+              "n_stages' range is the model description's");
+
 // Stage 3 or 4: its length, section, start and least exposed length.
 struct UpperStage {
     double L = 0.0, rhoA = 0.0, EI = 0.0;  // [m], [kg/m], [N m^2]
