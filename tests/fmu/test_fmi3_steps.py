@@ -49,3 +49,30 @@ def test_validate_reports_the_largest_difference_between_the_standards(fmu_path,
     v = Validation(fmu_path, 6, 0.2, 0.2, fmu3_path=fmu3_path, standards=[c])
     text = "\n".join(_standards_section(v))
     assert "## FMI 2.0 and FMI 3.0 FMUs" in text and "MOTB-PBM-3" in text and f"{c.max_du_tip:.3e}" in text
+
+
+def test_three_stages_give_the_fmi2_numbers(new_slave, new_slave3):
+    """docs/model.md#more-stages through both standards, held inputs: the mass driven out over both
+    joints of the three-stage boom while it extends, then back while it retracts. One core: every
+    output the same to rounding, stage_P and L3e included."""
+    from harness.paper.cases import boom_preset
+    values = {**boom_preset("three-stage"), "L2e0": 3.0, "L3e0": 2.5, "xP0": 6.5}
+    two, three = new_slave(), new_slave3()
+    for s in (two, three):
+        s.initialize(**values, v_P=2.0, v_B=0.5)
+    names = ("u_tip", "u_static", "x_P", "L2e", "L3e", "L_tip", "f1", "F_root", "M_root", "N_root")
+    stages = set()
+    for k in range(500):
+        t, h = k * 0.01, 0.01
+        if k == 250:  # the mass on stage 3 since 2.125 s
+            for s in (two, three):
+                s.set(v_P=-2.0, v_B=-0.5)
+        two.step(t, h)
+        three.step(t, h)
+        a = two.real(*names)
+        b = three.real(*names)
+        assert a == pytest.approx(b, rel=1e-12, abs=SAME_HISTORY), t
+        p2 = two.fmu.getInteger([two.vr["stage_P"]])[0]
+        assert p2 == three.fmu.getInt32([three.vr["stage_P"]])[0]
+        stages.add(p2)
+    assert stages == {1, 2, 3}
