@@ -21,9 +21,10 @@ from bench.step_cost import CASE, INPUTS, REPS, T_END, _specs
 COMMUNICATION = 1e-3  # s
 
 
-def one_round(driver, snapshot, reps=REPS, communication=COMMUNICATION):
-    """(init ms, ns per simulated ms), each as (wall, CPU) lists over the repetitions."""
-    values = {**CASE, **INPUTS}
+def one_round(driver, snapshot, reps=REPS, communication=COMMUNICATION, boom=None):
+    """(init ms, ns per simulated ms), each as (wall, CPU) lists over the repetitions; boom: parameter
+    values over the case (bench.step_instructions.boom_case)."""
+    values = {**CASE, **(boom or {}), **INPUTS}
     specs = _specs(snapshot, values) + [f"o:{snapshot.value_reference('u_tip')}"]
     command = ["taskset", "-c", str(BENCH_CORE), driver, snapshot.shared_library, snapshot.guid,
                snapshot.resources_uri, str(reps), repr(T_END), repr(communication)] + specs

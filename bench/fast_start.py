@@ -6,6 +6,10 @@ bench.step_instructions) and the real-time factor at the defaults at 1 ms
 communication steps (bench.default_cost's case).
 
     .venv/bin/python -m bench.fast_start BEFORE.fmu AFTER.fmu [--rounds 5] [--skip-instructions]
+    .venv/bin/python -m bench.fast_start FMU FMU --second-boom three-stage
+
+--second-boom runs the second FMU on a named boom (bench.step_instructions.boom_case): the cost of
+more stages beside two, measured the same way in the same run.
 """
 
 import argparse
@@ -19,11 +23,12 @@ from bench.fmu_snapshot import Snapshot
 from bench.machine import BENCH_CORE, load_average
 from bench.stats import show, summarize
 from bench.step_cost import CASE, INPUTS, REPS, _specs
+from harness.errors import HarnessError
 
 
-def init_round(driver, snapshot, second, reps=REPS):
+def init_round(driver, snapshot, second, reps=REPS, boom=None):
     """Initialization [ms, wall] of reps instances at the defaults; second: while a first one lives."""
-    specs = _specs(snapshot, {**CASE, **INPUTS}) + [f"o:{snapshot.value_reference('u_tip')}"]
+    specs = _specs(snapshot, {**CASE, **(boom or {}), **INPUTS}) + [f"o:{snapshot.value_reference('u_tip')}"]
     command = ["taskset", "-c", str(BENCH_CORE), driver, snapshot.shared_library, snapshot.guid,
                snapshot.resources_uri, str(reps), "0.01", "0.01"] + specs
     env = dict(os.environ, STEP_COST_HOLD="1" if second else "0")
@@ -31,30 +36,32 @@ def init_round(driver, snapshot, second, reps=REPS):
     return [int(line.split()[2]) * 1e-6 for line in done.stdout.splitlines() if line.startswith("run ")]
 
 
-def measure(paths, rounds=5, instructions=True):
-    """{measure: {path: Summary of the round medians}} and the load averages at start and end."""
+def measure(paths, rounds=5, instructions=True, second_boom=None):
+    """{measure: {path: Summary of the round medians}} and the load averages at start and end; with
+    second_boom the second of paths runs on that boom (the keys stay the paths: pass two names)."""
+    booms = dict(zip(paths, [None, step_instructions.boom_case(second_boom) if second_boom else None]))
     load0 = load_average()[0]
     with tempfile.TemporaryDirectory() as work:
         driver = native.build_step_driver(os.path.join(work, "native"))
-        snaps = [Snapshot(p, os.path.join(work, f"fmu{i}")) for i, p in enumerate(paths)]
+        snaps = [Snapshot(p.split("#")[0], os.path.join(work, f"fmu{i}")) for i, p in enumerate(paths)]
         rounds_of = {key: {p: [] for p in paths} for key in ("second", "first", "rtf")}
         for k in range(rounds):
             order = list(zip(paths, snaps)) if k % 2 == 0 else list(reversed(list(zip(paths, snaps))))
             for path, snap in order:
-                rounds_of["second"][path].append(summarize(init_round(driver, snap, True)).median)
-                rounds_of["first"][path].append(summarize(init_round(driver, snap, False)).median)
-                _, cost = default_cost.one_round(driver, snap)
+                boom = booms[path]
+                rounds_of["second"][path].append(summarize(init_round(driver, snap, True, boom=boom)).median)
+                rounds_of["first"][path].append(summarize(init_round(driver, snap, False, boom=boom)).median)
+                _, cost = default_cost.one_round(driver, snap, boom=boom)
                 per_ms = summarize(cost[0]).median  # ns of wall per simulated ms
                 rounds_of["rtf"][path].append(1e6 / per_ms)
         result = {key: {p: summarize(v) for p, v in per.items()} for key, per in rounds_of.items()}
         if instructions:
             result["instructions"] = {
-                p: step_instructions.per_step(driver, s, 8, 1.0) for p, s in zip(paths, snaps)}
+                p: step_instructions.per_step(driver, s, 8, 1.0, booms[p]) for p, s in zip(paths, snaps)}
     return result, (load0, load_average()[0])
 
 
-def table(result, paths, loads):
-    names = ["today's FMU", "this FMU"]
+def table(result, paths, loads, names=("today's FMU", "this FMU")):
     lines = ["| measure | " + " | ".join(names) + " |", "| --- | ---: | ---: |"]
     rows = [("second instance's initialization at the defaults [ms]", "second", 2),
             ("first instance's initialization at the defaults [ms]", "first", 1),
@@ -90,13 +97,18 @@ def main(argv=None):
     parser.add_argument("fmus", nargs=2, help="today's FMU and this one")
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--skip-instructions", action="store_true", help="leave out callgrind (minutes)")
+    parser.add_argument("--second-boom", default=None, help="run the second FMU on this named boom")
     a = parser.parse_args(argv)
+    paths = list(a.fmus)
+    if a.second_boom and paths[0] == paths[1]:
+        paths[1] = paths[1] + "#" + a.second_boom  # two keys for the one file
     try:
-        result, loads = measure(a.fmus, a.rounds, not a.skip_instructions)
-    except (native.BenchError, subprocess.CalledProcessError) as exc:
+        result, loads = measure(paths, a.rounds, not a.skip_instructions, a.second_boom)
+    except (native.BenchError, subprocess.CalledProcessError, HarnessError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    print(table(result, a.fmus, loads))
+    names = ("two stages", a.second_boom) if a.second_boom else ("today's FMU", "this FMU")
+    print(table(result, paths, loads, names))
     return 0
 
 

@@ -37,7 +37,7 @@ TEST(AxialLoad, ContractTable) {
     };
     for (const Row& r : rows) {
         const AxialLoads got =
-            axial_loads(p, AxialMotion{r.L2e, r.x_P, r.a_B, r.a_P}, r.base, root_moment(p, r.L2e, r.x_P));
+            axial_loads(p, AxialMotion{r.L2e, r.x_P, r.a_B, r.a_P}, r.base);
         EXPECT_NEAR(got.N_root, r.N_root, 6e-5);
         EXPECT_NEAR(got.F_drive_P, r.F_drive_P, 6e-5);
         EXPECT_NEAR(got.F_drive_B, r.F_drive_B, 6e-5);
@@ -52,7 +52,7 @@ TEST(AxialLoad, RootForceIsTheConstantBeamPlusTheDriveReactions) {
     b.omega = 0.15;
     for (double x_P : {3.0, 10.7, 12.0}) {
         const double L2e = 5.0;
-        const AxialLoads got = axial_loads(p, AxialMotion{L2e, x_P, -0.4, 0.9}, b, root_moment(p, L2e, x_P));
+        const AxialLoads got = axial_loads(p, AxialMotion{L2e, x_P, -0.4, 0.9}, b);
         const double along = b.ax + p.g * std::sin(b.theta);
         const double constant_beam = p.rhoA1 * p.L1 * (along - b.omega * b.omega * p.L1 / 2.0);
         EXPECT_NEAR(got.N_root, constant_beam + got.F_drive_B + (x_P > p.L1 ? 0.0 : got.F_drive_P), 1e-10)

@@ -25,7 +25,7 @@ AxialBodies::AxialBodies(const Parameters& p) : L1(p.L1), g(p.g), m_P(p.m_P) {
     m_boom += p.m_P;
 }
 
-AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b, double S_root) {
+AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b) {
     // Each point feels the base's axial acceleration, gravity's axial
     // component and the centripetal -omega^2 x of the pitching base.
     const double along = b.ax + bodies.g * std::sin(b.theta);
@@ -33,13 +33,15 @@ AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const Ba
     // Stage k accelerates at (k - 1) a_B, the mass at a_P + (k_P - 1) a_B on
     // its stage k_P (docs/model.md#more-stages-loads). The step of its ground
     // speed at a joint is an impulse, not part of a_m.
-    double F_stages = 0.0, speed_P = 0.0, X = bodies.L1;  // X: the joint X_(k-1)
+    double F_stages = 0.0, S_root = bodies.S1, speed_P = 0.0, X = bodies.L1;  // X: the joint X_(k-1)
     for (int i = 0; i < bodies.count; ++i) {
         if (m.x_P > X) speed_P = bodies.speed[i];
-        X += m.L2e + bodies.offset[i];  // X_k, the stage's outer end
+        X += m.L2e + bodies.offset[i];            // X_k, the stage's outer end
         const double x_c = X - bodies.half_L[i];  // the stage's centre, its hidden part included
+        S_root += bodies.mass[i] * x_c;
         F_stages += bodies.mass[i] * (along - w2 * x_c + bodies.speed[i] * m.a_B);
     }
+    S_root += bodies.m_P * m.x_P;
     const bool riding = speed_P > 0.0;
     const double a_m = riding ? m.a_P + speed_P * m.a_B : m.a_P;
     AxialLoads out;
@@ -51,21 +53,10 @@ AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const Ba
     return out;
 }
 
-AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b, double S_root) {
-    return axial_loads(AxialBodies(p), m, b, S_root);
+AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b) {
+    return axial_loads(AxialBodies(p), m, b);
 }
 
-double first_moment(const AxialBodies& bodies, double L2e, double x_P) {
-    double S = bodies.S1, X = bodies.L1;
-    for (int i = 0; i < bodies.count; ++i) {
-        const double Le = L2e + bodies.offset[i];
-        const double a = X - bodies.L[i] + Le, e = X + Le;  // the stage spans [a_k, X_k]
-        S += bodies.rhoA[i] * (e * e - a * a) / 2.0;
-        X = e;
-    }
-    return S + bodies.m_P * x_P;
-}
-
-double first_moment(const Parameters& p, double L2e, double x_P) { return first_moment(AxialBodies(p), L2e, x_P); }
+double first_moment(const Parameters& p, double L2e, double x_P) { return rigid_inertia(p, L2e, x_P).S_root; }
 
 }  // namespace tb

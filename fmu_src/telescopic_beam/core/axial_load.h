@@ -38,14 +38,15 @@ struct AxialBodies {
 };
 
 // Rigid bodies: the deflection's axial effects are of second order and left
-// out. S_root is the first moment of docs/model.md#base-coupling at this
-// configuration (the centripetal term of the whole boom).
-AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b, double S_root);
-AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b, double S_root);
+// out. The centripetal term of the whole boom takes its first moment S_root
+// (docs/model.md#base-coupling) at this configuration, summed in the same
+// walk over the stages as their centres.
+AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b);
+AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b);
 
 // The first moment of the boom's mass about the root at (L2e, x_P)
-// (docs/model.md#base-coupling: S_root, the hidden parts included).
-double first_moment(const AxialBodies& bodies, double L2e, double x_P);
+// (docs/model.md#base-coupling: S_root, the hidden parts included): each
+// stage's mass at its centre X_k - L_k / 2.
 double first_moment(const Parameters& p, double L2e, double x_P);
 
 // The axial loads' impulses since the outputs were last evaluated. A master

@@ -200,8 +200,7 @@ struct BeamModel::Impl : IntegratorState {
     // The axial balances of the last internal step: its drive accelerations
     // are constant over it, the configuration and the base's motion those at its end.
     AxialLoads axial_loads_now() const {
-        return axial_loads(bodies, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base,
-                           first_moment(bodies, drive.L2e, drive.x_P));
+        return axial_loads(bodies, AxialMotion{drive.L2e, drive.x_P, a_B, a_P}, base);
     }
 
     // docs/model.md#base-coupling: the rigid inertia about the root, and F_root,

@@ -70,7 +70,7 @@ inline RigidInertia rigid_inertia(const Parameters& p, double L2e, double x_P) {
     for_each_stage(p, L2e, [&](const StageSpan& s) {
         const double e = s.end, a = s.start;
         r.m_boom += s.mass();
-        r.S_root += s.rhoA * (e * e - a * a) / 2.0;
+        r.S_root += s.mass() * (e - s.L / 2.0);  // at its centre, as axial_loads has it
         r.J_root += s.rhoA * (e * e * e - a * a * a) / 3.0;
         r.momentum += s.mass() * s.speed;
         r.momentum_moment += s.rhoA * (e * e - a * a) / 2.0 * s.speed;
