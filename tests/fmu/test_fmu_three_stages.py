@@ -1,4 +1,4 @@
-"""The FMU with n_stages = 3 (docs/model.md#more-stages): the illustrative boom's table of static
+"""The FMU with n_stages = 3, and 4 (docs/model.md#more-stages): the illustrative boom's table of static
 sags and frequencies, the mass crossing both joints out and back, the locked stages' end stops and a
 base heave. The expected numbers come from outside the FMU: the table of docs/model.md (an
 independent finite-element computation), the geometry and the drive histories worked out by hand,
@@ -310,3 +310,39 @@ def test_parameters_of_stages_that_do_not_exist_are_ignored(new_slave):
         s.free()
     assert runs[0] == runs[1]
     assert runs[0][3:] == [0.0, 0.0]
+
+
+# ------------------------------------------------------------ four stages
+
+FOUR = {**THREE, "n_stages": 4, "L4": 6.0, "rhoA4": 25.0, "EI4": 8e6, "L2e0": 3.0, "L3e0": 2.5, "L4e0": 2.0,
+        "L4e_min": 0.5, "xP0": 6.0}
+
+
+def test_four_stages_follow_the_reference(new_slave):
+    """Four stages (the three-stage boom with a lighter fourth, 15 m tip): the mass driven out at
+    2.5 m/s over two joints while the stages extend at 0.4 m/s, the extension reversed after 1.5 s;
+    u_tip within validate's tolerance of the reference, the stages the same away from the joints,
+    the tip where the geometry puts it, and N_root integrating to the axial momentum's change less
+    the two crossings' impulses."""
+    t = np.round(np.arange(0.0, 3.0 + 1e-9, 0.02), 10)
+    v_B = ramp(t, 1.5, 1.7, 0.4, -0.4)
+    v_P = np.full(t.shape, 2.5)
+    s = start(new_slave, 2.5, 0.4, **FOUR)
+    fmu = run_fmu(s, t, v_P, v_B)
+    ref = R.simulate_reference(FOUR, t, v_P, v_B, dv_B=slopes(t, v_B))
+    assert np.max(np.abs(fmu["u_tip"] - ref["u_tip"])) <= TOLERANCE
+    L2e = fmu["L2e"]
+    assert np.allclose(fmu["L_tip"], 7.5 + 3 * L2e - 0.5 - 1.0, rtol=0, atol=1e-12)
+    joints = np.stack([np.full(L2e.shape, 7.5), 7.5 + L2e, 7.5 + 2 * L2e - 0.5])
+    clear = np.min(np.abs(fmu["x_P"] - joints), axis=0) > 1e-3
+    assert np.array_equal(fmu["stage_P"][clear], ref["stage_P"][clear])
+    assert set(fmu["stage_P"]) == {1, 2, 3}
+    # X_1 at 0.6 s with v_B = 0.4; X_2 (10.74 m at 0.6 s, then moving at 0.4 and after 1.7 s at -0.4
+    # m/s) at 1.896 s with v_B = -0.4: the ground speed steps by v_B outward, an impulse m_P v_B each
+    masses = STAGE_MASS + (25.0 * 6.0,)
+    momentum = lambda vB, vP, k: sum(m * i * vB for i, m in enumerate(masses)) + M_P * (vP + (k - 1) * vB)
+    crossings = np.nonzero(np.diff(fmu["stage_P"]))[0]
+    assert [round(float(v_B[i]), 9) for i in crossings] == [0.4, -0.4]
+    impulses = sum(M_P * v_B[i] * (fmu["stage_P"][i + 1] - fmu["stage_P"][i]) for i in crossings)
+    expected = momentum(v_B[-1], v_P[-1], fmu["stage_P"][-1]) - momentum(v_B[0], v_P[0], 1) - impulses
+    assert float(np.sum(fmu["N_root"][1:] * np.diff(t))) == pytest.approx(expected, abs=1e-6)
