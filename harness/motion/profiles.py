@@ -28,7 +28,8 @@ import math
 import numpy as np
 
 from harness.motion.base import AXIAL_INPUTS, BASE_INPUTS, sample_base
-from harness.motion.geometry import check_geometry, motion_duration, start_position
+from harness.motion.geometry import (check_geometry, configuration_parameters, extension_of_tip, joints_at,
+                                     motion_duration, stage_offsets, start_position, tip_position)
 from harness.errors import HarnessError
 
 DEFAULT_RAMP = 0.2     # s
@@ -77,7 +78,8 @@ def plan_motion(name, v_P, v_B, start, dest, tip0, geometry, ramp=DEFAULT_RAMP,
     """A Motion for drives v_P, v_B taking the mass from `start` to `dest`.
 
     `geometry` holds L1, L2, L_max, L2e_min of the run (FMU defaults with any
-    override applied). Raises HarnessError for a run that cannot be done."""
+    override applied; with more stages every stage's parameters, and tip0 is the
+    tip X_N of the synchronous path). Raises HarnessError for a run that cannot be done."""
     for label, value in (("v_P", v_P), ("v_B", v_B), ("start", start), ("destination", dest),
                          ("tip0", tip0), ("ramp", ramp), ("settle", settle), ("startup", startup)):
         if not math.isfinite(value):
@@ -91,10 +93,11 @@ def plan_motion(name, v_P, v_B, start, dest, tip0, geometry, ramp=DEFAULT_RAMP,
     L1 = geometry["L1"]
     check_geometry(start, dest, tip0, geometry)
     t_arrival = arrival_with_startup(motion_duration(v_P, v_B, start, dest, tip0, geometry), startup)
-    x0 = min(start_position(start, dest, L1), tip0)
+    L2e0 = extension_of_tip(geometry, tip0)
+    x0 = min(start_position(start, dest, L1, joints_at(L1, stage_offsets(geometry), L2e0)), tip0)
     parameters = dict(overrides or {})
-    parameters["L2e0"] = tip0 - L1
-    parameters["xP0"] = min(x0, L1 + parameters["L2e0"])  # guard the rounding of tip0 - L1
+    parameters.update(configuration_parameters(geometry, L2e0))   # L2e0 (and L3e0, L4e0 with more stages)
+    parameters["xP0"] = min(x0, tip_position(geometry, L2e0))  # guard the rounding of tip0 - L1
     return Motion(name, v_P, v_B, x0, dest, tip0, t_arrival, ramp, settle, startup, parameters)
 
 
