@@ -51,16 +51,50 @@ FIGURE_TITLES = {
 }
 
 
-def case_by_name(name):
-    for case in CASES:
+# The paper's 14 strategies on the three-stage boom (BOOMS["three-stage"], docs/model.md#more-stages):
+# the same (v_P, v_B) pairs, grouped by the paper's figure whose strategy each repeats. "MOCB": the
+# mass on the constant beam; "MOTB": the mass on the telescopic beam at the tip, stage 3, where its
+# ground speed is v_P + 2 v_B. tip0 is the tip X_3 = L1 + L2e + L3e with L3e = L2e - 0.5; positions
+# are ground positions. On stage 3 the travel is 1.5 m, not the paper's 3 m: the exposed stage 3 is
+# too short for the slow cases (docs/harness.md#three-stage-cases gives the limits each case keeps to).
+THREE_STAGE_CASES = (
+    Case("3S-MOCB-PFM-1", 3, 1.5, 0.0, 5.0, 2.0, 16.0),
+    Case("3S-MOCB-PFM-2", 3, 1.5, 0.5, 5.0, 2.0, 16.0),
+    Case("3S-MOCB-PFM-3", 3, 1.5, -0.5, 5.0, 2.0, 16.0),
+    Case("3S-MOCB-PBM-1", 4, -1.5, 0.0, 4.0, 7.0, 16.0),
+    Case("3S-MOCB-PBM-2", 4, -1.5, 0.5, 4.0, 7.0, 16.0),
+    Case("3S-MOCB-PBM-3", 4, -1.5, -0.5, 4.0, 7.0, 16.0),
+    Case("3S-MOTB-PFM-1", 5, 1.5, 0.0, 14.5, 13.0, 18.0),
+    Case("3S-MOTB-PFM-2", 5, 1.5, 0.5, 14.5, 13.0, 18.0),
+    Case("3S-MOTB-PFM-3", 5, 1.5, -0.5, 14.5, 13.0, 18.0),
+    Case("3S-MOTB-PFM-4", 5, 0.0, 0.5, 14.5, 13.0, 18.0),
+    Case("3S-MOTB-PBM-1", 6, -1.5, 0.0, 14.5, 16.0, 16.0),
+    Case("3S-MOTB-PBM-2", 6, -1.5, 0.5, 14.5, 16.0, 16.0),
+    Case("3S-MOTB-PBM-3", 6, -1.5, -0.5, 14.5, 16.0, 16.0),
+    Case("3S-MOTB-PBM-4", 6, 0.0, -0.5, 14.5, 16.0, 16.0),
+)
+
+# Each scenario set: the boom it runs on (a BOOMS name) and its cases.
+CASE_SETS = {"paper": CASES, "three-stage": THREE_STAGE_CASES}
+
+
+def case_by_name(name, cases=CASES):
+    for case in cases:
         if case.name == name:
             return case
-    names = ", ".join(c.name for c in CASES)
+    names = ", ".join(c.name for c in cases)
     raise HarnessError(f"unknown case '{name}' (known: {names})")
 
 
-def cases_of_figure(figure):
-    return [c for c in CASES if c.figure == figure]
+def cases_of_figure(figure, cases=CASES):
+    return [c for c in cases if c.figure == figure]
+
+
+def case_set(boom):
+    """The cases of a named boom (the paper's Table 1 for "paper")."""
+    if boom not in CASE_SETS:
+        raise HarnessError(f"unknown boom '{boom}' (known: {', '.join(CASE_SETS)})")
+    return CASE_SETS[boom]
 
 
 # Named booms, as FMU parameter values over the defaults (which are the paper's two-stage boom).
