@@ -3,7 +3,7 @@
 import os
 
 from harness.motion.geometry import JOINT_OFFSET
-from harness.paper.cases import CASES
+from harness.paper.cases import BOOMS, CASES, THREE_STAGE_CASES
 from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.planning.report import quiet_section
 from harness.sweep.report import sweep_section
@@ -13,7 +13,8 @@ from harness.motion.metrics import METRICS
 from harness.paper.validate import (CLAIM_VARIANTS, CONVERGENCE_CASE, CONVERGENCE_DT_MODES, CONVERGENCE_REFERENCE_DT,
                               CONVERGENCE_SETTLE, BASE_N_MODES, EXTRA_SETTLE, LOAD_CONVERGENCE_DEFAULT,
                               LOAD_CONVERGENCE_SETTLE, LOAD_MODES_RUN, LOAD_TOLERANCE, LOAD_WINDOW, PRINTED_SETTLE,
-                              RAMP_AFTER, STARTUP, STARTUP_RUNS, STARTUP_SETTLE, TOLERANCE)
+                              RAMP_AFTER, STARTUP, STARTUP_RUNS, STARTUP_SETTLE, THREE_STAGE_BOOM,
+                              THREE_STAGE_SETTLE, TOLERANCE)
 
 REPORT = "report.md"
 SUMMARY_METRICS = ("time_to_destination", "u_dyn_p2p_motion", "u_dyn_peak_motion", "u_dyn_p2p_settle",
@@ -40,11 +41,11 @@ def _metric_cell(key, value):
     return f"{value * factor:.3g}" if key != "time_to_destination" else f"{value:.3f}"
 
 
-def _metrics_table(metrics):
+def _metrics_table(metrics, cases=CASES):
     header = ["case", "v_P, v_B"] + [f"{label} [{unit}]" if unit else label
                                      for k, label, unit, _ in METRICS if k in SUMMARY_METRICS]
     rows = []
-    for case in CASES:
+    for case in cases:
         m = metrics[case.name]
         rows.append([case.name, f"{case.v_P:g}, {case.v_B:g}"] + [_metric_cell(k, m[k]) for k in
                                                                    SUMMARY_METRICS])
@@ -191,7 +192,8 @@ def _validation_section(validation):
     worst_M = max(judged, key=lambda c: c.max_dM_root)
     lines = ["## Validation: FMU against the finite-element reference", "",
              f"**{verdict}**: {len(checked) - len(failed)} of {len(checked)} "
-             f"runs (Table 1, the extra runs, formulation 2 and the runs on a moving base) agree within "
+             f"runs (Table 1, the extra runs, formulation 2, the runs on a moving base"
+             f"{' and the three-stage runs' if validation.group('three-stage') else ''}) agree within "
              f"{TOLERANCE * 1e3:g} mm on u_tip and {_load_tolerance_text()} over the whole "
              f"history (loads averaged over {LOAD_WINDOW * 1e3:g} ms, judged on the runs without a "
              f"velocity jump) at the FMU's default n_modes = {validation.n_modes} (the runs on a moving base at "
@@ -216,6 +218,7 @@ def _validation_section(validation):
               f"### Formulation 2 (as printed), settle {PRINTED_SETTLE:g} s", "",
               _comparison_table(validation.group("printed")), ""]
     lines += _base_section(validation)
+    lines += _three_stage_validation(validation)
     if validation.group("startup"):
         lines += [f"### Start-up check of the failing runs: drives accelerating from rest over {STARTUP:g} s "
                   f"(settle {STARTUP_SETTLE:g} s)", "",
@@ -237,6 +240,56 @@ def _validation_section(validation):
               _table(["dt [ms]", "max abs du_tip [mm]"],
                      [[f"{dt * 1e3:g}", f"{d * 1e3:.4f}"] for dt, d in validation.convergence_steps]), ""]
     return lines
+
+
+THREE_STAGE_TITLE = "## Three stages: do the paper's claims carry over?"
+
+
+def _boom_text(name):
+    b = BOOMS[name]
+    return (f"L = {b['L1']:g} / {b['L2']:g} / {b['L3']:g} m, rhoA = {b['rhoA1']:g} / {b['rhoA2']:g} / "
+            f"{b['rhoA3']:g} kg/m, EI = {b['EI1']:.3g} / {b['EI2']:.3g} / {b['EI3']:.3g} N m2, "
+            f"m_P = {b['m_P']:g} kg, L3e = L2e {b['L3e0'] - b['L2e0']:+g} m")
+
+
+def _three_stage_section(validation):
+    """The seven claims on the three-stage set beside their Table 1 verdicts, with the numbers."""
+    lines = [THREE_STAGE_TITLE, ""]
+    if not validation.three_stage_claims:
+        return lines + [f"Not run: {validation.three_stage_note or 'no three-stage runs'}.", ""]
+    two = validation.claims["table"]
+    three = validation.three_stage_claims
+    lines += [f"The paper's 14 strategies on the illustrative three-stage boom of docs/model.md#more-stages "
+              f"(`--boom {THREE_STAGE_BOOM}`: {_boom_text(THREE_STAGE_BOOM)}), with synchronous telescoping: "
+              "every stage extends out of the one before at v_B, so the tip moves at 2 v_B and the mass on "
+              "stage 3 at v_P + 2 v_B. The cases (harness/paper/cases.py, THREE_STAGE_CASES; chosen in "
+              "docs/harness.md#three-stage-cases) keep each motion inside the boom's limits: the 3S-MOCB cases "
+              "move the mass 3 m on the constant beam with the tip at 16 m, the 3S-MOTB cases 1.5 m on "
+              "stage 3 (forward from the joint X_2 with the tip at 18 m, backward from the tip at 16 m). "
+              "Judged like Table 1 on the FMU's runs (formulation 1, drives at speed from t = 0), each claim "
+              "reading 'the telescopic beam' as stage 3. The two-stage column is the Table 1 verdict "
+              "(formulation 1) of the section above.", "",
+              _table(["#", "claim", "two stages (Table 1)", "three stages"],
+                     [[c.number, c.statement, _verdict(c), _verdict(t)] for c, t in zip(two, three)]), "",
+              "### The numbers, three stages", ""]
+    lines += [f"{c.number}. {_verdict(c)}: {c.evidence}" for c in three]
+    lines += ["", "### Figures of merit, three stages", "",
+              _metrics_table(validation.three_stage_metrics, THREE_STAGE_CASES), ""]
+    return lines
+
+
+def _three_stage_validation(validation):
+    compared = validation.group("three-stage")
+    if not compared:
+        return []
+    staged = ", ".join(f"{c.name} {c.max_dL3e:.1e} m / {c.stage_mismatches}" for c in compared)
+    return [f"### Three stages, {THREE_STAGE_BOOM} boom (settle {THREE_STAGE_SETTLE:g} s)", "",
+            f"{len(compared)} of the three-stage cases (see the three-stage claims section) against the reference, "
+            "which solves N stages on a mesh whose every exposed part stretches with its own L_ke, to the "
+            "same tolerances as Table 1.", "",
+            _comparison_table(compared), "",
+            f"Stage 3's exposed length L3e, max abs difference, and samples where the stage the mass is on "
+            f"(stage_P) differs: {staged}.", ""]
 
 
 def _standards_section(validation):
@@ -367,6 +420,12 @@ def _summary(validation):
         if failing:
             text += f" (not: {', '.join(str(n) for n in failing)})"
         lines.append(f"- The paper's claims, {name}: {text}.")
+    if validation.three_stage_claims:
+        holding = [c.number for c in validation.three_stage_claims if c.holds]
+        failing = [c.number for c in validation.three_stage_claims if not c.holds]
+        lines.append(f"- The paper's claims on the three-stage boom: {len(holding)} of "
+                     f"{len(validation.three_stage_claims)} hold"
+                     + (f" (not: {', '.join(str(n) for n in failing)})" if failing else "") + ".")
     return lines + [""]
 
 
@@ -408,6 +467,7 @@ def render_report(validation, out):
               "Sag = -u (positive downward); 'sag at end' is the static sag of the final configuration.",
               "", _metrics_table(validation.metrics["table"]), ""]
     lines += _claims_section(validation)
+    lines += _three_stage_section(validation)
     lines += ["## Vibration during the motion, variant by variant", "",
               "Peak-to-peak u_dyn during the motion in each variant of the claims table, and for "
               "comparison in the settle window after the stop (formulation 1):", "",

@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from harness.paper.cases import case_by_name
+from harness.paper.cases import THREE_STAGE_CASES, boom_preset, case_by_name
 from harness.paper.claims import evaluate_claims
 import math
 
@@ -146,7 +146,18 @@ CONVERGENCE_STEPS = (4e-3, 2e-3, 1e-3, 5e-4)
 CONVERGENCE_REFERENCE_DT = 2.5e-4
 CONVERGENCE_DT_MODES = 12
 
-GROUPS = ("table", "extra", "printed", "base", "startup")  # the last diagnoses failures of the others
+# The three-stage set (harness.paper.cases.THREE_STAGE_CASES, docs/model.md#more-stages) on the
+# boom BOOMS["three-stage"]: all 14 through the FMU for the claims (group "three-stage-table", not
+# compared), and THREE_STAGE_COMPARED against the reference (group "three-stage") over a shorter
+# settle, to the same TOLERANCE, LOAD_TOLERANCE and AXIAL_TOLERANCE as Table 1. The compared four
+# are chosen for what is new with a third stage: the mass on the constant beam while both stages
+# extend (the tip moves at 2 v_B), and on stage 3 (ground speed v_P + 2 v_B) with both drives
+# forward, both backward, and riding out with the extension from the joint X_2 (v_P = 0).
+THREE_STAGE_BOOM = "three-stage"
+THREE_STAGE_COMPARED = ("3S-MOCB-PFM-2", "3S-MOTB-PFM-2", "3S-MOTB-PBM-3", "3S-MOTB-PFM-4")
+THREE_STAGE_SETTLE = 1.0  # s, of the compared runs (the claims' runs keep the validation's settle)
+
+GROUPS = ("table", "extra", "printed", "base", "three-stage", "startup")  # the last diagnoses the others
 
 # The claims are judged on the Table 1 runs of each variant: the FMU's, and the
 # reference's own runs of the Table 1 comparisons (whether a verdict survives a
@@ -184,6 +195,8 @@ class Comparison:
     velocity_jump: bool = False     # a velocity jump within one internal step: loads shown, not judged
     max_daxial: float = math.nan    # N, largest of N_root, F_drive_P, F_drive_B (nan: an FMU without them)
     range_N_root: float = math.nan  # N, the reference's N_root range over the run
+    max_dL3e: float = math.nan      # m, stage 3's exposed length (nan: a run or an FMU without it)
+    stage_mismatches: int = -1      # samples where stage_P differs (-1: a run or an FMU without it)
 
     @property
     def loads_passed(self):
@@ -237,6 +250,9 @@ class Validation:
     # (run, elements, dt, max |dF|, max |dM| averaged, the same raw, max |du_tip|)
     load_convergence: list = field(default_factory=list)
     load_modes: list = field(default_factory=list)        # (n_modes, du_tip, dF, dM averaged, dF raw)
+    three_stage_metrics: dict = field(default_factory=dict)  # three-stage case -> figures of merit (FMU)
+    three_stage_claims: list = field(default_factory=list)   # [ClaimResult] on the three-stage set
+    three_stage_note: str = ""                               # why the three-stage set was not run
 
     def group(self, name):
         return [c for c in self.comparisons if c.group == name]
@@ -288,6 +304,10 @@ def compare(name, formulation, fmu_series, ref_series, group="table", motion=Non
     ramp = ramp_difference(fmu_series, ref_series, motion) if motion is not None else float("nan")
     has_axial = all(k in fmu_series.dtype.names for k in AXIAL_KEYS)
     axial = max(worst(k) for k in AXIAL_KEYS) if has_axial else math.nan
+    staged = "stage_P" in fmu_series.dtype.names and "stage_P" in ref_series
+    dL3e = worst("L3e") if staged else math.nan
+    mismatches = int(np.count_nonzero(np.asarray(fmu_series["stage_P"]) != np.asarray(ref_series["stage_P"]))) \
+        if staged else -1
     return Comparison(name, group, formulation, float(du[k]), float(t[k]), worst("u_static"),
                       worst("x_P"), worst("L2e"), float(fmu_series["v_tip"][0]), float(ref_series["v_tip"][0]),
                       ramp, max_dF_root=worst("F_root", averaged), max_dM_root=worst("M_root", averaged),
@@ -295,14 +315,16 @@ def compare(name, formulation, fmu_series, ref_series, group="table", motion=Non
                       range_F_root=float(np.ptp(ref_series["F_root"])),
                       range_M_root=float(np.ptp(ref_series["M_root"])),
                       velocity_jump=_has_velocity_jump(fmu_series, ref_series), max_daxial=axial,
-                      range_N_root=float(np.ptp(ref_series["N_root"])))
+                      range_N_root=float(np.ptp(ref_series["N_root"])), max_dL3e=dL3e,
+                      stage_mismatches=mismatches)
 
 
 def _has_velocity_jump(fmu_series, ref_series):
-    """An end stop reached, or the mass crossing x = L1 while the telescopic beam moves."""
+    """An end stop reached, or the mass crossing a joint (x = L1, or any joint of more stages:
+    the reference's stage_P) while the telescopic stages move."""
     if np.any(np.asarray(ref_series["at_end_stop"])):
         return True
-    side = np.asarray(ref_series["on_telescopic"], dtype=bool)
+    side = np.asarray(ref_series["stage_P"] if "stage_P" in ref_series else ref_series["on_telescopic"])
     crossing = np.nonzero(side[1:] != side[:-1])[0]
     return bool(np.any(np.abs(np.asarray(fmu_series["v_B"])[crossing]) > 0))
 
@@ -446,6 +468,20 @@ def load_convergence(fmu, ramp, names=LOAD_CONVERGENCE_RUNS):
     return rows
 
 
+def takes_stages(fmu):
+    """Whether the FMU models more than two stages (its parameter n_stages)."""
+    return "n_stages" in fmu.parameters
+
+
+def three_stage_motions(fmu, ramp, settle, names=None):
+    """The three-stage cases (or those of `names`) as Motions on BOOMS["three-stage"]: the boom's
+    values ride in every motion's parameters, so the FMU and the reference get them."""
+    preset = boom_preset(THREE_STAGE_BOOM)
+    parameters = run_parameters(fmu, preset)
+    return [plan_case(c, parameters, ramp, settle, preset) for c in THREE_STAGE_CASES
+            if names is None or c.name in names]
+
+
 def extra_motions(fmu, ramp):
     parameters = run_parameters(fmu, {})
     return [plan_motion(name, v_P, v_B, start, dest, tip0, parameters, ramp, EXTRA_SETTLE)
@@ -556,6 +592,12 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
     jobs += [(fmu_path, m, 2, "printed-table", step) for m in table]
     jobs += [(fmu_path, m, 1, "from-rest", step) for m in plan_table(fmu, ramp, settle, startup=STARTUP)]
     result = Validation(fmu_path, int(fmu.defaults["n_modes"]), ramp, settle, step, fmu3_path=fmu3_path)
+    if takes_stages(fmu):
+        jobs += [(fmu_path, m, 1, "three-stage", step)
+                 for m in three_stage_motions(fmu, ramp, THREE_STAGE_SETTLE, THREE_STAGE_COMPARED)]
+        jobs += [(fmu_path, m, 1, "three-stage-table", step) for m in three_stage_motions(fmu, ramp, settle)]
+    else:
+        result.three_stage_note = f"{fmu_path} has no parameter n_stages: it models two stages only"
     result.extra_descriptions = {r[0]: r[6] for r in EXTRA_RUNS}
     result.base_descriptions = {m.name: f"{r[4]}: drives of {r[1]}, {m.base.describe()}"
                                 + (f", zeta = {r[3]:g}" if r[3] else "") for r, m in zip(BASE_RUNS, bases)}
@@ -582,12 +624,16 @@ def run_validation(fmu_path, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, workers=N
             setattr(result, *study)
         if group in CLAIM_VARIANTS:
             result.metrics.setdefault(group, {})[name] = metrics
+        if group == "three-stage-table":
+            result.three_stage_metrics[name] = metrics
         if ref_metrics is not None:
             result.metrics.setdefault("reference", {})[name] = ref_metrics
         if comparison is not None:
             result.comparisons.append(comparison)
     for variant in CLAIM_VARIANTS:
         result.claims[variant] = evaluate_claims(result.metrics[variant])
+    if result.three_stage_metrics:
+        result.three_stage_claims = evaluate_claims(result.three_stage_metrics, THREE_STAGE_CASES)
     return result
 
 
