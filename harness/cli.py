@@ -53,6 +53,13 @@ def _milliseconds(text):
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def _boom(parser):
+    from harness.paper.cases import BOOMS
+    parser.add_argument("--boom", choices=tuple(BOOMS), default="paper",
+                        help="a named boom and its scenario set: paper (two stages, Table 1, the default) or "
+                             "three-stage (docs/model.md#more-stages, the three-stage cases)")
+
+
 def _startup(parser):
     parser.add_argument("--startup", type=float, default=0.0,
                         help="accelerate both drives from rest over this time [s] "
@@ -99,6 +106,7 @@ def build_parser():
     p.add_argument("--max-force-B", type=float, help="the planner's limit on peak |F_drive_B| [N] (default: none)")
     p.add_argument("--scheduler", help="address of an existing dask scheduler (default: a LocalCluster)")
     p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
+    _boom(p)
     _vehicle_parser(sub)
     return parser
 
@@ -110,10 +118,13 @@ def _plan_parser(sub):
                                     "limits (simulated search on dask); drive table CSV, figure, figures of merit")
     _common(p, windows=False)
     p.set_defaults(out="results/plan")
-    p.add_argument("case", nargs="?", help="a Table 1 case name: its start, destination and extension")
+    p.add_argument("case", nargs="?", help="a case name of the boom's set (Table 1, or the three-stage cases "
+                                           "with --boom three-stage): its start, destination and extension")
+    _boom(p)
     p.add_argument("--start", type=float, help="initial ground position of the mass [m] (default: FMU xP0)")
     p.add_argument("--dest", type=float, help="destination of the mass [m]")
-    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m] (default: FMU L1 + L2e0)")
+    p.add_argument("--tip0", type=float, help="initial tip position L1 + L2e [m], the last stage's tip with more "
+                                              "stages (default: the start configuration of the FMU or --boom)")
     p.add_argument("--tip1", type=float, help="final tip position [m] (default: tip0, no extension)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="an FMU parameter (repeatable)")
     for option, key, unit in (("--vP-max", "v_P", "m/s"), ("--vB-max", "v_B", "m/s"),
@@ -263,7 +274,7 @@ def _vehicle(a):
 
 
 def _quiet(a):
-    from harness.planning.cases import CASE_BUDGET, QUIET_DIR, QUIET_CSV, run_quiet_cases
+    from harness.planning.cases import CASE_BUDGET, QUIET_CSV, quiet_folder, run_quiet_cases
     import os
     if a.budget is not None and a.budget < 8:
         raise HarnessError(f"--budget must be at least 8 runs per case, got {a.budget}")
@@ -272,8 +283,8 @@ def _quiet(a):
     from harness.planning.problem import Limits, check_limits
     limits = Limits(F_P=a.max_force_P, F_B=a.max_force_B)
     check_limits(limits)
-    run_quiet_cases(a.fmu, a.out, a.workers, a.scheduler, a.budget or CASE_BUDGET, limits=limits)
-    print(os.path.join(a.out, QUIET_DIR, QUIET_CSV))
+    run_quiet_cases(a.fmu, a.out, a.workers, a.scheduler, a.budget or CASE_BUDGET, limits=limits, boom=a.boom)
+    print(os.path.join(a.out, quiet_folder(a.boom), QUIET_CSV))
     return 0
 
 

@@ -11,6 +11,7 @@ import contextlib
 
 from harness.errors import HarnessError
 from harness.master.profile_master import instantiate, release
+from harness.motion.geometry import configuration_parameters
 
 # Configurations closer than this share a look-up: f1 changes by less than
 # 1e-5 Hz per 0.1 mm of the mass or the beam.
@@ -23,6 +24,7 @@ class FrequencyLookup:
     def __init__(self, fmu, overrides=None):
         self.fmu = fmu
         self.overrides = dict(overrides or {})
+        self.parameters = {**fmu.defaults, **self.overrides}   # the boom: its stages' offsets L_ke0 - L2e0
         self.cache = {}
         self.instance = None
         self.messages = []
@@ -51,7 +53,9 @@ class FrequencyLookup:
             self.instance.reset()
         session = self.instance
         values = dict(self.overrides)
-        values.update({"L2e0": L2e, "xP0": x_P})
+        # the configuration L2e of the synchronous path: with more stages every L_ke0 follows
+        values.update(configuration_parameters(self.parameters, L2e))
+        values["xP0"] = x_P
         session.set(**values)  # parameters: before initialization
         session.enter_initialization(start=0.0)
         session.exit_initialization()
@@ -70,19 +74,20 @@ class FrequencyMap:
     """f1 over the configurations a rest-to-rest motion passes through,
     interpolated from a grid of FMU look-ups. The coordinates are L2e and the
     mass's place on its own beam: x_P on the constant beam, x_P - L2e on the
-    telescopic beam (`telescopic`), so that each is moved by one drive alone;
+    telescopic beam (`telescopic`), x_P - (k - 1) L2e on stage k (`carried` = k - 1),
+    so that each is moved by one drive alone;
     each drive moves one way, so the motion stays inside the box of its start
     and end. A cubic spline through `points` values per moving coordinate;
     f1 is smooth there (the mode changes with the mass's place and the exposed
     length), and a test holds the spline against direct look-ups."""
 
-    def __init__(self, lookup, L2e_range, xP_range, telescopic=False, points=5):
+    def __init__(self, lookup, L2e_range, xP_range, telescopic=False, points=5, carried=None):
         from scipy.interpolate import CubicSpline, RectBivariateSpline
         self.lookup = lookup
-        self.telescopic = telescopic
+        self.carried = int(telescopic) if carried is None else int(carried)
         L2e = _axis(L2e_range, points)
-        xP = _axis(xP_range, points)  # x_P, or x_P - L2e on the telescopic beam
-        values = [[lookup(a, b + a if telescopic else b) for b in xP] for a in L2e]
+        xP = _axis(xP_range, points)  # x_P, or x_P - (k - 1) L2e on stage k
+        values = [[lookup(a, b + self.carried * a if self.carried else b) for b in xP] for a in L2e]
         self.L2e, self.xP = L2e, xP
         if len(L2e) > 1 and len(xP) > 1:
             spline = RectBivariateSpline(L2e, xP, values, kx=3, ky=3)
@@ -98,12 +103,22 @@ class FrequencyMap:
             self._f = lambda a, b: f
 
     def __call__(self, L2e, x_P):
-        r = x_P - L2e if self.telescopic else x_P
+        r = x_P - self.carried * L2e if self.carried else x_P
         return self._f(min(max(L2e, self.L2e[0]), self.L2e[-1]), min(max(r, self.xP[0]), self.xP[-1]))
 
     def corners(self):
         """f1 at the corners of the box."""
         return [self._f(a, b) for a in (self.L2e[0], self.L2e[-1]) for b in (self.xP[0], self.xP[-1])]
+
+
+def travel_map(lookup, travel):
+    """The FrequencyMap of a rest-to-rest Travel (harness.motion.rest_to_rest): the box of its
+    start and end configurations, the mass's place on its own stage."""
+    L2e0, L2e1 = travel.L2e0, travel.L2e0 + travel.D_B
+    c = travel.carried
+    x1 = travel.start + travel.D_P + c * travel.D_B
+    own = (travel.start - c * L2e0, x1 - c * L2e1) if c else (travel.start, x1)
+    return FrequencyMap(lookup, (L2e0, L2e1), own, carried=c)
 
 
 def _axis(bounds, points):

@@ -24,7 +24,9 @@ from dataclasses import dataclass
 import math
 
 from harness.errors import HarnessError
-from harness.motion.geometry import check_geometry, extension_limits, motion_duration, start_position
+from harness.motion.geometry import (check_geometry, configuration_parameters, extension_limits, extension_of_tip,
+                                     joints_at, motion_duration, stage_offsets, start_position)
+from harness.motion.stages import stage_at
 from harness.motion.moves import combined_table, drive_move, travelled
 from harness.motion.profiles import DEFAULT_SETTLE, Motion
 from harness.motion.ramps import SHAPED, SHAPES, reversed_transition, transition
@@ -93,7 +95,28 @@ class Travel:
     D_B: float        # change of L2e [m]
     V_P: float        # cruise speed of the mass drive [m/s], > 0 when D_P != 0
     V_B: float        # cruise speed of the extension [m/s]
-    telescopic: bool  # the mass is on the telescopic beam (its ground speed includes v_B)
+    stage: int        # the stage the mass is on, 1: the constant beam (docs/model.md#more-stages)
+    L2e0: float       # the start configuration (tip0 - L1 for two stages)
+
+    @property
+    def telescopic(self):
+        """The mass is on a telescopic stage (its ground speed includes v_B)."""
+        return self.stage > 1
+
+    @property
+    def carried(self):
+        """How many v_B the mass's ground speed holds: stage k's material moves at (k - 1) v_B."""
+        return self.stage - 1
+
+
+def crossing_check(x0, dest, stage, X0, X1, D_B, what):
+    """HarnessError when the mass would end on another stage than it starts on while the
+    beam moves (its ground speed changes at the joint: no single drive distance describes
+    it). X0, X1: the joints at the start and the end configuration."""
+    end = stage_at(X1, dest)
+    if end != stage and D_B != 0:
+        joint = X0[min(stage, end) - 1]
+        raise HarnessError(f"the mass crosses the joint x = {joint:g} m while the beam moves: {what}")
 
 
 def drive_distances(v_P, v_B, start, dest, tip0, geometry):
@@ -103,20 +126,20 @@ def drive_distances(v_P, v_B, start, dest, tip0, geometry):
     the joint x = L1 while the beam moves is refused: its ground speed changes
     there, and no single drive distance describes it."""
     check_geometry(start, dest, tip0, geometry)
-    L1 = geometry["L1"]
+    L1, d = geometry["L1"], stage_offsets(geometry)
     lo, hi = extension_limits(geometry)
     T = motion_duration(v_P, v_B, start, dest, tip0, geometry)
-    x0 = min(start_position(start, dest, L1), tip0)
-    L2e0 = tip0 - L1
+    L2e0 = extension_of_tip(geometry, tip0)
+    X0 = joints_at(L1, d, L2e0)
+    x0 = min(start_position(start, dest, L1, X0), tip0)
     L2e1 = min(max(L2e0 + v_B * T, lo + STOP_MARGIN), hi - STOP_MARGIN)
     if (L2e0 + v_B * T) == L2e0:
         L2e1 = L2e0
     D_B = L2e1 - L2e0
-    telescopic = x0 > L1
-    if (dest > L1) != telescopic and D_B != 0:
-        raise HarnessError(f"the mass crosses the joint x = {L1:g} m while the beam moves: "
-                           f"a rest-to-rest profile needs it on one beam (or v_B = 0)")
-    D_P = dest - x0 - (D_B if telescopic else 0.0)
+    stage = stage_at(X0, x0)
+    crossing_check(x0, dest, stage, X0, joints_at(L1, d, L2e1), D_B,
+                   "a rest-to-rest profile needs it on one beam (or v_B = 0)")
+    D_P = dest - x0 - (stage - 1) * D_B
     if abs(D_P) < 1e-9:
         D_P = 0.0
     if v_P == 0 and abs(D_P) <= 2 * STOP_MARGIN:
@@ -128,13 +151,13 @@ def drive_distances(v_P, v_B, start, dest, tip0, geometry):
         raise HarnessError(f"the mass must travel {D_P:g} m on its beam but v_P = 0")
     if D_P * v_P < 0:
         raise HarnessError(f"the mass must travel {D_P:g} m on its beam, against v_P = {v_P:g} m/s")
-    return Travel(x0, dest, tip0, D_P, D_B, abs(v_P), abs(v_B), telescopic)
+    return Travel(x0, dest, tip0, D_P, D_B, abs(v_P), abs(v_B), stage, L2e0)
 
 
 def _configuration(travel, L1, move_P, move_B, t):
     """(L2e, x_P) at time t."""
     b = travelled(move_B, t)
-    return travel.tip0 - L1 + b, travel.start + travelled(move_P, t) + (b if travel.telescopic else 0.0)
+    return travel.L2e0 + b, travel.start + travelled(move_P, t) + travel.carried * b
 
 
 def _moves(spec, travel, frequencies, zeta):
@@ -170,9 +193,8 @@ def _moves_window_length(spec, frequencies, drive, which, zeta):
 def ramp_frequencies(spec, travel, L1, frequency_at, zeta=0.0):
     """{(drive, 'start'|'stop'): f1 [Hz]} each ramp is timed to: the mean of
     f1 at the configurations at the ramp's two ends (see the module text)."""
-    c0 = (travel.tip0 - L1, travel.start)
-    c1 = (travel.tip0 - L1 + travel.D_B,
-          travel.start + travel.D_P + (travel.D_B if travel.telescopic else 0.0))
+    c0 = (travel.L2e0, travel.start)
+    c1 = (travel.L2e0 + travel.D_B, travel.start + travel.D_P + travel.carried * travel.D_B)
     f0, f1 = frequency_at(*c0), frequency_at(*c1)
     frequencies = {(d, "start"): f0 for d in "PB"}
     frequencies.update({(d, "stop"): f1 for d in "PB"})
@@ -210,7 +232,7 @@ def rest_to_rest_motion(name, spec, travel, geometry, frequency_at=None, settle=
     table = combined_table(moves["P"], moves["B"], t_stop)
     rows = tuple((float(r["time"]), float(r["v_P"]), float(r["v_B"])) for r in table)
     parameters = dict(overrides or {})
-    parameters["L2e0"] = travel.tip0 - L1
+    parameters.update(configuration_parameters(geometry, travel.L2e0))
     parameters["xP0"] = travel.start
     motion = Motion(name, travel.V_P * _sign(travel.D_P), travel.V_B * _sign(travel.D_B), travel.start,
                     travel.dest, travel.tip0, t_stop, 0.0, settle, 0.0, parameters, rows, spec.label())

@@ -117,3 +117,14 @@ def boom_preset(name):
     if name not in BOOMS:
         raise HarnessError(f"unknown boom '{name}' (known: {', '.join(BOOMS)})")
     return dict(BOOMS[name])
+
+
+def boom_parameters(fmu, name):
+    """boom_preset(name), checked against the FMU's parameters (an FMU that models two stages
+    only has no n_stages, and a three-stage boom cannot run on it)."""
+    preset = boom_preset(name)
+    missing = [key for key in preset if key not in fmu.parameters]
+    if missing:
+        raise HarnessError(f"boom '{name}' needs the FMU parameters {', '.join(missing)}, "
+                           f"which {fmu.path} does not have")
+    return preset

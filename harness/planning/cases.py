@@ -19,7 +19,7 @@ import os
 
 from harness.io import write_text
 from harness.master.simulate import load_fmu, run_parameters
-from harness.paper.cases import CASES
+from harness.paper.cases import boom_parameters, case_set
 from harness.planning.evaluate import Evaluator
 from harness.planning.plan import assess, make_problem, naive_candidate, plan, timed_candidate
 from harness.planning.problem import Limits, case_travel
@@ -48,18 +48,26 @@ def _row(case, variant, c, feasible):
             **{key: c.metrics.get(key, float("nan")) for key in DRIVE_KEYS}}
 
 
+def quiet_folder(boom="paper"):
+    """Where `quiet` writes: quiet/ for Table 1 (which the report reads), quiet-<boom>/ for another set."""
+    return QUIET_DIR if boom == "paper" else f"{QUIET_DIR}-{boom}"
+
+
 def run_quiet_cases(fmu_path, out, workers=None, scheduler=None, budget=CASE_BUDGET, shapes=CASE_SHAPES,
-                    limits=None, progress=True):
-    """Simulate the three variants of every case; returns the rows."""
+                    limits=None, progress=True, boom="paper"):
+    """Simulate the three variants of every case of the boom's scenario set (Table 1 for
+    "paper", harness.paper.cases.CASE_SETS); returns the rows."""
     from tqdm import tqdm
     limits = limits or Limits()
     fmu = load_fmu(fmu_path)
-    parameters = run_parameters(fmu, {})
-    problems = [make_problem(c.name, fmu, case_travel(c, parameters, limits), parameters, {}, limits)
-                for c in CASES]
+    cases = case_set(boom)
+    overrides = boom_parameters(fmu, boom)
+    parameters = run_parameters(fmu, overrides)
+    problems = [make_problem(c.name, fmu, case_travel(c, parameters, limits), parameters, overrides, limits)
+                for c in cases]
     rows = []
     with Evaluator(fmu_path, workers, scheduler) as evaluator:
-        for case, problem in tqdm(list(zip(CASES, problems)), desc="quiet cases", unit="case",
+        for case, problem in tqdm(list(zip(cases, problems)), desc="quiet cases", unit="case",
                                   disable=not progress):
             naive, timed = naive_candidate(), timed_candidate(problem)
             assess(problem, evaluator, [naive, timed])
@@ -68,13 +76,13 @@ def run_quiet_cases(fmu_path, out, workers=None, scheduler=None, budget=CASE_BUD
                      _row(case, "one period", timed, not timed.violations(limits)),
                      _row(case, "planned", result.best, result.feasible)]
         runs = evaluator.runs
-    folder = os.path.join(out, QUIET_DIR)
+    folder = os.path.join(out, quiet_folder(boom))
     write_text(os.path.join(folder, QUIET_CSV), format_rows(rows))
     write_text(os.path.join(folder, QUIET_JSON),
-               json.dumps({"limits": vars(limits), "shapes": list(shapes), "budget": budget, "runs": runs},
-                          indent=2) + "\n")
+               json.dumps({"limits": vars(limits), "shapes": list(shapes), "budget": budget, "runs": runs,
+                           "boom": boom}, indent=2) + "\n")
     from harness.planning.figures import draw_cases
-    draw_cases(rows, os.path.join(folder, QUIET_FIGURE))
+    draw_cases(rows, os.path.join(folder, QUIET_FIGURE), "Table 1" if boom == "paper" else f"The {boom} cases")
     return rows
 
 

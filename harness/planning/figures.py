@@ -109,9 +109,9 @@ def _edges(values):
 VARIANT_COLOURS = {"naive": "0.6", "one period": "tab:blue", "planned": "tab:red"}
 
 
-def draw_cases(rows, path):
-    """Grouped bars per Table 1 case: time to destination, vibration during
-    the motion and after the stop, for each variant."""
+def draw_cases(rows, path, title="Table 1"):
+    """Grouped bars per case (of Table 1, or of the set `title` names): time to destination,
+    vibration during the motion and after the stop, for each variant."""
     cases = list(dict.fromkeys(r["case"] for r in rows))
     variants = list(dict.fromkeys(r["variant"] for r in rows))
     by = {(r["case"], r["variant"]): r for r in rows}
@@ -133,6 +133,6 @@ def draw_cases(rows, path):
     axes[0].legend(fontsize=8, ncol=3)
     axes[-1].set_xticks(x)
     axes[-1].set_xticklabels(cases, rotation=45, ha="right", fontsize=8)
-    axes[0].set_title("Table 1 from rest to rest: naive 0.2 s ramps, one-period ramps, planned profile",
+    axes[0].set_title(f"{title} from rest to rest: naive 0.2 s ramps, one-period ramps, planned profile",
                       fontsize=10)
     return _save(fig, path)

@@ -59,20 +59,21 @@ def limits_from_args(a):
 
 
 def build_problem(fmu, a, limits):
-    from harness.paper.cases import case_by_name
-    overrides = parse_assignments(fmu, a.set)
+    from harness.motion.geometry import tip_position
+    from harness.paper.cases import boom_parameters, case_by_name, case_set
+    overrides = {**boom_parameters(fmu, a.boom), **parse_assignments(fmu, a.set)}
     parameters = run_parameters(fmu, overrides)
     m_P_range = parse_range(a.mP_range, "--mP-range") if a.mP_range else None
     if a.case:
         if any(v is not None for v in (a.start, a.dest, a.tip0, a.tip1)):
             raise HarnessError("give a case name or a custom motion (--start --dest --tip0 --tip1), not both")
-        travel = case_travel(case_by_name(a.case), parameters, limits)
+        travel = case_travel(case_by_name(a.case, case_set(a.boom)), parameters, limits)
         name = a.case
     else:
         if a.dest is None:
             raise HarnessError("give a case name or a custom motion with at least --dest")
         start = parameters["xP0"] if a.start is None else a.start
-        tip0 = parameters["L1"] + parameters["L2e0"] if a.tip0 is None else a.tip0
+        tip0 = tip_position(parameters, parameters["L2e0"]) if a.tip0 is None else a.tip0
         tip1 = tip0 if a.tip1 is None else a.tip1
         travel = custom_travel(start, a.dest, tip0, tip1, parameters, limits)
         name = "custom"

@@ -22,7 +22,8 @@ from dataclasses import dataclass, field, replace
 import math
 
 from harness.errors import HarnessError
-from harness.master.frequency import FrequencyLookup, FrequencyMap
+from harness.master.frequency import FrequencyLookup, travel_map
+from harness.motion import stages
 from harness.motion.ramps import SHAPED, SHAPES, shaper_impulses
 from harness.motion.rest_to_rest import RampSpec, rest_to_rest_motion, uniform_spec
 from harness.planning.problem import DRIVE_LIMITS, VIBRATION_LIMITS
@@ -95,17 +96,12 @@ def make_problem(name, fmu, travel, geometry, overrides, limits, m_P_range=None)
         m_P_values = (lo, mid, hi) if hi > lo else (lo,)
         overrides["m_P"] = mid
         geometry = dict(geometry, m_P=mid)
-    L1 = geometry["L1"]
     lookup = FrequencyLookup(fmu, overrides)
-    L2e0 = travel.tip0 - L1
-    x1 = travel.start + travel.D_P + (travel.D_B if travel.telescopic else 0.0)
-    L2e1 = L2e0 + travel.D_B
-    own = (travel.start - L2e0, x1 - L2e1) if travel.telescopic else (travel.start, x1)
     try:
-        fmap = FrequencyMap(lookup, (L2e0, L2e1), own, travel.telescopic)
+        fmap = travel_map(lookup, travel)
     finally:
         lookup.close()
-    f_end = fmap(L2e0 + travel.D_B, x1)
+    f_end = fmap(travel.L2e0 + travel.D_B, travel.start + travel.D_P + travel.carried * travel.D_B)
     settle = max(MIN_SETTLE, SETTLE_PERIODS / f_end)
     return Problem(name, travel, geometry, overrides, limits, fmap, m_P_values,
                    float(geometry.get("zeta", 0.0) or 0.0), settle)
@@ -119,18 +115,23 @@ def _force_needs(problem, factor):
     """{variable: shortest ramp [s]} that the drive-force limits allow where a ramp's forces
     follow from its own accelerations alone (docs/model.md#axial-load, the base at rest:
     F_drive_P = m_P (a_P + a_B on the telescopic beam), F_drive_B = m_2 a_B + F_drive_P on
-    the telescopic beam): the start, where both drives ramp together over the same time,
+    the telescopic beam; with more stages, docs/model.md#more-stages-loads, m_P (a_P + (k - 1) a_B)
+    on stage k and sum_k (k - 1) m_k a_B): the start, where both drives ramp together over the same time,
     and each stop unless the other drive's stop may overlap it through the telescopic beam.
     The peak acceleration of a ramp is factor times its speed change over its duration.
     Elsewhere the simulated peaks hold the limits, through the merit."""
     limits, travel, g = problem.limits, problem.travel, problem.geometry
     m_P = max(problem.m_P_values or (g["m_P"],))
-    m_2 = g["rhoA2"] * g["L2"]
+    m_2 = 0.0   # the telescopic stages' mass, each weighted by its acceleration factor k - 1
+    for k in range(2, stages.n_stages(g) + 1):
+        m_2 += g[f"rhoA{k}"] * g[f"L{k}"] * (k - 1)
     s_P = math.copysign(travel.V_P, travel.D_P) if travel.D_P else 0.0
     s_B = math.copysign(travel.V_B, travel.D_B) if travel.D_B else 0.0
     tele = 1.0 if travel.telescopic else 0.0
+    carried = float(travel.carried)
+
     def force_P(a_P, a_B):
-        return m_P * (a_P + tele * a_B)
+        return m_P * (a_P + carried * a_B)
 
     def force_B(a_P, a_B):
         return m_2 * a_B + tele * force_P(a_P, a_B)

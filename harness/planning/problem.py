@@ -11,8 +11,10 @@ from dataclasses import dataclass
 import math
 
 from harness.errors import HarnessError
-from harness.motion.geometry import POSITION_SLACK, check_geometry, extension_limits, start_position
-from harness.motion.rest_to_rest import STOP_MARGIN, Travel, drive_distances
+from harness.motion.geometry import (POSITION_SLACK, check_geometry, extension_limits, extension_of_tip, joints_at,
+                                     stage_offsets, start_position, tip_position)
+from harness.motion.rest_to_rest import STOP_MARGIN, Travel, crossing_check, drive_distances
+from harness.motion.stages import stage_at
 
 
 @dataclass(frozen=True)
@@ -69,31 +71,35 @@ def custom_travel(start, dest, tip0, tip1, geometry, limits):
         if not math.isfinite(value):
             raise HarnessError(f"{label} must be a finite number, got {value}")
     check_geometry(start, dest, tip0, geometry)
-    L1 = geometry["L1"]
+    L1, d = geometry["L1"], stage_offsets(geometry)
     lo, hi = extension_limits(geometry)
-    if not (L1 + lo - POSITION_SLACK <= tip1 <= L1 + hi + POSITION_SLACK):
-        raise HarnessError(f"final tip {tip1:g} m is outside the extension range [{L1 + lo:g}, {L1 + hi:g}] m")
+    tip_lo, tip_hi = tip_position(geometry, lo), tip_position(geometry, hi)
+    if not (tip_lo - POSITION_SLACK <= tip1 <= tip_hi + POSITION_SLACK):
+        raise HarnessError(f"final tip {tip1:g} m is outside the extension range [{tip_lo:g}, {tip_hi:g}] m")
     if dest > tip1 + POSITION_SLACK:
         raise HarnessError(f"destination {dest:g} m is beyond the final tip {tip1:g} m")
-    x0 = min(start_position(start, dest, L1), tip0)
-    L2e1 = min(max(tip1 - L1, lo + STOP_MARGIN), hi - STOP_MARGIN) if tip1 != tip0 else tip0 - L1
-    D_B = L2e1 - (tip0 - L1)
-    telescopic = x0 > L1
-    if (dest > L1) != telescopic and D_B != 0:
-        raise HarnessError(f"the mass crosses the joint x = {L1:g} m while the beam moves: "
-                           f"plan a move on one beam, or keep the tip still")
-    D_P = dest - x0 - (D_B if telescopic else 0.0)
+    L2e0 = extension_of_tip(geometry, tip0)
+    X0 = joints_at(L1, d, L2e0)
+    x0 = min(start_position(start, dest, L1, X0), tip0)
+    L2e1 = (min(max(extension_of_tip(geometry, tip1), lo + STOP_MARGIN), hi - STOP_MARGIN) if tip1 != tip0
+            else L2e0)
+    D_B = L2e1 - L2e0
+    stage = stage_at(X0, x0)
+    crossing_check(x0, dest, stage, X0, joints_at(L1, d, L2e1), D_B,
+                   "plan a move on one beam, or keep the tip still")
+    D_P = dest - x0 - (stage - 1) * D_B
     if abs(D_P) < 1e-9:
         D_P = 0.0
     if D_P == 0 and D_B == 0:
         raise HarnessError("nothing to plan: the mass is at its destination and the tip does not move")
-    travel = Travel(x0, dest, tip0, D_P, D_B, 0.0, 0.0, telescopic)
+    travel = Travel(x0, dest, tip0, D_P, D_B, 0.0, 0.0, stage, L2e0)
     return _with_speeds(travel, limits)
 
 
 def _with_speeds(travel, limits):
     return Travel(travel.start, travel.dest, travel.tip0, travel.D_P, travel.D_B,
-                  limits.v_P if travel.D_P else 0.0, limits.v_B if travel.D_B else 0.0, travel.telescopic)
+                  limits.v_P if travel.D_P else 0.0, limits.v_B if travel.D_B else 0.0, travel.stage,
+                  travel.L2e0)
 
 
 def parse_range(text, label):

@@ -199,24 +199,20 @@ def _profile_motion(fmu, label, point, v_P, v_B, x0, dest, tip, parameters, sett
     spec = uniform_spec(point.get("shape", "linear"), point["start_ramp"], point["stop_ramp"], units[1], units[0])
     frequency_at = None
     if spec.needs_frequency():
-        frequency_at = frequency_map(fmu, overrides, travel, parameters["L1"], frequency_maps)
+        frequency_at = frequency_map(fmu, overrides, travel, frequency_maps)
     motion, _, _ = rest_to_rest_motion(label, spec, travel, parameters, frequency_at, settle, overrides,
                                        float(parameters.get("zeta", 0.0) or 0.0))
     return motion
 
 
-def frequency_map(fmu, overrides, travel, L1, cache):
+def frequency_map(fmu, overrides, travel, cache):
     """The f1 map of one travel and one set of parameters, made once."""
-    from harness.master.frequency import FrequencyLookup, FrequencyMap
+    from harness.master.frequency import FrequencyLookup, travel_map
     key = (tuple(sorted(overrides.items())), travel)
     if key not in cache:
         lookup = FrequencyLookup(fmu, overrides)
-        L2e0 = travel.tip0 - L1
-        L2e1 = L2e0 + travel.D_B
-        x1 = travel.start + travel.D_P + (travel.D_B if travel.telescopic else 0.0)
-        own = (travel.start - L2e0, x1 - L2e1) if travel.telescopic else (travel.start, x1)
         try:
-            cache[key] = FrequencyMap(lookup, (L2e0, L2e1), own, travel.telescopic)
+            cache[key] = travel_map(lookup, travel)
         finally:
             lookup.close()
     return cache[key]
