@@ -156,7 +156,9 @@ def motion_duration(v_P, v_B, start, dest, tip0, geometry):
             if x > joint + POSITION_SLACK and closing < 0:
                 events.append(((joint - x) / closing, f"joint{j}"))
         tip_speed = (n - 1) * vb
-        if x > X[-2] + POSITION_SLACK and v > tip_speed and x < X[-1] - POSITION_SLACK:
+        # on the last stage, or on its joint moving out onto it
+        on_last = x > X[-2] + POSITION_SLACK or (abs(x - X[-2]) <= POSITION_SLACK and v > (n - 2) * vb)
+        if on_last and v > tip_speed and x < X[-1] - POSITION_SLACK:
             events.append(((X[-1] - x) / (v - tip_speed), "tip"))
         if x > POSITION_SLACK and v < 0:
             events.append((-x / v, "root"))
