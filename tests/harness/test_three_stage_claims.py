@@ -127,3 +127,27 @@ def test_plan_names_the_case_of_the_boom_s_set(tmp_path):
     assert case_by_name("3S-MOTB-PBM-3", case_set("three-stage")).tip0 == 16.0
     with pytest.raises(HarnessError, match="unknown case 'MOTB-PBM-3'"):
         case_by_name("MOTB-PBM-3", case_set("three-stage"))
+
+
+class _StagedFmu:
+    """The parameters an FMU with n_stages offers (their defaults: the paper's two-stage boom)."""
+    path = "staged.fmu"
+    defaults = {"n_stages": 2, "L1": 10.7, "L2": 10.7, "L3": 5.0, "L4": 5.0, "rhoA1": 85.0, "rhoA2": 55.0,
+                "rhoA3": 35.0, "rhoA4": 35.0, "EI1": 3.5e7, "EI2": 2.2e7, "EI3": 1.3e7, "EI4": 1.3e7, "m_P": 400.0,
+                "L_max": 20.0, "L2e0": 6.3, "L3e0": 1.0, "L4e0": 1.0, "L2e_min": 0.5, "L3e_min": 0.5,
+                "L4e_min": 0.5, "xP0": 2.0, "n_modes": 8}
+    parameters = dict.fromkeys(defaults)
+
+
+def test_validate_s_three_stage_runs_carry_the_boom():
+    from harness.paper.validate import THREE_STAGE_COMPARED, takes_stages, three_stage_motions
+    fmu = _StagedFmu()
+    assert takes_stages(fmu)
+    motions = three_stage_motions(fmu, 0.2, 1.0, THREE_STAGE_COMPARED)
+    assert [m.name for m in motions] == [c.name for c in THREE_STAGE_CASES if c.name in THREE_STAGE_COMPARED]
+    assert len(motions) == 4 and len(three_stage_motions(fmu, 0.2, 3.0)) == 14
+    for m in motions:
+        p = m.parameters
+        assert (p["n_stages"], p["L1"], p["L3"], p["rhoA3"], p["EI3"]) == (3, 7.5, 6.9, 35.0, 1.3e7)
+        assert p["L3e0"] == pytest.approx(p["L2e0"] - 0.5, abs=1e-12)
+        assert m.settle == 1.0
