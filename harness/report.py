@@ -247,9 +247,10 @@ THREE_STAGE_TITLE = "## Three stages: do the paper's claims carry over?"
 
 def _boom_text(name):
     b = BOOMS[name]
+    d = b["L3e0"] - b["L2e0"]
     return (f"L = {b['L1']:g} / {b['L2']:g} / {b['L3']:g} m, rhoA = {b['rhoA1']:g} / {b['rhoA2']:g} / "
-            f"{b['rhoA3']:g} kg/m, EI = {b['EI1']:.3g} / {b['EI2']:.3g} / {b['EI3']:.3g} N m2, "
-            f"m_P = {b['m_P']:g} kg, L3e = L2e {b['L3e0'] - b['L2e0']:+g} m")
+            f"{b['rhoA3']:g} kg/m, EI = {b['EI1'] / 1e6:g} / {b['EI2'] / 1e6:g} / {b['EI3'] / 1e6:g} MN m2, "
+            f"m_P = {b['m_P']:g} kg, L3e = L2e {'-' if d < 0 else '+'} {abs(d):g} m")
 
 
 def _three_stage_section(validation):
