@@ -41,6 +41,10 @@ shrinks (FMU at communication step = dt against a reference at a finer dt).
 The paper's claims are judged on the FMU's Table 1 runs under formulation 1
 (consistent), formulation 2 (as printed) and formulation 1 with the drives
 starting from rest.
+
+With an FMU that takes n_stages, the three-stage set (the paper's 14 strategies
+on the three-stage boom, docs/harness.md#three-stage-cases) runs too: all 14
+through the FMU for the claims, four of them against the reference as well.
 """
 
 import dataclasses
