@@ -44,7 +44,7 @@ starting from rest.
 
 With an FMU that takes n_stages, the three-stage set (the paper's 14 strategies
 on the three-stage boom, docs/harness.md#three-stage-cases) runs too: all 14
-through the FMU for the claims, four of them against the reference as well.
+through the FMU for the claims, three of them against the reference as well.
 """
 
 import dataclasses
@@ -153,12 +153,14 @@ CONVERGENCE_DT_MODES = 12
 # The three-stage set (harness.paper.cases.THREE_STAGE_CASES, docs/model.md#more-stages) on the
 # boom BOOMS["three-stage"]: all 14 through the FMU for the claims (group "three-stage-table", not
 # compared), and THREE_STAGE_COMPARED against the reference (group "three-stage") over a shorter
-# settle, to the same TOLERANCE, LOAD_TOLERANCE and AXIAL_TOLERANCE as Table 1. The compared four
-# are chosen for what is new with a third stage: the mass on the constant beam while both stages
-# extend (the tip moves at 2 v_B), and on stage 3 (ground speed v_P + 2 v_B) with both drives
-# forward, both backward, and riding out with the extension from the joint X_2 (v_P = 0).
+# settle, to the same TOLERANCE, LOAD_TOLERANCE and AXIAL_TOLERANCE as Table 1. The compared three
+# are chosen for what is new with a third stage, the mass on stage 3 (ground speed v_P + 2 v_B)
+# while both stages move: both drives forward, both backward, and riding out with the extension
+# from the joint X_2 (v_P = 0). The reference's runs are most of what the set adds to validate's
+# time; 3S-MOCB-PFM-2 (the mass on the constant beam, both stages extending) agreed to 0.005 mm
+# on u_tip when the set was made and costs as much as two of these, so it is not repeated.
 THREE_STAGE_BOOM = "three-stage"
-THREE_STAGE_COMPARED = ("3S-MOCB-PFM-2", "3S-MOTB-PFM-2", "3S-MOTB-PBM-3", "3S-MOTB-PFM-4")
+THREE_STAGE_COMPARED = ("3S-MOTB-PFM-2", "3S-MOTB-PBM-3", "3S-MOTB-PFM-4")
 THREE_STAGE_SETTLE = 1.0  # s, of the compared runs (the claims' runs keep the validation's settle)
 
 GROUPS = ("table", "extra", "printed", "base", "three-stage", "startup")  # the last diagnoses the others

@@ -145,7 +145,7 @@ def test_validate_s_three_stage_runs_carry_the_boom():
     assert takes_stages(fmu)
     motions = three_stage_motions(fmu, 0.2, 1.0, THREE_STAGE_COMPARED)
     assert [m.name for m in motions] == [c.name for c in THREE_STAGE_CASES if c.name in THREE_STAGE_COMPARED]
-    assert len(motions) == 4 and len(three_stage_motions(fmu, 0.2, 3.0)) == 14
+    assert len(motions) == 3 and len(three_stage_motions(fmu, 0.2, 3.0)) == 14
     for m in motions:
         p = m.parameters
         assert (p["n_stages"], p["L1"], p["L3"], p["rhoA3"], p["EI3"]) == (3, 7.5, 6.9, 35.0, 1.3e7)
