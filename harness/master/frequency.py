@@ -11,7 +11,7 @@ import contextlib
 
 from harness.errors import HarnessError
 from harness.master.profile_master import instantiate, release
-from harness.motion.geometry import configuration_parameters
+from harness.motion.geometry import configuration_parameters, tip_position
 
 # Configurations closer than this share a look-up: f1 changes by less than
 # 1e-5 Hz per 0.1 mm of the mass or the beam.
@@ -55,7 +55,9 @@ class FrequencyLookup:
         values = dict(self.overrides)
         # the configuration L2e of the synchronous path: with more stages every L_ke0 follows
         values.update(configuration_parameters(self.parameters, L2e))
-        values["xP0"] = x_P
+        # a mass at the tip stays on it: the 0.1 mm grid's rounding (and the sum of the exposed
+        # lengths, with more stages) can put it a last bit beyond, which the FMU refuses
+        values["xP0"] = min(x_P, tip_position(self.parameters, L2e))
         session.set(**values)  # parameters: before initialization
         session.enter_initialization(start=0.0)
         session.exit_initialization()

@@ -80,6 +80,13 @@ def build_problem(fmu, a, limits):
     return make_problem(name, fmu, travel, parameters, overrides, limits, m_P_range)
 
 
+def final_tip(problem):
+    """The tip at the end of the travel: L1 + L2e, the last stage's tip X_N with more stages
+    (it moves (N - 1) times as far as L2e)."""
+    from harness.motion.geometry import tip_position
+    return tip_position(problem.geometry, problem.travel.L2e0 + problem.travel.D_B)
+
+
 def _series(fmu, candidate):
     return simulate_motion(fmu, candidate.motion)
 
@@ -91,7 +98,7 @@ def _summary(problem, result, naive, timed, curves):
                 "limited_values": c.values, "figures_of_merit": c.metrics}
     best = result.best
     out = {"request": {"name": problem.name, "start": problem.travel.start, "dest": problem.travel.dest,
-                       "tip0": problem.travel.tip0, "tip1": problem.travel.tip0 + problem.travel.D_B,
+                       "tip0": problem.travel.tip0, "tip1": final_tip(problem),
                        "D_P": problem.travel.D_P, "D_B": problem.travel.D_B,
                        "limits": vars(problem.limits), "m_P_values": list(problem.m_P_values),
                        "overrides": problem.overrides, "settle": problem.settle},
@@ -154,7 +161,7 @@ def plan_command(a):
                   (f"planned ({best.spec.shape})", best.motion, _series(fmu, best)),
                   ("one-period linear ramps", timed.motion, _series(fmu, timed))]
     title = (f"{problem.name}: x_P {problem.travel.start:g} -> {problem.travel.dest:g} m, tip "
-             f"{problem.travel.tip0:g} -> {problem.travel.tip0 + problem.travel.D_B:g} m\nplanned: "
+             f"{problem.travel.tip0:g} -> {final_tip(problem):g} m\nplanned: "
              f"{best.spec.label()}, {best.time:.3f} s")
     paths.append(draw_comparison(runs_drawn, os.path.join(a.out, FIGURE), title))
     paths.append(draw_drive_forces(runs_drawn, os.path.join(a.out, FORCES_FIGURE), title))

@@ -76,3 +76,11 @@ def test_the_f1_map_runs_on_the_mass_s_place_on_stage_3():
 def test_the_two_stage_map_keeps_its_keyword():
     fmap = FrequencyMap(lambda a, x: 2.0, (1.0, 2.0), (0.0, 1.0), telescopic=True)
     assert fmap.carried == 1 and fmap(1.5, 2.0) == pytest.approx(2.0)
+
+
+def test_plan_reports_the_last_stage_s_tip():
+    from types import SimpleNamespace
+    from harness.planning.job import final_tip
+    # 3S-MOTB-PBM-3: 0.6 s retracting at 0.5 m/s per stage, the tip X_3 moves twice that: 16 -> 15.4 m
+    travel = drive_distances(-1.5, -0.5, 16.0, 14.5, 16.0, BOOM)
+    assert final_tip(SimpleNamespace(geometry=BOOM, travel=travel)) == pytest.approx(15.4, abs=1e-12)
