@@ -3,7 +3,8 @@
 import os
 
 from harness.motion.geometry import JOINT_OFFSET
-from harness.paper.cases import BOOMS, CASES, THREE_STAGE_CASES
+from harness.paper.cases import BOOMS, CASES, THREE_STAGE_CASES, cases_of_figure
+from harness.paper.claims import VIBRATION
 from harness.paper.figures import FIGURES, U_DYN_FIGURE, figure_filename
 from harness.planning.report import quiet_section
 from harness.sweep.report import sweep_section
@@ -274,9 +275,18 @@ def _three_stage_section(validation):
                      [[c.number, c.statement, _verdict(c), _verdict(t)] for c, t in zip(two, three)]), "",
               "### The numbers, three stages", ""]
     lines += [f"{c.number}. {_verdict(c)}: {c.evidence}" for c in three]
+    lines += ["", "How firm the vibration verdicts are: the strongest case's peak-to-peak u_dyn in the motion "
+              "over the next strongest's, and the next weakest's over the weakest's, per figure: "
+              + "; ".join(_margins(validation.three_stage_metrics, f) for f in (3, 4, 5, 6)) + "."]
     lines += ["", "### Figures of merit, three stages", "",
               _metrics_table(validation.three_stage_metrics, THREE_STAGE_CASES), ""]
     return lines
+
+
+def _margins(metrics, figure):
+    values = sorted(metrics[c.name][VIBRATION] for c in cases_of_figure(figure, THREE_STAGE_CASES))
+    return (f"Fig. {figure} strategies {(values[-1] - values[-2]) * 1e3:.2f} mm and "
+            f"{(values[1] - values[0]) * 1e3:.2f} mm")
 
 
 def _three_stage_validation(validation):
@@ -285,7 +295,7 @@ def _three_stage_validation(validation):
         return []
     staged = ", ".join(f"{c.name} {c.max_dL3e:.1e} m / {c.stage_mismatches}" for c in compared)
     return [f"### Three stages, {THREE_STAGE_BOOM} boom (settle {THREE_STAGE_SETTLE:g} s)", "",
-            f"{len(compared)} of the three-stage cases (see the three-stage claims section) against the reference, "
+            f"{', '.join(c.name for c in compared)} (see the three-stage claims section) against the reference, "
             "which solves N stages on a mesh whose every exposed part stretches with its own L_ke, to the "
             "same tolerances as Table 1.", "",
             _comparison_table(compared), "",
