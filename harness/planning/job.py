@@ -59,24 +59,32 @@ def limits_from_args(a):
 
 
 def build_problem(fmu, a, limits):
-    from harness.paper.cases import case_by_name
-    overrides = parse_assignments(fmu, a.set)
+    from harness.motion.geometry import tip_position
+    from harness.paper.cases import boom_parameters, case_by_name, case_set
+    overrides = {**boom_parameters(fmu, a.boom), **parse_assignments(fmu, a.set)}
     parameters = run_parameters(fmu, overrides)
     m_P_range = parse_range(a.mP_range, "--mP-range") if a.mP_range else None
     if a.case:
         if any(v is not None for v in (a.start, a.dest, a.tip0, a.tip1)):
             raise HarnessError("give a case name or a custom motion (--start --dest --tip0 --tip1), not both")
-        travel = case_travel(case_by_name(a.case), parameters, limits)
+        travel = case_travel(case_by_name(a.case, case_set(a.boom)), parameters, limits)
         name = a.case
     else:
         if a.dest is None:
             raise HarnessError("give a case name or a custom motion with at least --dest")
         start = parameters["xP0"] if a.start is None else a.start
-        tip0 = parameters["L1"] + parameters["L2e0"] if a.tip0 is None else a.tip0
+        tip0 = tip_position(parameters, parameters["L2e0"]) if a.tip0 is None else a.tip0
         tip1 = tip0 if a.tip1 is None else a.tip1
         travel = custom_travel(start, a.dest, tip0, tip1, parameters, limits)
         name = "custom"
     return make_problem(name, fmu, travel, parameters, overrides, limits, m_P_range)
+
+
+def final_tip(problem):
+    """The tip at the end of the travel: L1 + L2e, the last stage's tip X_N with more stages
+    (it moves (N - 1) times as far as L2e)."""
+    from harness.motion.geometry import tip_position
+    return tip_position(problem.geometry, problem.travel.L2e0 + problem.travel.D_B)
 
 
 def _series(fmu, candidate):
@@ -90,7 +98,7 @@ def _summary(problem, result, naive, timed, curves):
                 "limited_values": c.values, "figures_of_merit": c.metrics}
     best = result.best
     out = {"request": {"name": problem.name, "start": problem.travel.start, "dest": problem.travel.dest,
-                       "tip0": problem.travel.tip0, "tip1": problem.travel.tip0 + problem.travel.D_B,
+                       "tip0": problem.travel.tip0, "tip1": final_tip(problem),
                        "D_P": problem.travel.D_P, "D_B": problem.travel.D_B,
                        "limits": vars(problem.limits), "m_P_values": list(problem.m_P_values),
                        "overrides": problem.overrides, "settle": problem.settle},
@@ -153,7 +161,7 @@ def plan_command(a):
                   (f"planned ({best.spec.shape})", best.motion, _series(fmu, best)),
                   ("one-period linear ramps", timed.motion, _series(fmu, timed))]
     title = (f"{problem.name}: x_P {problem.travel.start:g} -> {problem.travel.dest:g} m, tip "
-             f"{problem.travel.tip0:g} -> {problem.travel.tip0 + problem.travel.D_B:g} m\nplanned: "
+             f"{problem.travel.tip0:g} -> {final_tip(problem):g} m\nplanned: "
              f"{best.spec.label()}, {best.time:.3f} s")
     paths.append(draw_comparison(runs_drawn, os.path.join(a.out, FIGURE), title))
     paths.append(draw_drive_forces(runs_drawn, os.path.join(a.out, FORCES_FIGURE), title))
