@@ -11,7 +11,7 @@ import pytest
 
 from harness.master.session import FmuSession
 from harness.paper.cases import boom_preset
-from harness.paper.validate import LOAD_TOLERANCE, TOLERANCE, band_average
+from harness.paper.validate import AXIAL_TOLERANCE, LOAD_TOLERANCE, TOLERANCE, band_average
 from harness.reference import solver as R
 
 THREE = boom_preset("three-stage")
@@ -200,7 +200,8 @@ def test_out_and_back_follows_the_reference(out_and_back):
     clear = np.min(np.abs(fmu["x_P"] - joints), axis=0) > 1e-3
     assert clear.sum() >= len(clear) - len(CROSSINGS)
     assert np.array_equal(fmu["stage_P"][clear], ref["stage_P"][clear])
-    assert np.max(np.abs(fmu["N_root"] - ref["N_root"])) <= 1e-6 * M_P * 9.81
+    # the same rigid balances of the same discrete kinematics (validate's axial tolerance)
+    assert np.max(np.abs(fmu["N_root"] - ref["N_root"])) <= AXIAL_TOLERANCE
 
 
 # ------------------------------------------------------------ the locked stages' end stops
