@@ -57,22 +57,9 @@ FIGURE_TITLES = {
 # ground speed is v_P + 2 v_B. tip0 is the tip X_3 = L1 + L2e + L3e with L3e = L2e - 0.5; positions
 # are ground positions. On stage 3 the travel is 1.5 m, not the paper's 3 m: the exposed stage 3 is
 # too short for the slow cases (docs/harness.md#three-stage-cases gives the limits each case keeps to).
-THREE_STAGE_CASES = (
-    Case("3S-MOCB-PFM-1", 3, 1.5, 0.0, 5.0, 2.0, 16.0),
-    Case("3S-MOCB-PFM-2", 3, 1.5, 0.5, 5.0, 2.0, 16.0),
-    Case("3S-MOCB-PFM-3", 3, 1.5, -0.5, 5.0, 2.0, 16.0),
-    Case("3S-MOCB-PBM-1", 4, -1.5, 0.0, 4.0, 7.0, 16.0),
-    Case("3S-MOCB-PBM-2", 4, -1.5, 0.5, 4.0, 7.0, 16.0),
-    Case("3S-MOCB-PBM-3", 4, -1.5, -0.5, 4.0, 7.0, 16.0),
-    Case("3S-MOTB-PFM-1", 5, 1.5, 0.0, 14.5, 13.0, 18.0),
-    Case("3S-MOTB-PFM-2", 5, 1.5, 0.5, 14.5, 13.0, 18.0),
-    Case("3S-MOTB-PFM-3", 5, 1.5, -0.5, 14.5, 13.0, 18.0),
-    Case("3S-MOTB-PFM-4", 5, 0.0, 0.5, 14.5, 13.0, 18.0),
-    Case("3S-MOTB-PBM-1", 6, -1.5, 0.0, 14.5, 16.0, 16.0),
-    Case("3S-MOTB-PBM-2", 6, -1.5, 0.5, 14.5, 16.0, 16.0),
-    Case("3S-MOTB-PBM-3", 6, -1.5, -0.5, 14.5, 16.0, 16.0),
-    Case("3S-MOTB-PBM-4", 6, 0.0, -0.5, 14.5, 16.0, 16.0),
-)
+# Where each figure's strategies run on the three-stage boom: (z_a, z_P0, tip0).
+THREE_STAGE_PLACES = {3: (5.0, 2.0, 16.0), 4: (4.0, 7.0, 16.0), 5: (14.5, 13.0, 18.0), 6: (14.5, 16.0, 16.0)}
+THREE_STAGE_CASES = tuple(Case("3S-" + c.name, c.figure, c.v_P, c.v_B, *THREE_STAGE_PLACES[c.figure]) for c in CASES)
 
 # Each scenario set: the boom it runs on (a BOOMS name) and its cases.
 CASE_SETS = {"paper": CASES, "three-stage": THREE_STAGE_CASES}

@@ -185,6 +185,11 @@ double stage_joint_mass(const BeamSegments& b, int k, double L2e) {
     return joint_mass(X, X - hidden, segment_rhoA(b, k - 1));
 }
 
+double hidden_start(const BeamSegments& b, double L2, int k, double L2e) {
+    const double whole = k == 2 ? L2 : (k == 3 ? b.L_more[0] : b.L_more[1]);
+    return segment_start(b, k - 1, L2e) - whole + segment_length(b, k - 1, L2e);
+}
+
 namespace {
 
 // U^(m) at a fixed x (the jet carries U_L, U_LL there).
@@ -297,9 +302,7 @@ void zero_loads(int n, double L2e, LoadTerms& t) {
 void add_hidden_loads(const BeamSegments& b, double L2, const BasisAtLength& basis, LoadTerms& t) {
     const double L = basis.L2e, wmax = basis.modes.back().omega.v;
     for (int k = 2; k <= b.stages; ++k) {
-        const double X = segment_start(b, k - 1, L);  // X_(k-1)
-        const double whole = k == 2 ? L2 : (k == 3 ? b.L_more[0] : b.L_more[1]);
-        const double a = X - whole + segment_length(b, k - 1, L);  // a_k
+        const double a = hidden_start(b, L2, k, L);
         for (int seg = 0; seg + 1 < k; ++seg) {
             const double x0 = segment_start(b, seg, L), x1 = segment_start(b, seg + 1, L);
             const double lo = std::max(a, x0);
@@ -389,15 +392,11 @@ LengthTerms length_terms(const BeamSegments& b, double L2, const BasisAtLength& 
 std::vector<double> hidden_start_crossings(const BeamSegments& b, double L2, double lo, double hi) {
     // a_k and X_j are linear in L2e (synchronous telescoping), with slopes
     // k - 1 and j - 1: each pair meets once.
-    auto hidden_start = [&](int k, double L) {
-        const double whole = k == 2 ? L2 : (k == 3 ? b.L_more[0] : b.L_more[1]);
-        return segment_start(b, k - 1, L) - whole + segment_length(b, k - 1, L);
-    };
     std::vector<double> out;
     for (int k = 3; k <= b.stages; ++k)
         for (int j = 1; j + 1 < k; ++j) {
-            const double a0 = hidden_start(k, 0.0), X0 = segment_start(b, j, 0.0);
-            const double slope = (hidden_start(k, 1.0) - a0) - (segment_start(b, j, 1.0) - X0);
+            const double a0 = hidden_start(b, L2, k, 0.0), X0 = segment_start(b, j, 0.0);
+            const double slope = (hidden_start(b, L2, k, 1.0) - a0) - (segment_start(b, j, 1.0) - X0);
             const double L = (X0 - a0) / slope;
             if (L > lo && L < hi) out.push_back(L);
         }

@@ -72,6 +72,8 @@ double overlap_mass(double L1, double L2, double rhoA2, double L2e);
 double joint_mass(double X, double a, double rhoA);
 // m_e,k of stage k = 3 or 4 at L2e, lumped at its joint X_(k-1).
 double stage_joint_mass(const BeamSegments& b, int k, double L2e);
+// a_k = X_(k-1) - L_k + L_ke, where stage k >= 2 starts (L2 is stage 2's length).
+double hidden_start(const BeamSegments& b, double L2, int k, double L2e);
 
 struct LengthTerms {
     double L2e = 0.0;
