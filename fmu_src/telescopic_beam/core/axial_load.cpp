@@ -3,25 +3,26 @@
 
 #include <cmath>
 
-#include "rigid_stages.h"
-
 namespace tb TB_HIDDEN {
 
 AxialBodies::AxialBodies(const Parameters& p) : L1(p.L1), g(p.g), m_P(p.m_P) {
     m_boom = p.rhoA1 * p.L1;
     S1 = p.rhoA1 * p.L1 * p.L1 / 2.0;
-    // Stage k's exposed length is L2e + offset.
-    for_each_stage(p, 0.0, [&](const StageSpan& s) {
+    J1 = p.rhoA1 * p.L1 * p.L1 * p.L1 / 3.0;
+    // Stage k's exposed length is L2e + offset: L_ke - L2e stays L_ke0 - L2e0
+    // (docs/model.md#more-stages-kinematics), as beam_segments() has it.
+    for (int k = 2; k <= p.n_stages; ++k) {
         const int i = count++;
-        rhoA[i] = s.rhoA;
-        L[i] = s.L;
-        half_L[i] = s.L / 2.0;
-        mass[i] = s.mass();
-        speed[i] = s.speed;
-        offset[i] = s.k == 2 ? 0.0 : upper_stage(p, s.k).Le0 - p.L2e0;  // as for_each_stage
-        m_boom += s.mass();
-        momentum_rate += s.mass() * s.speed;
-    });
+        const UpperStage& u = k == 3 ? p.upper[0] : p.upper[1];  // stages 3 and 4
+        rhoA[i] = k == 2 ? p.rhoA2 : u.rhoA;
+        L[i] = k == 2 ? p.L2 : u.L;
+        offset[i] = k == 2 ? 0.0 : u.Le0 - p.L2e0;
+        half_L[i] = L[i] / 2.0;
+        mass[i] = rhoA[i] * L[i];
+        speed[i] = k - 1.0;
+        m_boom += mass[i];
+        momentum_rate += mass[i] * speed[i];
+    }
     m_boom += p.m_P;
 }
 
@@ -57,6 +58,26 @@ AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMoti
     return axial_loads(AxialBodies(p), m, b);
 }
 
-double first_moment(const Parameters& p, double L2e, double x_P) { return rigid_inertia(p, L2e, x_P).S_root; }
+RigidInertia rigid_inertia(const AxialBodies& bodies, double L2e, double x_P) {
+    RigidInertia r;
+    r.m_boom = bodies.m_boom;
+    r.S_root = bodies.S1;
+    r.J_root = bodies.J1;
+    r.momentum = bodies.momentum_rate;
+    double X = bodies.L1;  // the joint X_(k-1)
+    for (int i = 0; i < bodies.count; ++i) {
+        const double Le = L2e + bodies.offset[i];
+        const double a = X - bodies.L[i] + Le, e = X + Le;  // the stage spans [a_k, X_k]
+        r.S_root += bodies.mass[i] * (e - bodies.half_L[i]);  // at its centre, as axial_loads has it
+        r.J_root += bodies.rhoA[i] * (e * e * e - a * a * a) / 3.0;
+        r.momentum_moment += bodies.rhoA[i] * (e * e - a * a) / 2.0 * bodies.speed[i];
+        X = e;
+    }
+    r.S_root += bodies.m_P * x_P;
+    r.J_root += bodies.m_P * x_P * x_P;
+    return r;
+}
+
+double first_moment(const Parameters& p, double L2e, double x_P) { return rigid_inertia(AxialBodies(p), L2e, x_P).S_root; }
 
 }  // namespace tb

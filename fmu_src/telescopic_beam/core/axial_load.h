@@ -30,7 +30,7 @@ struct AxialLoads {
 struct AxialBodies {
     double L1 = 0.0, g = 0.0, m_P = 0.0;
     double m_boom = 0.0;         // the whole boom with the mass
-    double S1 = 0.0;             // the constant beam's first moment
+    double S1 = 0.0, J1 = 0.0;   // the constant beam's first and second moments about the root
     double momentum_rate = 0.0;  // sum over the telescopic stages of m_k (k - 1)
     int count = 0;               // telescopic stages, n_stages - 1
     std::array<double, kMaxStages - 1> rhoA{}, L{}, half_L{}, mass{}, speed{}, offset{};
@@ -43,6 +43,17 @@ struct AxialBodies {
 // walk over the stages as their centres.
 AxialLoads axial_loads(const AxialBodies& bodies, const AxialMotion& m, const BaseMotion& b);
 AxialLoads axial_loads(const Parameters& p, const AxialMotion& m, const BaseMotion& b);
+
+// The rigid boom's mass and its moments about the root at (L2e, x_P), over
+// the real distribution with the mass (docs/model.md#base-coupling,
+// #more-stages-loads: every stage over its whole [a_k, X_k]), and the axial
+// momentum of the stages' material per unit v_B with its moment.
+struct RigidInertia {
+    double m_boom = 0.0, S_root = 0.0, J_root = 0.0;
+    double momentum = 0.0;         // sum_k rhoA_k L_k (k - 1)
+    double momentum_moment = 0.0;  // sum_k rhoA_k (k - 1) (X_k^2 - a_k^2) / 2
+};
+RigidInertia rigid_inertia(const AxialBodies& bodies, double L2e, double x_P);
 
 // The first moment of the boom's mass about the root at (L2e, x_P)
 // (docs/model.md#base-coupling: S_root, the hidden parts included): each

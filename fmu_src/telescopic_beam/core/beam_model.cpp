@@ -12,7 +12,6 @@
 #include "kinematics.h"
 #include "modal_matrices.h"
 #include "newmark.h"
-#include "rigid_stages.h"
 
 namespace tb TB_HIDDEN {
 namespace {
@@ -35,7 +34,7 @@ struct BeamModel::Impl : IntegratorState {
     BeamSegments seg;
     DriveLimits lim;
     LoadCase load;
-    AxialBodies bodies;  // the rigid stages, for the axial balances of every internal step
+    AxialBodies bodies;  // the rigid stages: the axial balances of every internal step, the rigid inertia
     BasisSource source;
 
     ModalSystem sys;
@@ -213,7 +212,7 @@ struct BeamModel::Impl : IntegratorState {
     void loads_on_base(Outputs& o) {
         const double xP = drive.x_P, mP = p.m_P;
         const double vB = drive.v_B, v = drive.v, aB = a_B;
-        const RigidInertia r = rigid_inertia(p, drive.L2e, xP);
+        const RigidInertia r = rigid_inertia(bodies, drive.L2e, xP);
         o.m_boom = r.m_boom;
         o.S_root = r.S_root;
         o.J_root = r.J_root;
