@@ -68,6 +68,12 @@ function(tb_add_fmu)
     target_precompile_headers(${ARG_NAME}_core PRIVATE "${_src}/${ARG_PRECOMPILE}")
   endif()
   tb_strict(${ARG_NAME}_core)
+  # No core reads errno. With it, GCC guards every sqrt by a branch to the C
+  # library's (to set errno on a negative argument), and a loop with a branch
+  # stays off the vector registers (the point terms over the modes,
+  # step_terms.cpp). The results are the same bits either way; the builds of
+  # sources/ by an importer, without the flag, compute the same numbers.
+  target_compile_options(${ARG_NAME}_core PRIVATE -fno-math-errno)
   set(${ARG_NAME}_GENERATED_DIR "${_bin}/generated" PARENT_SCOPE)
 
   _tb_fmu_binary(2 ${ARG_NAME} ${ARG_NAME} "${_src}" "${_bin}" "${_bin}/generated" ${ARG_NAME}_value_refs)

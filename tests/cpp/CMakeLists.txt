@@ -18,7 +18,8 @@ add_executable(core_tests
   test_axial_load.cpp
   test_table_sharing.cpp
   test_step_terms.cpp
-  test_more_stages.cpp)
+  test_more_stages.cpp
+  test_vector_math.cpp)
 target_link_libraries(core_tests PRIVATE TelescopicBeam_core GTest::gtest_main Threads::Threads)
 tb_strict(core_tests)
 # GoogleTest and Eigen parsed once for the 15 files, not in each.

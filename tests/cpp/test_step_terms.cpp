@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "length_table.h"
 #include "modal_matrices.h"
@@ -35,21 +36,33 @@ TEST_P(StepTermsTest, StepRowsAreTheFieldsCombined) {
         table.evaluate(L, basis, terms);
         StepTerms from_fields, from_grid;
         step_terms_of(basis, terms, f, from_fields);
-        table.evaluate_step(L, false, true, from_grid);
+        table.evaluate_step(L, all_segment_parts(kPaper.stages) | kTipPart, from_grid);
         for (const auto& [a, b] : {std::pair{&from_grid.A, &from_fields.A}, std::pair{&from_grid.K2, &from_fields.K2}})
             EXPECT_LT(relative(*a, *b), kRounding) << "L2e " << L;
         EXPECT_LT(relative(from_grid.C_matrix(), from_fields.C_matrix()), kRounding);
         for (const auto& [a, b] : {std::pair{&from_grid.UJ, &from_fields.UJ}, std::pair{&from_grid.UJ_LL, &from_fields.UJ_LL},
                                    std::pair{&from_grid.fb, &from_fields.fb}, std::pair{&from_grid.Ut_L, &from_fields.Ut_L}})
             EXPECT_LT(relative(*a, *b), kRounding) << "L2e " << L;
-        for (double x : {0.0, 4.0, kPaper.L1, kPaper.L1 + 0.3 * L, kPaper.L1 + L}) {
-            const PointTerms old_terms = point_terms(kPaper, basis, x);
-            PointTerms new_terms;
-            point_terms(kPaper, from_grid, x, new_terms);
-            for (const auto& [a, b] : {std::pair{&new_terms.U, &old_terms.U}, std::pair{&new_terms.U_L, &old_terms.U_L},
-                                       std::pair{&new_terms.U_LL, &old_terms.U_LL}, std::pair{&new_terms.Ux, &old_terms.Ux},
-                                       std::pair{&new_terms.Ux_L, &old_terms.Ux_L}, std::pair{&new_terms.Uxx, &old_terms.Uxx}})
-                EXPECT_LT(relative(*a, *b), kRounding) << "L2e " << L << " x " << x;
+        // Each of the six relative to its largest entry along the beam: at the
+        // free tip U'' is zero up to the rounding of terms the size of those at
+        // the root, which either evaluation rounds its own way.
+        const std::vector<double> xs = {0.0, 4.0, kPaper.L1, kPaper.L1 + 0.3 * L, kPaper.L1 + L};
+        std::vector<PointTerms> old_terms, new_terms(xs.size());
+        double scale[6] = {};
+        for (std::size_t k = 0; k < xs.size(); ++k) {
+            old_terms.push_back(point_terms(kPaper, basis, xs[k]));
+            point_terms(kPaper, from_grid, xs[k], new_terms[k]);
+            const PointTerms& o = old_terms.back();
+            int j = 0;
+            for (const Vec* v : {&o.U, &o.U_L, &o.U_LL, &o.Ux, &o.Ux_L, &o.Uxx})
+                scale[j] = std::max(scale[j], v->cwiseAbs().maxCoeff()), ++j;
+        }
+        for (std::size_t k = 0; k < xs.size(); ++k) {
+            const PointTerms &o = old_terms[k], &n = new_terms[k];
+            int j = 0;
+            for (const auto& [a, b] : {std::pair{&n.U, &o.U}, std::pair{&n.U_L, &o.U_L}, std::pair{&n.U_LL, &o.U_LL},
+                                       std::pair{&n.Ux, &o.Ux}, std::pair{&n.Ux_L, &o.Ux_L}, std::pair{&n.Uxx, &o.Uxx}})
+                EXPECT_LT((*a - *b).cwiseAbs().maxCoeff() / scale[j++], kRounding) << "L2e " << L << " x " << xs[k];
         }
     }
 }
@@ -64,7 +77,7 @@ TEST_P(StepTermsTest, NewmarkSystemIsTheAssembledOne) {
     const double h = 5e-4;
     for (double L : {1.2, 6.3}) {
         StepTerms t;
-        table.evaluate_step(L, false, true, t);
+        table.evaluate_step(L, all_segment_parts(kPaper.stages) | kTipPart, t);
         for (double x : {3.0, kPaper.L1 + 0.5 * L}) {
             PointTerms p;
             point_terms(kPaper, t, x, p);
@@ -84,6 +97,37 @@ TEST_P(StepTermsTest, NewmarkSystemIsTheAssembledOne) {
             EXPECT_LT(relative(A, A_assembled), kRounding) << "L2e " << L << " x " << x;
             EXPECT_LT(relative(rhs, rhs_assembled), kRounding) << "L2e " << L << " x " << x;
         }
+    }
+}
+
+// A step reads the jets of the mass's segment alone and the outputs add the
+// tip's values at the same L2e: the parts filled one after the other are the
+// bits of one lookup of all, and a lookup at another L2e forgets them.
+TEST_P(StepTermsTest, PartsFilledLaterAreTheBitsOfOneLookup) {
+    const LengthTable table(kPaper, 10.7, 8, 0.5, 9.3, GetParam());
+    ASSERT_TRUE(table.has_step_grid());
+    const unsigned all = all_segment_parts(kPaper.stages) | kTipPart;
+    StepTerms parts;
+    for (double L : {0.77, 6.3, 9.3}) {
+        StepTerms whole;
+        table.evaluate_step(L, all, whole);
+        table.evaluate_step(L, segment_part(1), parts);
+        EXPECT_EQ(parts.parts, segment_part(1)) << "L2e " << L;
+        table.evaluate_step(L, kTipPart, parts);
+        table.evaluate_step(L, segment_part(0), parts);
+        EXPECT_EQ(parts.parts, all) << "L2e " << L;
+        for (const auto& [a, b] : {std::pair{&parts.Ut, &whole.Ut}, std::pair{&parts.Ut_L, &whole.Ut_L},
+                                   std::pair{&parts.Ut_LL, &whole.Ut_LL}, std::pair{&parts.omega, &whole.omega},
+                                   std::pair{&parts.UJ, &whole.UJ}, std::pair{&parts.fb, &whole.fb}})
+            EXPECT_TRUE(*a == *b) << "L2e " << L;
+        EXPECT_TRUE(parts.A == whole.A && parts.K2 == whole.K2) << "L2e " << L;
+        EXPECT_TRUE(std::equal(parts.omega_jets, parts.omega_jets + 3 * 8, whole.omega_jets)) << "L2e " << L;
+        for (int seg = 0; seg < 2; ++seg)
+            EXPECT_TRUE(std::equal(parts.coef_jets[seg], parts.coef_jets[seg] + 12 * 8, whole.coef_jets[seg]))
+                << "L2e " << L << " segment " << seg;
+        table.evaluate_step(L - 0.1, segment_part(0), parts);
+        EXPECT_EQ(parts.parts, segment_part(0)) << "L2e " << L;
+        EXPECT_EQ(parts.L2e, L - 0.1);
     }
 }
 

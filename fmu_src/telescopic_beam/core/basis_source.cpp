@@ -24,11 +24,12 @@ void BasisSource::update(double L2e) {
     step_valid_ = false;  // the direct path's step terms point into terms_
 }
 
-const StepTerms& BasisSource::step_terms(double L2e, int segment, bool all_segments) {
-    const unsigned wanted = all_segments ? (1u << b_.stages) - 1u : 1u << segment;
-    if (step_valid_ && L2e == step_L2e_ && (step_.segments & wanted) == wanted) return step_;
+const StepTerms& BasisSource::step_terms(double L2e, unsigned parts) {
+    if (step_valid_ && L2e == step_L2e_ && (step_.parts & parts) == parts) return step_;
     if (table_) {
-        table_->evaluate_step(L2e, segment, all_segments, step_);
+        // At the same L2e it adds the parts missing (the outputs' tip after a step).
+        if (!step_valid_ || L2e != step_L2e_) step_.parts = 0;
+        table_->evaluate_step(L2e, parts, step_);
     } else {
         update(L2e);
         step_terms_of(basis_, terms_, formulation_, step_);

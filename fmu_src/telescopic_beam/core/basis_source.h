@@ -18,10 +18,10 @@ public:
     BasisSource(const BeamSegments& b, double L2, int n_modes, bool tabulate, double L2e_min, double L2e_max,
                 Formulation formulation = Formulation::consistent);
 
-    // What a step needs at L2e (step_terms.h), with the jets of one segment
-    // (segment_of the mass's x) filled, or of all; valid until the next call
-    // with another L2e or segment.
-    const StepTerms& step_terms(double L2e, int segment, bool all_segments = false);
+    // What a step needs at L2e (step_terms.h), with at least the parts asked
+    // for filled (segment_part of the mass's segment, kTipPart, ...); valid
+    // until the next call with another L2e or other parts.
+    const StepTerms& step_terms(double L2e, unsigned parts);
     // Basis and L2e-only terms at L2e; valid until the next call with another L2e.
     const BasisAtLength& basis(double L2e);
     const LengthTerms& terms(double L2e);

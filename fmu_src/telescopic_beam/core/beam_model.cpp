@@ -59,8 +59,11 @@ struct BeamModel::Impl : IntegratorState {
                           in.base.theta + in.dbase.theta * s};
     }
 
-    // What the step interpolates at L2e, with the jets of x's segment.
-    const StepTerms& step_terms(double L2e, double x) { return source.step_terms(L2e, segment_of(seg, x, L2e)); }
+    // What the step interpolates at L2e, with the jets of x's segment, and
+    // the tip's values for the outputs.
+    const StepTerms& step_terms(double L2e, double x, unsigned more = 0) {
+        return source.step_terms(L2e, segment_part(segment_of(seg, x, L2e)) | more);
+    }
 
     // K_bend = diag(omega^2): the modes are K_bend-orthonormal (docs/model.md#galerkin).
     // The direct path keeps the quadrature's K_bend (step_terms.h).
@@ -157,7 +160,7 @@ struct BeamModel::Impl : IntegratorState {
 
     // After assemble_at or newmark_at at the current drive state (point belongs to it).
     void update_outputs() {
-        const StepTerms& lt = step_terms(drive.L2e, drive.x_P);
+        const StepTerms& lt = step_terms(drive.L2e, drive.x_P, kTipPart);
         const PointTerms& pt = point;
         const double vB = drive.v_B;
         Outputs o;
@@ -339,7 +342,7 @@ StepReport BeamModel::advance_from(double t_from, double h, const DriveInputs& i
 void BeamModel::deflection(std::size_t n, const double x[], double u[]) {
     Impl& m = *impl_;
     const double tip = joint_position(m.lim, m.lim.stages, m.drive.L2e);
-    const StepTerms& st = m.source.step_terms(m.drive.L2e, 0, true);
+    const StepTerms& st = m.source.step_terms(m.drive.L2e, all_segment_parts(m.seg.stages));
     PointTerms pt;
     for (std::size_t i = 0; i < n; ++i) {
         if (x[i] == tip) {

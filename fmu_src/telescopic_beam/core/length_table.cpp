@@ -488,7 +488,7 @@ void hermite_rows(const Cell& c, const double* __restrict fa, const double* __re
 }
 }  // namespace
 
-void LengthTable::evaluate_step(double L2e, int segment, bool all_segments, StepTerms& t) const {
+void LengthTable::evaluate_step(double L2e, unsigned parts, StepTerms& t) const {
     const StepLayout& s = step_layout_;
     if (step_grid_.empty()) {
         const std::size_t p = panel_of(L2e);
@@ -505,11 +505,17 @@ void LengthTable::evaluate_step(double L2e, int segment, bool all_segments, Step
     const std::size_t w = s.width();
     const double* a = step_grid_.data() + g.offset / width_ * w + c.k * 2 * w;
     const double* b = a + 2 * w;
+    // At the L2e of t's last lookup only the parts missing; else the common
+    // part, the joints and the parts asked for.
+    const bool fresh = t.parts == 0 || t.L2e != L2e;
+    if (fresh) {
+        size_step_terms(s, L2e, t);
+        t.parts = 0;
+        t.Mb = t.Kb = nullptr;
+    }
+    const unsigned missing = fresh ? parts : parts & ~t.parts;
     // Straight into the terms, in the layout's order (step_terms.h), each
     // part's size known to the compiler.
-    size_step_terms(s, L2e, t);
-    t.segments = 0;
-    t.Mb = t.Kb = nullptr;
     with_fixed_size(n_, [&](auto size) {
         constexpr std::size_t n = decltype(size)::value, nn = n * n;
         std::size_t at = 0;
@@ -521,26 +527,32 @@ void LengthTable::evaluate_step(double L2e, int segment, bool all_segments, Step
         using One = std::integral_constant<std::size_t, 1>;
         using N = std::integral_constant<std::size_t, n>;
         using NN = std::integral_constant<std::size_t, nn>;
-        next(One{}, &t.m_e);
-        for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(N{}, v->data());
-        next(NN{}, t.A.data());
-        next(NN{}, t.K2.data());
-        if (s.printed) next(NN{}, t.Cm.data());
-        for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(N{}, v->data());
-        next(std::integral_constant<std::size_t, 3 * n>{}, t.omega_jets);
+        if (fresh) {
+            next(One{}, &t.m_e);
+            for (Vec* v : {&t.omega, &t.UJ, &t.UJ_L, &t.UJ_LL, &t.fb, &t.fx, &t.f2}) next(N{}, v->data());
+            next(NN{}, t.A.data());
+            next(NN{}, t.K2.data());
+            if (s.printed) next(NN{}, t.Cm.data());
+            at = s.omega_jets();
+            next(std::integral_constant<std::size_t, 3 * n>{}, t.omega_jets);
+            for (int j = 0; j + 2 < s.stages; ++j) {  // the joints of stages 3 and 4
+                at = s.joint(j);
+                next(One{}, &t.m_e_more[j]);
+                for (Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) next(N{}, v->data());
+            }
+        }
+        if (missing & kTipPart) {
+            at = s.tip();
+            for (Vec* v : {&t.Ut, &t.Ut_L, &t.Ut_LL}) next(N{}, v->data());
+        }
         for (int seg = 0; seg < s.stages; ++seg)
-            if (all_segments || seg == segment) {
+            if (missing & segment_part(seg)) {
                 at = s.segment(seg);
                 next(std::integral_constant<std::size_t, 12 * n>{}, t.coef_jets[seg]);
-                t.segments |= 1u << seg;
             }
-        for (int j = 0; j + 2 < s.stages; ++j) {  // the joints of stages 3 and 4
-            at = s.joint(j);
-            next(One{}, &t.m_e_more[j]);
-            for (Vec* v : {&t.UK[j], &t.UK_L[j], &t.UK_LL[j]}) next(N{}, v->data());
-        }
     });
-    set_joint_positions(b_, L2e, t.X_more);
+    t.parts |= missing;
+    if (fresh) set_joint_positions(b_, L2e, t.X_more);
 }
 
 void LengthTable::evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const {

@@ -56,11 +56,12 @@ public:
     // The fast path of every step: cubic Hermite on the panel's grid (the
     // panels themselves when the grids would exceed kMaxGridBytes).
     void evaluate(double L2e, BasisAtLength& basis, LengthTerms& terms) const;
-    // What a step needs (step_terms.h), the coefficient jets of one segment
-    // (stepped_modes.h: segment_of) or of all: cubic Hermite on the step rows'
-    // grid, which holds the step rows of the grid above, else the step rows
-    // of the panels.
-    void evaluate_step(double L2e, int segment, bool all_segments, StepTerms& terms) const;
+    // What a step needs (step_terms.h), with the parts asked for (the jets
+    // of the mass's segment, stepped_modes.h: segment_of; the tip): cubic
+    // Hermite on the step rows' grid, which holds the step rows of the grid
+    // above, else the step rows of the panels (all parts). If terms were last
+    // filled by this table at this L2e, only the parts they lack.
+    void evaluate_step(double L2e, unsigned parts, StepTerms& terms) const;
     StepLayout step_layout() const { return step_layout_; }
     // The Chebyshev panels themselves (the grid's source).
     void evaluate_panels(double L2e, BasisAtLength& basis, LengthTerms& terms) const;

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fixed_size.h"
 #include "length_table.h"
+#include "vector_math.h"
 
 namespace tb TB_HIDDEN {
 namespace {
@@ -53,12 +55,13 @@ void step_rows(const double* full, const StepLayout& s, double* out) {
         std::copy(full + f.vector(v), full + f.vector(v) + n, o);
         o += n;
     }
-    for (std::size_t i = 0; i < n; ++i, o += 3) std::copy(full + f.mode() * i, full + f.mode() * i + 3, o);
+    // The jets mode by mode in the full row, component by component here
+    // (StepTerms): the point terms run over the modes with unit stride.
+    for (std::size_t k = 0; k < 3; ++k, o += n)
+        for (std::size_t i = 0; i < n; ++i) o[i] = full[f.mode() * i + k];
     for (int seg = 0; seg < s.stages; ++seg)
-        for (std::size_t i = 0; i < n; ++i, o += 12) {
-            const double* c = full + f.mode() * i + 3 + 12 * seg;  // coefficients 4 seg .. 4 seg + 3
-            std::copy(c, c + 12, o);
-        }
+        for (std::size_t m = 0; m < 12; ++m, o += n)  // coefficients 4 seg .. 4 seg + 3, each a jet
+            for (std::size_t i = 0; i < n; ++i) o[i] = full[f.mode() * i + 3 + 12 * seg + m];
     for (int j = 0; j + 2 < s.stages; ++j) {  // m_e,k, UK, UK_L, UK_LL: as they lie
         std::copy(full + f.joint(j), full + f.joint(j) + 1 + 3 * n, o);
         o += 1 + 3 * n;
@@ -111,7 +114,7 @@ void unpack_step_terms(const double* r, const StepLayout& s, double L2e, StepTer
             r += n;
         }
     }
-    t.segments = (1u << s.stages) - 1u;
+    t.parts = all_segment_parts(s.stages) | kTipPart;
     t.Mb = t.Kb = nullptr;
 }
 
@@ -128,13 +131,13 @@ void step_terms_of(const BasisAtLength& basis, const LengthTerms& terms, Formula
 
 namespace {
 
-// point_terms on one segment. moving: the segment starts at a joint that
-// moves with L2e (segment s >= 2 starts at X_s, d X_s / d L2e = s - 1), so
-// xi = x - X_s changes with L2e at fixed x; the first two segments do not,
-// and keep the arithmetic they had.
-// Each instantiation its own function: inlined together into point_terms,
-// the two-segment loop compiled into more instructions than it had on its
-// own (docs/performance.md#more-stages-what-the-general-basis-costs-at-two-stages).
+// point_terms on one segment, n modes. A segment s >= 2 starts at a joint
+// X_s that moves with L2e (d X_s / d L2e = s - 1), so xi = x - X_s changes
+// with L2e at fixed x; on the first two xi_d = 0 and its terms add zeros.
+// n known to the compiler: the loops over the modes run on vector registers
+// without the checks and remainders of a count known only at run time (300
+// instructions of 2200 at 8 modes). Each size its own function, not inlined
+// into point_terms (docs/performance.md#more-stages-what-the-general-basis-costs-at-two-stages).
 #if defined(__GNUC__) || defined(__clang__)
 #define TB_NOINLINE __attribute__((noinline))
 #elif defined(_MSC_VER)
@@ -143,61 +146,83 @@ namespace {
 #define TB_NOINLINE
 #endif
 
-template <bool moving>
+template <int n>
 TB_NOINLINE void point_terms_on(const BeamSegments& b, const StepTerms& t, double x, int segment, PointTerms& p) {
-    const int n = static_cast<int>(t.omega.size());
     // mode_shape.h's shape_derivatives in jets of L2e at fixed x, written
     // out: U = c1 cos(beta xi) + c2 sin(beta xi) + c3 exp(-beta xi) + c4 exp(-beta (l - xi))
-    // with beta = kappa sqrt(omega) and l the segment's length.
+    // with beta = kappa sqrt(omega) and l the segment's length. Three passes
+    // over the modes, each free of calls so that it runs on vector registers:
+    // the arguments, their sin, cos and exp (vector_math.h), the products.
     const double kappa = std::sqrt(std::sqrt(segment_rhoA(b, segment) / segment_EI(b, segment)));
     const double xi = segment == 0 ? x : x - segment_start(b, segment, t.L2e);
     const double l = segment_length(b, segment, t.L2e), l_d = segment == 0 ? 0.0 : 1.0;  // l and dl/dL2e
-    const double xi_d = moving ? -(segment - 1.0) : 0.0;                                  // d xi / d L2e
+    const double xi_d = segment >= 2 ? -(segment - 1.0) : 0.0;                            // d xi / d L2e
+    const double r = l - xi, r_d = l_d - xi_d;                                             // to the far end
+    const double *__restrict wv = t.omega_jets, *__restrict wd = wv + n, *__restrict wdd = wv + 2 * n;
+    double bv[kMaxModes], bd[kMaxModes], th[kMaxModes], th_d[kMaxModes], th_dd[kMaxModes];
+    double near_arg[kMaxModes], far_arg[kMaxModes], a_d[kMaxModes], a_dd[kMaxModes];
+    for (int i = 0; i < n; ++i) {
+        const double sq = std::sqrt(wv[i]);
+        const double v = kappa * sq, d = kappa * (wd[i] / (2.0 * sq)),
+                     dd = kappa * (wdd[i] / (2.0 * sq) - wd[i] * wd[i] / (4.0 * sq * sq * sq));
+        bv[i] = v;
+        bd[i] = d;
+        // theta = beta xi and its L2e-derivatives; the far end's exponent a = -beta (l - xi)
+        th[i] = v * xi;
+        near_arg[i] = -th[i];
+        th_d[i] = d * xi + v * xi_d;
+        th_dd[i] = dd * xi + 2.0 * d * xi_d;
+        far_arg[i] = -(v * r);
+        a_d[i] = -(d * r + v * r_d);
+        a_dd[i] = -(dd * r + 2.0 * d * r_d);
+    }
+    double sn[kMaxModes], cs[kMaxModes], e3[kMaxModes], e4[kMaxModes];
+    sin_cos_each(th, sn, cs, n);
+    exp_each(near_arg, e3, n);
+    exp_each(far_arg, e4, n);
+    // The coefficient jets component by component (StepTerms): c_j's value,
+    // d and dd of mode i at (3 (j - 1) + 0, 1, 2) n + i.
+    // Into local arrays, copied out after: the compiler then knows that the
+    // stores do not alias the jets it reads.
     const double* cj = t.coef_jets[segment];
-    for (int i = 0; i < n; ++i, cj += 12) {
-        const double* w = t.omega_jets + 3 * i;
-        const double sq = std::sqrt(w[0]);
-        const double bv = kappa * sq, bd = kappa * (w[1] / (2.0 * sq)),
-                     bdd = kappa * (w[2] / (2.0 * sq) - w[1] * w[1] / (4.0 * sq * sq * sq));
-        // theta = beta xi and its L2e-derivatives
-        const double th = bv * xi;
-        double th_d = bd * xi, th_dd = bdd * xi;
-        if (moving) th_d += bv * xi_d, th_dd += 2.0 * bd * xi_d;
-        const double s = std::sin(th), c = std::cos(th);
-        const double C[3] = {c, -s * th_d, -c * th_d * th_d - s * th_dd};
-        const double S[3] = {s, c * th_d, -s * th_d * th_d + c * th_dd};
-        const double e3 = std::exp(-th);
-        const double E3[3] = {e3, -e3 * th_d, e3 * (th_d * th_d - th_dd)};
-        // the far end's exponent a = -beta (l - xi)
-        const double r = l - xi, r_d = moving ? l_d - xi_d : l_d;
-        const double a_d = -(bd * r + bv * r_d), a_dd = -(bdd * r + 2.0 * bd * r_d);
-        const double e4 = std::exp(-(bv * r));
-        const double E4[3] = {e4, e4 * a_d, e4 * (a_dd + a_d * a_d)};
+    double U[kMaxModes], U_L[kMaxModes], U_LL[kMaxModes], Ux[kMaxModes], Ux_L[kMaxModes], Uxx[kMaxModes];
+    for (int i = 0; i < n; ++i) {
+        const double s = sn[i], c = cs[i], td = th_d[i], tdd = th_dd[i];
+        const double C[3] = {c, -s * td, -c * td * td - s * tdd};
+        const double S[3] = {s, c * td, -s * td * td + c * tdd};
+        const double E3[3] = {e3[i], -e3[i] * td, e3[i] * (td * td - tdd)};
+        const double E4[3] = {e4[i], e4[i] * a_d[i], e4[i] * (a_dd[i] + a_d[i] * a_d[i])};
         // jet products c * X: (v, d, dd)
-        auto mul = [](const double* a, const double* y, double* out) {
-            out[0] = a[0] * y[0];
-            out[1] = a[1] * y[0] + a[0] * y[1];
-            out[2] = a[2] * y[0] + 2.0 * a[1] * y[1] + a[0] * y[2];
+        auto mul = [&](int j, const double* y, double* out) {
+            const double c0 = cj[(3 * j) * n + i], c1 = cj[(3 * j + 1) * n + i], c2 = cj[(3 * j + 2) * n + i];
+            out[0] = c0 * y[0];
+            out[1] = c1 * y[0] + c0 * y[1];
+            out[2] = c2 * y[0] + 2.0 * c1 * y[1] + c0 * y[2];
         };
         double c1C[3], c2S[3], c2C[3], c1S[3], p3[3], p4[3];
-        mul(cj + 0, C, c1C);
-        mul(cj + 3, S, c2S);
-        mul(cj + 3, C, c2C);
-        mul(cj + 0, S, c1S);
-        mul(cj + 6, E3, p3);
-        mul(cj + 9, E4, p4);
-        double u[3], ux[2];
+        mul(0, C, c1C);
+        mul(1, S, c2S);
+        mul(1, C, c2C);
+        mul(0, S, c1S);
+        mul(2, E3, p3);
+        mul(3, E4, p4);
+        double u[3];
         for (int k = 0; k < 3; ++k) u[k] = (c1C[k] + c2S[k]) + (p3[k] + p4[k]);
         const double a2v = (c2C[0] - c1S[0]) + (p4[0] - p3[0]), a2d = (c2C[1] - c1S[1]) + (p4[1] - p3[1]);
-        ux[0] = bv * a2v;
-        ux[1] = bd * a2v + bv * a2d;
-        p.U[i] = u[0];
-        p.U_L[i] = u[1];
-        p.U_LL[i] = u[2];
-        p.Ux[i] = ux[0];
-        p.Ux_L[i] = ux[1];
-        p.Uxx[i] = (bv * bv) * (-(c1C[0] + c2S[0]) + (p3[0] + p4[0]));
+        const double v = bv[i];
+        U[i] = u[0];
+        U_L[i] = u[1];
+        U_LL[i] = u[2];
+        Ux[i] = v * a2v;
+        Ux_L[i] = bd[i] * a2v + v * a2d;
+        Uxx[i] = (v * v) * (-(c1C[0] + c2S[0]) + (p3[0] + p4[0]));
     }
+    std::copy(U, U + n, p.U.data());
+    std::copy(U_L, U_L + n, p.U_L.data());
+    std::copy(U_LL, U_LL + n, p.U_LL.data());
+    std::copy(Ux, Ux + n, p.Ux.data());
+    std::copy(Ux_L, Ux_L + n, p.Ux_L.data());
+    std::copy(Uxx, Uxx + n, p.Uxx.data());
 }
 
 }  // namespace
@@ -208,10 +233,7 @@ void point_terms(const BeamSegments& b, const StepTerms& t, double x, PointTerms
     p.telescopic = segment > 0;
     p.x = x;
     for (Vec* v : {&p.U, &p.U_L, &p.U_LL, &p.Ux, &p.Ux_L, &p.Uxx}) v->resize(n);
-    if (segment >= 2)
-        point_terms_on<true>(b, t, x, segment, p);
-    else
-        point_terms_on<false>(b, t, x, segment, p);
+    with_fixed_size(n, [&](auto size) { point_terms_on<decltype(size)::value>(b, t, x, segment, p); });
 }
 
 }  // namespace tb

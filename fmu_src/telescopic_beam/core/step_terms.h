@@ -29,13 +29,16 @@ struct StepTerms {
     Vec omega, UJ, UJ_L, UJ_LL, fb, fx, f2;  // as in LengthTerms
     Mat A, K2, Cm;                           // above; Cm empty unless printed
     Vec Ut, Ut_L, Ut_LL;                     // the tip, for the outputs
-    // The modes' jets (value, d/dL2e, d^2/dL2e^2): omega of mode i at 3 i,
-    // the coefficients of segment s (0 constant beam, 1 telescopic, 2, 3 the
-    // stages beyond) of mode i at 12 i: c1 .. c4, each a jet. segments: which
-    // are filled.
+    // The modes' jets (value, d/dL2e, d^2/dL2e^2), component by component so
+    // that a loop over the modes reads them with unit stride: omega's jet
+    // component k of mode i at k n + i, and of the coefficients of segment s
+    // (0 constant beam, 1 telescopic, 2, 3 the stages beyond) c_j's component
+    // k of mode i at (3 (j - 1) + k) n + i.
     double omega_jets[3 * kMaxModes] = {};
     double coef_jets[kMaxStages][12 * kMaxModes] = {};
-    unsigned segments = 0;  // bit s: segment s filled
+    // Which of the parts a step may leave out are filled (step_part,
+    // kTipPart); 0: none, nor the rest.
+    unsigned parts = 0;
     // docs/model.md#more-stages: the joints X_2, X_3 of stages 3 and 4 (as in
     // LengthTerms), with where they are now (for alpha_base x).
     int stages = 2;
@@ -50,6 +53,13 @@ struct StepTerms {
     // C's matrix of v_B (over 2 v_B).
     const Mat& C_matrix() const { return printed ? Cm : A; }
 };
+
+// The parts of StepTerms a lookup may leave out: the jets of a segment (a
+// step needs those of the mass's segment only) and the tip's values (the
+// outputs need them, once per communication point, not every internal step).
+constexpr unsigned segment_part(int segment) { return 1u << segment; }
+constexpr unsigned all_segment_parts(int stages) { return (1u << stages) - 1u; }
+constexpr unsigned kTipPart = 1u << kMaxStages;
 
 // Numbers per L2e in the packed layout, and where its parts start: m_e and the
 // vectors omega, UJ, UJ_L, UJ_LL, fb, fx, f2 and the matrices A, K2, [Cm]
