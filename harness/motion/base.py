@@ -95,19 +95,21 @@ class HeaveStep:
 class HeaveOscillation:
     """a_base(t) = amplitude * E(t) * sin(2 pi f t), E rising from 0 to 1 over `rise` seconds (so
     a_base starts at 0 and stays smooth): a vehicle's heave, as a chassis on its suspension
-    delivers it."""
+    delivers it. rise = 0: the full amplitude from t = 0 (E = 1); a_base still starts at 0 and
+    is continuous, but its rate jumps there from 0 to 2 pi f * amplitude, which rings the
+    higher modes."""
     amplitude: float    # m/s2
     frequency: float    # Hz
     rise: float = 0.3   # s
 
     def sample(self, t):
         t = np.asarray(t, float)
-        E = _smoothstep(t / self.rise)[0]
+        E = _smoothstep(t / self.rise)[0] if self.rise > 0 else np.ones_like(t)
         return self.amplitude * E * np.sin(2 * math.pi * self.frequency * t), np.zeros_like(t), np.zeros_like(t)
 
     def describe(self):
-        return (f"base heave {self.amplitude:g} m/s2 at {self.frequency:g} Hz "
-                f"(amplitude rising over {self.rise:g} s)")
+        onset = f"amplitude rising over {self.rise:g} s" if self.rise > 0 else "full amplitude from t = 0"
+        return f"base heave {self.amplitude:g} m/s2 at {self.frequency:g} Hz ({onset})"
 
 
 def sample_base(signal, times):
