@@ -108,7 +108,63 @@ def build_parser():
     p.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core; 0: serial)")
     _boom(p)
     _vehicle_parser(sub)
+    _loads_parser(sub)
     return parser
+
+
+def _loads_parser(sub):
+    from harness.paper.load_accuracy import MOTIONS
+    p = sub.add_parser("loads", help="the loads study of docs/verification.md: F_root, M_root and u_tip of the FMU "
+                                     "over n_modes x dt and of the reference over elements x dt, against the "
+                                     "reference at --yardstick; one CSV and one table per motion under --out")
+    _common(p, windows=False)
+    p.set_defaults(out=f"{DEFAULT_OUT}/loads")
+    p.add_argument("--motion", action="append", choices=tuple(MOTIONS), default=None,
+                   help="a run of the study (repeatable; default all three)")
+    p.add_argument("--modes", type=_integers, default=(8, 10, 12, 16), metavar="N,N,...",
+                   help="the FMU's n_modes (default 8,10,12,16)")
+    p.add_argument("--dt", type=_millisecond_list, default=(1e-3, 5e-4, 2.5e-4), metavar="MS,MS,...",
+                   help="the FMU's dt [ms] (default 1,0.5,0.25)")
+    p.add_argument("--references", type=_discretisations, default=(), metavar="EL:MS,...",
+                   help="reference discretisations to compare, elements per beam:dt [ms] (default none)")
+    p.add_argument("--yardstick", type=_discretisation, default=(40, 1.25e-4), metavar="EL:MS",
+                   help="the reference everything is judged against (default 40:0.125)")
+
+
+def _integers(text):
+    try:
+        return tuple(int(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a list of integers: '{text}'") from None
+
+
+def _millisecond_list(text):
+    return tuple(_positive_ms(x) for x in text.split(","))
+
+
+def _positive_ms(text):
+    try:
+        value = float(text) * 1e-3
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of milliseconds: '{text}'") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"a time step must be positive, got {text} ms")
+    return value
+
+
+def _discretisation(text):
+    elements, sep, ms = text.partition(":")
+    try:
+        n = int(elements)
+    except ValueError:
+        n = 0
+    if not sep or n < 1:
+        raise argparse.ArgumentTypeError(f"not ELEMENTS:MS: '{text}'")
+    return n, _positive_ms(ms)
+
+
+def _discretisations(text):
+    return tuple(_discretisation(x) for x in text.split(","))
 
 
 def _plan_parser(sub):
@@ -288,13 +344,21 @@ def _quiet(a):
     return 0
 
 
+def _loads(a):
+    from harness.paper.load_accuracy import MOTIONS, run_study
+    settings = [(0, 0.0)] + [(n, dt) for n in a.modes for dt in a.dt]
+    for path in run_study(a.fmu, a.out, a.motion or list(MOTIONS), settings, a.references, a.yardstick):
+        print(path)
+    return 0
+
+
 def _plan(a):
     from harness.planning.job import plan_command
     return plan_command(a)
 
 
 COMMANDS = {"table": _table, "figures": _figures, "validate": _validate, "run": _run, "sweep": _sweep,
-            "plan": _plan, "quiet": _quiet, "vehicle": _vehicle}
+            "plan": _plan, "quiet": _quiet, "vehicle": _vehicle, "loads": _loads}
 
 
 def main(argv=None):
