@@ -127,8 +127,8 @@ def _loads_parser(sub):
                    help="the FMU's dt [ms] (default 1,0.5,0.25)")
     p.add_argument("--references", type=_discretisations, default=(), metavar="EL:MS,...",
                    help="reference discretisations to compare, elements per beam:dt [ms] (default none)")
-    p.add_argument("--yardstick", type=_discretisation, default=(40, 1.25e-4), metavar="EL:MS",
-                   help="the reference everything is judged against (default 40:0.125)")
+    p.add_argument("--yardstick", type=_discretisation, default=(40, 6.25e-5), metavar="EL:MS",
+                   help="the reference everything is judged against (default 40:0.0625)")
 
 
 def _integers(text):

@@ -20,6 +20,9 @@ REFERENCE_DT; docs/verification.md shows its own convergence in both (20 against
 0.5, 0.25 against 0.125 ms), which says how far from converged it is: its 20 ms averages converge
 only about first order in dt once the ringing starts, and 0.125 ms (or 40 elements) costs a test
 more than it can afford; the 0.25 ms run is about 0.08 % of the range from the 0.125 ms one.
+On HEAVE-PARKED the reference converges faster: 20 elements at 0.25 ms are 0.025 % of the range
+from 40 elements at 0.0625 ms. run_study (python -m harness loads) runs the study of n_modes and
+dt against a finer yardstick; docs/verification.md shows its tables.
 """
 
 import dataclasses
@@ -36,6 +39,7 @@ from harness.motion.profiles import Motion, plan_motion
 from harness.paper.validate import band_average, reference_run
 
 TOLERANCE = 0.15e-2           # of the reference's range of each load, on the averages
+TARGET = 0.1e-2               # the same: the aim for both loads on all three runs (docs/verification.md)
 REFERENCE_ELEMENTS = 20       # per beam
 REFERENCE_DT = 2.5e-4         # s
 OUTPUT_STEP = 1e-3            # s, both solvers' outputs
