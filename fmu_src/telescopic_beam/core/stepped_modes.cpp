@@ -101,8 +101,13 @@ void null_vector(const BeamSegments& b, double L2e, double omega, Mode& md) {
 // members (DOFs w, w' at each joint and at the tip; the root is clamped).
 template <int NS>
 int negative_eigenvalues(const std::array<Eigen::Matrix4d, NS>& member) {
-    using Global = Eigen::Matrix<double, 2 * NS, 2 * NS>;
-    Global K = Global::Zero();
+    // One matrix type, sized at run time, for every segment count: the
+    // eigensolver is instantiated once, not for each fixed size 4, 6 and 8,
+    // which took a third of this file's compile time. Its eigenvalues are
+    // equal to the bit; the table costs 0.5 % more instructions to build
+    // (docs/verification.md#what-make-test-costs).
+    using Global = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * kMaxStages, 2 * kMaxStages>;
+    Global K = Global::Zero(2 * NS, 2 * NS);
     K.template topLeftCorner<2, 2>() += member[0].template bottomRightCorner<2, 2>();
     for (int s = 1; s < NS; ++s) K.template block<4, 4>(2 * (s - 1), 2 * (s - 1)) += member[s];
     const auto ev = Eigen::SelfAdjointEigenSolver<Global>(K, Eigen::EigenvaluesOnly).eigenvalues();
