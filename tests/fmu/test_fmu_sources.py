@@ -2,7 +2,10 @@
 with sources/ alone on the include path, the #error of a pre-C++17 compiler,
 and FMPy's own build of the sources (binaries/ removed first), of the FMI 2.0
 and the FMI 3.0 FMU, giving the shipped binary's u_tip on a moving case
-without a warning and exporting what the shipped binary exports."""
+without a warning and exporting what the shipped binary exports. The builds
+compile through tests/fmu/compile_cache.py: a file that the FMI 3.0 FMU
+ships identical to the FMI 2.0 one (same flags, same preprocessed text) is
+compiled once."""
 
 import os
 import re
@@ -18,6 +21,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
+COMPILE_CACHE = Path(__file__).resolve().parent / "compile_cache.py"
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)
 
 pytestmark = pytest.mark.source_build  # tests/conftest.py: collected first
@@ -91,11 +95,17 @@ def rebuild_from_sources(fmu_path, tmp_path_factory):
         z.extractall(unzipdir)
     shutil.rmtree(unzipdir / "binaries")
     build_dir = tmp_path_factory.mktemp("source_build")
+    # The compiles go through compile_cache.py, whose objects are this pytest
+    # worker's (its basetemp): what an earlier build here compiled from the
+    # same preprocessed text with the same flags is not compiled again.
+    launcher = ";".join([sys.executable, str(COMPILE_CACHE), str(tmp_path_factory.getbasetemp() / "object_cache"),
+                         str(unzipdir)])
     script = ("import sys; from fmpy.build import build_platform_binary; "
-              "build_platform_binary(sys.argv[1], build_dir=sys.argv[2], all_warnings=True)")
+              "build_platform_binary(sys.argv[1], build_dir=sys.argv[2], all_warnings=True, "
+              "cmake_options={'CMAKE_CXX_COMPILER_LAUNCHER:STRING': sys.argv[3]})")
     # FMPy runs `cmake --build` without -j; CMake takes the level from here.
     env = dict(os.environ, CMAKE_BUILD_PARALLEL_LEVEL=str(min(2, os.cpu_count() or 1)))
-    done = subprocess.run([sys.executable, "-c", script, str(unzipdir), str(build_dir)],
+    done = subprocess.run([sys.executable, "-c", script, str(unzipdir), str(build_dir), launcher],
                           capture_output=True, text=True, env=env, timeout=900)
     assert done.returncode == 0, f"FMPy's build of sources/ failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}"
     return unzipdir, build_dir, done.stdout + done.stderr
