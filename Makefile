@@ -6,7 +6,7 @@
 #                the vehicle system made of them: build/InspectionVehicle.ssp, its per-case packages
 #                build/InspectionVehicle-cases/<case>.ssp and the container build/InspectionVehicle.fmu
 #   make demo    build the FMUs, run the paper's Table 1, figures, sweeps, a plan and validation
-#                (results/), then print the wall time of each stage (results/stage-times.md)
+#                (results/), then print the wall and CPU time of each stage (results/stage-times.md)
 #   make test    the test-only packages too, the C++ unit tests and test drivers (ctest),
 #                pytest on JOBS workers, then the ASan/UBSan build and a short run of each fuzzer
 #                (what it costs: docs/verification.md#what-make-test-costs)
