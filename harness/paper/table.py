@@ -43,12 +43,13 @@ def _simulate_case(args):
 
 
 def run_table(fmu_path, out, ramp=DEFAULT_RAMP, settle=DEFAULT_SETTLE, startup=0.0, progress=True,
-              workers=None, step=COMMUNICATION_STEP):
-    """Simulate the 14 cases and write out/<case>.csv (a row every `step` seconds) and out/table.json."""
+              workers=None, step=COMMUNICATION_STEP, overrides=None):
+    """Simulate the 14 cases and write out/<case>.csv (a row every `step` seconds) and out/table.json;
+    overrides: parameter values over the FMU's defaults (plan_table)."""
     from tqdm import tqdm
     step = check_step(step)
     fmu = load_fmu(fmu_path)
-    motions = plan_table(fmu, ramp, settle, startup=startup)  # every plan checked before the first run
+    motions = plan_table(fmu, ramp, settle, overrides, startup)  # every plan checked before the first run
     jobs = [(fmu_path, m, out, step) for m in sorted(motions, key=lambda m: -m.t_end)]  # longest first
     with process_pool(workers) as pool:
         for _ in tqdm(pool.imap_unordered(_simulate_case, jobs), total=len(jobs), desc="Table 1",
