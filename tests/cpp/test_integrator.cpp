@@ -86,7 +86,9 @@ TEST(Integrator, StartAtSpeedFollowsTheStaticShape) {
         };
         const double rate = (u_static_at(1.0) - u_static_at(-1.0)) / (2.0 * eps);
         EXPECT_NEAR(m.outputs().v_tip, rate, 1e-6 * std::abs(rate) + 1e-9) << "L2e0 " << c[0];
-        EXPECT_DOUBLE_EQ(m.outputs().u_dyn, 0.0);
+        // u_tip and u_static come from two solves of the same static equation: equal to round-off
+        // (at 10 modes they differ in the last bit on one of these cases).
+        EXPECT_NEAR(m.outputs().u_dyn, 0.0, 4e-16 * std::abs(m.outputs().u_tip)) << "L2e0 " << c[0];
     }
 }
 
@@ -94,21 +96,23 @@ TEST(Integrator, CommunicationStepsOnTheInternalGridGiveTheSameRun) {
     // Communication steps that are whole multiples of dt cover the same internal
     // steps, so the runs agree to round-off however the master groups them.
     Parameters p;
+    const double dt = p.dt;  // the steps below are multiples of it: 25 dt, and 3, 7, 20, 1, 9, 60 dt
     p.L2e0 = 17.0 - 10.7;
     p.xP0 = 10.7;
     DriveInputs in;
     in.v_P = 1.5;
     in.v_B = 0.5;
     BeamModel a(p, in), b(p, in);
-    for (int k = 0; k < 100; ++k) a.advance(0.01, in);
-    const double steps[] = {0.003, 0.007, 0.02, 0.001, 0.009, 0.06};
-    double t = 0.0;
-    for (int k = 0; t < 1.0 - 1e-12; k = (k + 1) % 6) {
-        const double h = std::min(steps[k], 1.0 - t);
-        b.advance(h, in);
-        t += h;
+    const double t_end = 2500 * dt;
+    for (int k = 0; k < 100; ++k) a.advance(25 * dt, in);
+    const int steps[] = {3, 7, 20, 1, 9, 60};
+    long done = 0;  // internal steps covered so far
+    for (int k = 0; done < 2500; k = (k + 1) % 6) {
+        const long n = std::min<long>(steps[k], 2500 - done);
+        b.advance(n * dt, in);
+        done += n;
     }
-    EXPECT_NEAR(b.time(), 1.0, 1e-12);
+    EXPECT_NEAR(b.time(), t_end, 1e-12);
     EXPECT_NEAR(a.outputs().u_tip, b.outputs().u_tip, 1e-12);
     EXPECT_NEAR(a.outputs().x_P, b.outputs().x_P, 1e-12);
 }

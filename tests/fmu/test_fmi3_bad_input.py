@@ -72,8 +72,17 @@ def test_bad_input_gets_the_fmi2_messages(fmu_dir, model_description, new_slave3
 
 def _corrupt(blob, offset):
     data = bytearray(blob)
-    data[offset] ^= 0xFF
+    if offset == LENGTH_AT:
+        # The declared length one byte longer than the blob: flipping its low byte instead would say
+        # "truncated" or "padded" depending on that byte, which differs between the FMI 2.0 and the
+        # FMI 3.0 state and with n_modes.
+        struct.pack_into("<Q", data, LENGTH_AT, struct.unpack_from("<Q", data, LENGTH_AT)[0] + 1)
+    else:
+        data[offset] ^= 0xFF
     return bytes(data)
+
+
+LENGTH_AT = 8  # the envelope's length field
 
 
 def test_bad_state_bytes_get_the_fmi2_messages(fmu_dir, model_description, new_slave3):

@@ -93,10 +93,11 @@ def test_state_that_turns_non_finite_is_an_error_and_outputs_stay_finite(new_sla
     # 1e307 on the state is refused for it), but the modal state overflows on the next step: the
     # stand-in for a run that blows up.
     at = modal_coordinate_offset(data)
-    # The offset really points at the modal coordinates: n = 8 (the default n_modes) before them,
+    # The offset really points at the modal coordinates: n (the default n_modes) before them,
     # then q, q', q'', the last inputs, two flags, the axial impulses and their interval, and the checksum.
-    assert struct.unpack_from("<I", data, at - 4)[0] == 8
-    assert len(data) == at + 3 * 8 * 8 + (14 * 8 + 1) + 2 + 4 * 8 + 4
+    n = s.fmu.getInteger([s.vr["n_modes"]])[0]
+    assert struct.unpack_from("<I", data, at - 4)[0] == n
+    assert len(data) == at + 3 * n * 8 + (14 * 8 + 1) + 2 + 4 * 8 + 4
     body = data[:at] + struct.pack("<d", 3e306) + data[at + 8:-4]
     s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(body + struct.pack("<I", zlib.crc32(body))))
     names = ("u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "u_P", "x_P", "L2e", "L_tip", "f1", "F_root", "M_root")
