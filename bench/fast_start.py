@@ -2,8 +2,9 @@
 (docs/performance.md#fast-start-and-fast-step): a second instance's
 initialization at the defaults (a first instance of the same parameters held
 alive), a first instance's, the instructions per internal step (callgrind,
-bench.step_instructions) and the real-time factor at the defaults at 1 ms
-communication steps (bench.default_cost's case).
+bench.step_instructions) and the real-time factor at 1 ms communication steps
+(bench.default_cost's case) at each FMU's defaults and at 8 modes and 0.5 ms, the defaults before
+they became 10 modes at 0.4 ms: the step's own gain beside what the defaults spend of it.
 
     .venv/bin/python -m bench.fast_start BEFORE.fmu AFTER.fmu [--rounds 5] [--skip-instructions]
     .venv/bin/python -m bench.fast_start FMU FMU --second-boom three-stage
@@ -26,6 +27,11 @@ from bench.step_cost import CASE, INPUTS, REPS, _specs
 from harness.errors import HarnessError
 
 
+# The defaults before they became 10 modes at 0.4 ms for the loads (docs/model.md#defaults): both FMUs
+# at one setting show the step's own gain.
+EARLIER_DEFAULTS = {"n_modes": 8, "dt": 5e-4}
+
+
 def init_round(driver, snapshot, second, reps=REPS, boom=None):
     """Initialization [ms, wall] of reps instances at the defaults; second: while a first one lives."""
     specs = _specs(snapshot, {**CASE, **(boom or {}), **INPUTS}) + [f"o:{snapshot.value_reference('u_tip')}"]
@@ -44,16 +50,17 @@ def measure(paths, rounds=5, instructions=True, second_boom=None):
     with tempfile.TemporaryDirectory() as work:
         driver = native.build_step_driver(os.path.join(work, "native"))
         snaps = [Snapshot(p.split("#")[0], os.path.join(work, f"fmu{i}")) for i, p in enumerate(paths)]
-        rounds_of = {key: {p: [] for p in paths} for key in ("second", "first", "rtf")}
+        rounds_of = {key: {p: [] for p in paths} for key in ("second", "first", "rtf", "rtf_before")}
         for k in range(rounds):
             order = list(zip(paths, snaps)) if k % 2 == 0 else list(reversed(list(zip(paths, snaps))))
             for path, snap in order:
                 boom = booms[path]
                 rounds_of["second"][path].append(summarize(init_round(driver, snap, True, boom=boom)).median)
                 rounds_of["first"][path].append(summarize(init_round(driver, snap, False, boom=boom)).median)
-                _, cost = default_cost.one_round(driver, snap, boom=boom)
-                per_ms = summarize(cost[0]).median  # ns of wall per simulated ms
-                rounds_of["rtf"][path].append(1e6 / per_ms)
+                for key, setting in (("rtf", {}), ("rtf_before", EARLIER_DEFAULTS)):
+                    _, cost = default_cost.one_round(driver, snap, boom={**(boom or {}), **setting})
+                    per_ms = summarize(cost[0]).median  # ns of wall per simulated ms
+                    rounds_of[key][path].append(1e6 / per_ms)
         result = {key: {p: summarize(v) for p, v in per.items()} for key, per in rounds_of.items()}
         if instructions:
             result["instructions"] = {
@@ -65,7 +72,8 @@ def table(result, paths, loads, names=("today's FMU", "this FMU")):
     lines = ["| measure | " + " | ".join(names) + " |", "| --- | ---: | ---: |"]
     rows = [("second instance's initialization at the defaults [ms]", "second", 2),
             ("first instance's initialization at the defaults [ms]", "first", 1),
-            ("real-time factor at the defaults, 1 ms communication steps", "rtf", 0)]
+            ("real-time factor at the defaults, 1 ms communication steps", "rtf", 0),
+            ("real-time factor at 8 modes, dt = 0.5 ms, 1 ms communication steps", "rtf_before", 0)]
     for label, key, digits in rows:
         lines.append(f"| {label} | " + " | ".join(show(result[key][p], digits) for p in paths) + " |")
     if "instructions" in result:
