@@ -230,7 +230,7 @@
     <!-- index 29 -->
     <ScalarVariable name="n_modes" valueReference="120" causality="parameter" variability="fixed" initial="exact"
       description="Number of stepped-beam eigenfunctions in the Galerkin basis">
-      <Integer start="8" min="1" max="16"/>
+      <Integer start="9" min="1" max="16"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="formulation" valueReference="121" causality="parameter" variability="fixed" initial="exact"

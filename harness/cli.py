@@ -121,10 +121,10 @@ def _loads_parser(sub):
     p.set_defaults(out=f"{DEFAULT_OUT}/loads")
     p.add_argument("--motion", action="append", choices=tuple(MOTIONS), default=None,
                    help="a run of the study (repeatable; default all three)")
-    p.add_argument("--modes", type=_integers, default=(8, 10, 12, 16), metavar="N,N,...",
-                   help="the FMU's n_modes (default 8,10,12,16)")
-    p.add_argument("--dt", type=_millisecond_list, default=(1e-3, 5e-4, 2.5e-4), metavar="MS,MS,...",
-                   help="the FMU's dt [ms] (default 1,0.5,0.25)")
+    p.add_argument("--modes", type=_integers, default=(8, 9, 10, 12, 16), metavar="N,N,...",
+                   help="the FMU's n_modes (default 8,9,10,12,16)")
+    p.add_argument("--dt", type=_millisecond_list, default=(1e-3, 5e-4, 4e-4, 2.5e-4), metavar="MS,MS,...",
+                   help="the FMU's dt [ms] (default 1,0.5,0.4,0.25)")
     p.add_argument("--references", type=_discretisations, default=(), metavar="EL:MS,...",
                    help="reference discretisations to compare, elements per beam:dt [ms] (default none)")
     p.add_argument("--yardstick", type=_discretisation, default=(40, 6.25e-5), metavar="EL:MS",

@@ -38,8 +38,7 @@ from harness.motion.geometry import extension_limits, extension_of_tip
 from harness.motion.profiles import Motion, plan_motion
 from harness.paper.validate import band_average, reference_run
 
-TOLERANCE = 0.15e-2           # of the reference's range of each load, on the averages
-TARGET = 0.1e-2               # the same: the aim for both loads on all three runs (docs/verification.md)
+TARGET = 0.1e-2               # of the reference's range of each load, on the averages: all three runs
 REFERENCE_ELEMENTS = 20       # per beam
 REFERENCE_DT = 2.5e-4         # s
 OUTPUT_STEP = 1e-3            # s, both solvers' outputs

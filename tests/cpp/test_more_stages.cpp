@@ -18,6 +18,7 @@
 #include "modal_matrices.h"
 #include "step_terms.h"
 #include "modal_basis.h"
+#include "parameters.h"
 #include "stepped_modes.h"
 
 namespace tb {
@@ -265,9 +266,11 @@ TEST(MoreStages, TheTableMatchesDirectEvaluation) {
     const BeamSegments four = four_stage();
     struct Boom { BeamSegments b; double L2, lo, hi; };
     for (const Boom& boom : {Boom{three_stage(4.5, 4.0), kL2, 1.0, 6.5}, Boom{four, 5.8, 1.7, 4.5}}) {
-        const int n = 8;
+        // The default basis (docs/model.md#defaults): still on the Hermite grids.
+        const int n = Parameters{}.n_modes;
         const LengthTable table(boom.b, boom.L2, n, boom.lo, boom.hi);
         EXPECT_TRUE(table.has_grid());
+        EXPECT_TRUE(table.has_step_grid());
         EXPECT_TRUE(table.has_load_grid());
         double worst = 0.0, worst_loads = 0.0;
         for (int k = 0; k < 23; ++k) {

@@ -48,12 +48,15 @@ TEST(LengthTable, AssembledMatricesMatchDirectEvaluation) {
         EXPECT_LT(worst_table_deviation(kPaper, 10.7, 0.5, 9.3, n, 30, 20261213 + n), 1e-8) << "n " << n;
 }
 
-TEST(LengthTable, UpToEightModesStepOnGridsWithinTheMemoryCap) {
+TEST(LengthTable, UpToTenModesStepOnGridsWithinTheMemoryCap) {
     // So that the test above covers both paths, and the step-cost target (2 us
-    // at 8 modes) is met on the Hermite grids, not the slower panels.
-    for (int n : {4, 6, 8}) {
+    // at 8 modes) and the defaults (9 modes, docs/model.md#defaults) are met
+    // on the Hermite grids, not the slower panels; the loads too.
+    for (int n : {4, 6, 8, 9, 10}) {
         const LengthTable table(kPaper, 10.7, n, 0.5, 9.3);
         EXPECT_TRUE(table.has_grid()) << "n " << n;
+        EXPECT_TRUE(table.has_step_grid()) << "n " << n;
+        EXPECT_TRUE(table.has_load_grid()) << "n " << n;
         EXPECT_LE(table.grid_bytes(), LengthTable::kMaxGridBytes) << "n " << n;
         EXPECT_LT(table.grid_error(), LengthTable::kGridTolerance) << "n " << n;
         // Finer where the modes change fastest, at short extension.

@@ -17,7 +17,7 @@ GENERATOR = ROOT / "fmu_src" / "gen_value_refs.py"
 # here independently of modelDescription.xml and parameters.h.
 PAPER_DEFAULTS = {
     "L1": 10.7, "L2": 10.7, "rhoA1": 85.0, "rhoA2": 46.0, "EI1": 3.5e7, "EI2": 3.5e7, "m_P": 400.0,
-    "g": 9.81, "L_max": 20.0, "L2e_min": 0.5, "L2e0": 8.3, "xP0": 2.0, "n_modes": 8, "dt": 5e-4,
+    "g": 9.81, "L_max": 20.0, "L2e_min": 0.5, "L2e0": 8.3, "xP0": 2.0, "n_modes": 9, "dt": 5e-4,
     "zeta": 0.0, "formulation": 1, "initial_state": 1, "tabulate": True, "v_P": 0.0, "v_B": 0.0,
     # The base at rest (docs/model.md#base-coupling): the paper's clamped root.
     "a_base": 0.0, "omega_base": 0.0, "alpha_base": 0.0,

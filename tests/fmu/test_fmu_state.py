@@ -236,7 +236,7 @@ def test_reset_gives_exactly_the_fresh_instance(new_slave):
     # The start values are back.
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
-    assert s.real("m_P") == 400.0 and s.fmu.getInteger([s.vr["n_modes"]])[0] == 8
+    assert s.real("m_P") == 400.0 and s.fmu.getInteger([s.vr["n_modes"]])[0] == 9
     s.fmu.reset()
     start(s, m_P=300.0, n_modes=5)
     assert np.array_equal(advance(s, 0, 60), first)

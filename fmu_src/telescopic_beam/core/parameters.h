@@ -49,7 +49,7 @@ struct Parameters {
     double L2e_min = 0.5;   // retraction stop [m]
     double L2e0 = 8.3;      // initial exposed length [m] (tip at 19 m)
     double xP0 = 2.0;       // initial ground position of the mass [m]
-    int n_modes = 8;        // with dt, chosen for the loads F_root, M_root (docs/verification.md)
+    int n_modes = 9;        // with dt, chosen for the loads F_root, M_root (docs/model.md#defaults)
     double dt = 5e-4;       // internal Newmark step [s]
     double zeta = 0.0;      // modal damping ratio
     Formulation formulation = Formulation::consistent;
