@@ -4,7 +4,7 @@ initialization at the defaults (a first instance of the same parameters held
 alive), a first instance's, the instructions per internal step (callgrind,
 bench.step_instructions) and the real-time factor at 1 ms communication steps
 (bench.default_cost's case) at each FMU's defaults and at 8 modes and 0.5 ms, the defaults before
-they became 10 modes at 0.4 ms: the step's own gain beside what the defaults spend of it.
+they became 9 modes: the step's own gain beside what the defaults spend of it.
 
     .venv/bin/python -m bench.fast_start BEFORE.fmu AFTER.fmu [--rounds 5] [--skip-instructions]
     .venv/bin/python -m bench.fast_start FMU FMU --second-boom three-stage
@@ -27,7 +27,7 @@ from bench.step_cost import CASE, INPUTS, REPS, _specs
 from harness.errors import HarnessError
 
 
-# The defaults before they became 10 modes at 0.4 ms for the loads (docs/model.md#defaults): both FMUs
+# The defaults before they became 9 modes for the loads (docs/model.md#defaults): both FMUs
 # at one setting show the step's own gain.
 EARLIER_DEFAULTS = {"n_modes": 8, "dt": 5e-4}
 

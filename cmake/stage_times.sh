@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Wall time and CPU time of each stage of make demo and make test, so that a user sees where the
-# time goes. The CPU time (user + system of the stage's processes, as bash's `times` counts its
-# waited-for children) does not depend on what else the machine runs, the wall time does.
+# time goes. The CPU time (user + system of the stage's waited-for processes, children_cpu below)
+# does not depend on what else the machine runs, the wall time does.
 #
 #   stage_times.sh start LOG                 a new log: the time the command started
 #   stage_times.sh run LOG NAME COMMAND...   run COMMAND; when it succeeds, append NAME, its wall
