@@ -495,9 +495,10 @@ def cholesky_solve(factor, b):
 def lowest_eigenpair(K, M, guess=None, rel_tol=1e-14, max_iter=200, K_factor=None):
     """Lowest eigenvalue omega_1^2 of K x = omega^2 M x and its vector, by inverse
     iteration with the banded Cholesky factor of K (converges as (omega_1/omega_2)^4
-    per step in the Rayleigh quotient; a previous vector makes it 2-3 steps)."""
+    per step in the Rayleigh quotient; a previous vector makes it 2-3 steps). M: anything with
+    M @ x, x @ M and M.shape (a dense array, banded.BandMatrix); K only when K_factor is None."""
     factor = cholesky_banded(K) if K_factor is None else K_factor
-    x = np.ones(K.shape[0]) if guess is None else np.asarray(guess, float)
+    x = np.ones(M.shape[0]) if guess is None else np.asarray(guess, float)
     lam_old = np.inf
     for _ in range(max_iter):
         Mx = M @ x

@@ -31,6 +31,7 @@ import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
+from harness.reference import banded
 from harness.reference.loads import AXIAL_KEYS, LOAD_KEYS, axial_loads, load_rows, rigid_inertia, root_loads
 from harness.reference.matrices import (base_load, bending_stiffness, build_operators, cholesky_banded,
                                  cholesky_solve, gravity_load, lowest_eigenpair, mass_matrix, modal_damping,
@@ -46,7 +47,7 @@ from harness.motion.kinematics import (DriveState, extension_limits, initial_dri
 # Elements on EACH beam (constant beam and exposed telescopic part). Static
 # sags are nodally exact on any Hermite mesh; 10 + 10 puts f1 within 1e-6 of
 # the converged value (f4 within 2e-4) and a Table 1 tip history within about
-# 0.01 mm of a mesh four times finer, at about 1 s per 5 s of simulated time.
+# 0.01 mm of a mesh four times finer (its cost per step: docs/performance.md#the-reference-solver).
 DEFAULT_ELEMENTS = 10
 
 # The FMU's parameter defaults of before dt and n_modes changed for the loads (now 0.5 ms, 8 modes):
@@ -298,7 +299,7 @@ def start_run(params, v_P0, v_B0, n_elements=DEFAULT_ELEMENTS, t0=0.0, q0=None, 
     C = _damped(run, M, C)
     if q0 is None:
         static_load = gravity_load(ops, p, L2e, x) + base_load(ops, p, L2e, x, drive.v_B, drive.v, base0)
-        q0 = (cholesky_solve(cholesky_banded(bending_stiffness(ops, L2e)), static_load)
+        q0 = (cholesky_solve(_at_rest(ops, p, L2e, x)[1], static_load)
               if p["initial_state"] == 1 else np.zeros(ops.mesh.n_dof))
     if initial_velocity not in INITIAL_VELOCITIES:
         raise ValueError(f"initial_velocity = {initial_velocity!r}: use one of {INITIAL_VELOCITIES}")
@@ -321,14 +322,22 @@ def newmark_step(run, h, v_P_in, v_B_in, base_in=AT_REST):
     run.drive = drive
     run.time += h
     run.base, run.a_B, run.a = base_in, a_B, a
-    M, C, K, F = system_matrices(run.ops, run.p, drive.L2e, drive.x_P, drive.v_B, a_B, drive.v, a,
-                                 run.p["formulation"], base_in)
+    # the step's matrices as band entries (harness.reference.banded: the dense assembly of
+    # system_matrices cost most of a run's time)
+    MCK, F = banded.step_matrices(run.ops, run.p, drive.L2e, drive.x_P, drive.v_B, a_B, drive.v, a,
+                                  run.p["formulation"], base_in)
     F = _total_load(run, F)
-    C = _damped(run, M, C)
     q, qd, qdd = run.q, run.qd, run.qdd
     q_pred = q + h * qd + 0.25 * h * h * qdd
     qd_pred = qd + 0.5 * h * qdd
-    qdd1 = _solve(run, M + 0.5 * h * C + 0.25 * h * h * K, F - C @ qd_pred - K @ q_pred)
+    band = banded.banded_operators(run.ops)
+    if run.p["zeta"] == 0:
+        A = MCK[0] + 0.5 * h * MCK[1] + 0.25 * h * h * MCK[2]
+        qdd1 = banded.solve(band, A, F - banded.times(band, MCK[1], qd_pred) - banded.times(band, MCK[2], q_pred))
+    else:   # the modal damping is not banded (matrices.modal_damping)
+        M, C, K = (banded.dense(band, values) for values in MCK)
+        C = _damped(run, M, C)
+        qdd1 = np.linalg.solve(M + 0.5 * h * C + 0.25 * h * h * K, F - C @ qd_pred - K @ q_pred)
     run.q = q_pred + 0.25 * h * h * qdd1
     run.qd = qd_pred + 0.5 * h * qdd1
     run.qdd = qdd1
@@ -358,19 +367,24 @@ def advance(run, H, v_P_in, v_B_in, dv_P=0.0, dv_B=0.0, base_in=AT_REST, dbase=A
     run.time = t_start + H
 
 
+def _at_rest(ops, p, L2e, x_P):
+    """(M, the Cholesky factor of K_bend, the gravity load F) of the configuration: the step's
+    matrices at rest are M (with m_e,k and m_P), 0 and K_bend. The start's q0 and u_static both
+    come from here, so that u_dyn = 0 at a start at rest holds to the bit."""
+    band = banded.banded_operators(ops)
+    (M, _, K_bend), F = banded.step_matrices(ops, p, L2e, x_P, 0.0, 0.0, 0.0, 0.0)
+    return banded.BandMatrix(band, M), banded.cholesky(band, K_bend), F
+
+
 def _static_and_f1(run):
     """u_static and f1 of the current configuration (cached: the settle window
     repeats it; the previous mode starts the inverse iteration)."""
     key = (run.drive.L2e, run.drive.x_P)
     if run.cache.get("key") != key:
         ops, p, L2e, x = run.ops, run.p, run.drive.L2e, run.drive.x_P
-        if run.cache.get("L2e") != L2e:
-            Kb = bending_stiffness(ops, L2e)
-            run.cache.update(L2e=L2e, K_bend=Kb, K_factor=cholesky_banded(Kb))
-        Kb, factor = run.cache["K_bend"], run.cache["K_factor"]
-        qs = cholesky_solve(factor, gravity_load(ops, p, L2e, x))
-        lam, mode = lowest_eigenpair(Kb, mass_matrix(ops, p, L2e, x), run.cache.get("mode"),
-                                     K_factor=factor)
+        M, factor, F = _at_rest(ops, p, L2e, x)
+        qs = cholesky_solve(factor, F)
+        lam, mode = lowest_eigenpair(None, M, run.cache.get("mode"), K_factor=factor)
         run.cache.update(key=key, mode=mode, u_static=qs[displacement_dof(ops.mesh.tip_node)],
                          f1=math.sqrt(lam) / (2 * math.pi))
     return run.cache["u_static"], run.cache["f1"]
