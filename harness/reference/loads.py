@@ -71,12 +71,20 @@ def _hermite_on(mesh_x0, h, x):
     return ref * h[None, None, :, None] ** power[..., None]
 
 
+def _unit_gauss(n):
+    """Gauss-Legendre points and weights on [0, 1]."""
+    xi, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (xi + 1.0), 0.5 * w
+
+
+# on [0, 1], once: the rows of a moving L2e are integrated again at every output
+_GAUSS_XI, _GAUSS_W = _unit_gauss(N_GAUSS)
+
+
 def _gauss(lo, hi):
     """Gauss points and weights on the intervals [lo_e, hi_e]: (n_el, N_GAUSS) each."""
-    xi, w = np.polynomial.legendre.leggauss(N_GAUSS)
-    xi, w = 0.5 * (xi + 1.0), 0.5 * w
     length = (hi - lo)[:, None]
-    return lo[:, None] + length * xi[None, :], length * w[None, :]
+    return lo[:, None] + length * _GAUSS_XI[None, :], length * _GAUSS_W[None, :]
 
 
 def _integrate(target, dofs, values, weights):
@@ -160,23 +168,52 @@ def load_rows(ops, p, L2e):
     return LoadRows(acc, conv1, conv2)
 
 
+def _constant_beam_rows(rows, ops, rho, m, elements, a):
+    """Add material rho moving at m v_B over [max(x0_e, a), x1_e] of the constant beam's elements
+    to the rows (fixed nodes: _kinds without the stretch terms), all kinds and moments at once."""
+    mesh = ops.mesh
+    x0, x1 = mesh.x_const[:-1][elements], mesh.x_const[1:][elements]
+    x, w = _gauss(np.maximum(x0, a), x1)
+    N = _hermite_on(x0, x1 - x0, x)                                   # (3 orders, 4, ne, nq)
+    kinds = N * (rho * np.array([1.0, m, m * m]))[:, None, None, None]   # N, m N', m^2 N''
+    local = np.einsum("kfen,jen->kjef", kinds, np.stack([w, w * x]))  # (3 kinds, 2 moments, ne, 4)
+    dofs = mesh.dofs[:mesh.n_const][elements]
+    keep = dofs >= 0
+    stacked = np.zeros((3, 2, mesh.n_dof))
+    np.add.at(stacked, (slice(None), slice(None), dofs[keep]), local[:, :, keep])
+    for row, part in zip(rows, stacked):
+        row += part
+
+
+def _whole_elements_behind(ops, rho, m):
+    """[e]: the rows (3 kinds, 2 moments, n) of material rho moving at m v_B over the constant
+    beam's elements e, e + 1, ... to the joint, for e = 0 .. n_const (kept per mesh)."""
+    memo = ops.mesh.point_memo.setdefault("whole_elements_behind", {})
+    if (rho, m) not in memo:
+        n_const, n = ops.mesh.n_const, ops.mesh.n_dof
+        behind = np.zeros((n_const + 1, 3, 2, n))
+        for e in reversed(range(n_const)):
+            rows = np.zeros((3, 2, n))
+            _constant_beam_rows(rows, ops, rho, m, [e], -np.inf)
+            behind[e] = behind[e + 1] + rows
+        memo[(rho, m)] = behind
+    return memo[(rho, m)]
+
+
 def _hidden_rows(rows, ops, p, L2e, k, a):
     """Add stage k's hidden part [a, X_(k-1)] (material at (k - 1) v_B) to the rows, element by
     element of the boom behind the joint X_(k-1): the constant beam's (fixed nodes: no stretch
     terms) and the exposed parts of stages 2..k-1 (their own stretch derivatives)."""
     mesh = ops.mesh
     rho, m = stages.stage_value(p, "rhoA", k), stages.material_speed_factor(k)
-    x0, x1 = mesh.x_const[:-1], mesh.x_const[1:]
+    x1 = mesh.x_const[1:]
     cut = x1 > a
     if np.any(cut):
-        lo = np.maximum(x0[cut], a)
-        x, w = _gauss(lo, x1[cut])
-        N = _hermite_on(x0[cut], (x1 - x0)[cut], x)
-        dofs = mesh.dofs[:mesh.n_const][cut]
-        kinds = (N[0], m * N[1], (m * m) * N[2])       # _kinds without stretch terms (fixed nodes)
-        for j, moment in enumerate((w, w * x)):
-            for row, values in zip(rows, kinds):
-                _integrate(row[j], dofs, rho * values, moment)
+        # the element a falls in from a on, and the whole elements after it (fixed: summed once)
+        first = int(np.argmax(cut))
+        _constant_beam_rows(rows, ops, rho, m, [first], a)
+        for row, whole in zip(rows, _whole_elements_behind(ops, rho, m)[first + 1]):
+            row += whole
     if k <= 2:
         return
     nodes = node_positions(mesh, L2e)
