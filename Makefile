@@ -40,6 +40,14 @@ DEMO_PACKAGES := cmake make g++ libeigen3-dev python3-venv binutils \
                  g++-mingw-w64-x86-64-posix binutils-mingw-w64-x86-64
 TEST_PACKAGES := googletest libgtest-dev clang libclang-rt-14-dev wine64
 
+# Python's bytecode cache lives in build/pycache, and is written even where the environment sets
+# PYTHONDONTWRITEBYTECODE (this project's CI machine does): without a cache every Python process
+# compiles what it imports (numpy, scipy, matplotlib, fmpy, the harness) from source again, and
+# make test starts about 140 of them (docs/verification.md#what-make-test-costs). The source tree
+# and .venv get no __pycache__ either way; make clean removes the cache with build/.
+unexport PYTHONDONTWRITEBYTECODE
+export PYTHONPYCACHEPREFIX := $(abspath $(BUILD))/pycache
+
 # $(call timed,NAME) prefixes a recipe line: its wall time goes into the
 # table make demo prints at its end (STAGE_LOG, set by make demo only).
 timed = $(if $(STAGE_LOG),cmake/stage_times.sh run $(STAGE_LOG) "$(1)")
