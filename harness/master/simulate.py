@@ -163,7 +163,8 @@ def check_step(step):
     return float(step)
 
 
-def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, messages=None, sample_and_hold=False):
+def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, messages=None, sample_and_hold=False,
+                    outputs=None):
     """One run through the harness's master (harness.master.profile_master):
     structured array with time, the commanded drive velocities v_P, v_B at
     each time, then the FMU's outputs.
@@ -177,7 +178,10 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
 
     An FMI 3.0 FMU runs on a fresh instance of its own master, which feeds the
     exact profile through the intermediate update: it gets the FMI 2.0 FMU's
-    drives to round-off."""
+    drives to round-off.
+
+    `outputs`: the names to record, those of them the FMU has (default: all its scalar outputs)."""
+    recorded = fmu.outputs if outputs is None else [n for n in fmu.outputs if n in set(outputs)]
     if motion.base is not None and not set(BASE_INPUTS) <= set(fmu.inputs):
         raise HarnessError(f"run {motion.name} moves the base, but FMU {fmu.path} has no inputs "
                            f"{', '.join(BASE_INPUTS)}")
@@ -185,8 +189,8 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
         if instance is not None:
             raise HarnessError("an FMI 3.0 FMU runs on fresh instances only")
         if sample_and_hold:
-            return _simulate_sample_and_hold(fmu, motion, step)
-        return _simulate_intermediate(fmu, motion, step)
+            return _simulate_sample_and_hold(fmu, motion, step, recorded)
+        return _simulate_intermediate(fmu, motion, step, recorded)
     profile = motion_profile(motion, step, sample_and_hold)
     own = instance is None
     if own:
@@ -198,7 +202,7 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     try:
         if own:
             instance = instantiate(fmu.unzipdir, fmu.model_description, messages)
-        result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), fmu.outputs,
+        result = run_profile(instance, fmu.model_description, profile, dict(motion.parameters), recorded,
                              errors)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         logged = errors()
@@ -224,12 +228,12 @@ def _with_drives(result, motion):
     return series
 
 
-def _simulate_intermediate(fmu, motion, step):
+def _simulate_intermediate(fmu, motion, step, outputs):
     """One run of an FMI 3.0 FMU through the intermediate-update master."""
     messages = []
     try:
         result = run_profile3(fmu.unzipdir, fmu.model_description, motion_profile(motion, step),
-                              dict(motion.parameters), fmu.outputs, messages)
+                              dict(motion.parameters), outputs, messages)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]
         detail = errors[-1] if errors else str(exc) or type(exc).__name__
@@ -237,7 +241,7 @@ def _simulate_intermediate(fmu, motion, step):
     return _with_drives(result, motion)
 
 
-def _simulate_sample_and_hold(fmu, motion, step):
+def _simulate_sample_and_hold(fmu, motion, step, outputs):
     """One run through fmpy.simulate_fmu with the drive table as its input table."""
     from fmpy import simulate_fmu
     times = communication_times(motion, step)
@@ -252,7 +256,7 @@ def _simulate_sample_and_hold(fmu, motion, step):
                                   input=input_table(motion, times, base_inputs=set(BASE_INPUTS) <= set(fmu.inputs),
                                                     axial_inputs=set(AXIAL_INPUTS) <= set(fmu.inputs)),
                                   start_values=dict(motion.parameters),
-                                  output=fmu.outputs, logger=logger)
+                                  output=outputs, logger=logger)
     except Exception as exc:  # fmpy raises plain Exceptions for FMI errors
         errors = [m for s, m in messages if s >= 3]
         detail = errors[-1] if errors else str(exc)

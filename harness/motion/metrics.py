@@ -42,6 +42,11 @@ DRIVE_METRICS = (
 
 WINDOW_SLACK = 1e-9  # s, so that a sample exactly at a window edge belongs to it
 
+# The FMU outputs figures_of_merit reads, besides time and the commanded drives: a run made for
+# its figures alone records only these (harness.sweep.cluster), one fmi2GetReal and one
+# fmi2GetBoolean per communication step instead of every output's.
+METRIC_OUTPUTS = ("u_tip", "v_tip", "a_tip", "u_static", "u_dyn", "x_P", "at_end_stop", "F_drive_P", "F_drive_B")
+
 
 def arrival_time_measured(time, x_P, start, dest):
     """First time x_P reaches dest (linear interpolation between samples), NaN if never."""

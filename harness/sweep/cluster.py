@@ -25,7 +25,7 @@ import zipfile
 
 from harness.errors import HarnessError
 from harness.workers import default_workers
-from harness.motion.metrics import figures_of_merit
+from harness.motion.metrics import METRIC_OUTPUTS, figures_of_merit
 from harness.master.profile_master import instantiate, release
 from harness.master.simulate import COMMUNICATION_STEP, load_fmu, simulate_motion
 
@@ -68,11 +68,13 @@ class _Worker:
 
     def simulate(self, motion, step=COMMUNICATION_STEP):
         """Output series of one run, as harness.master.simulate.simulate_motion gives
-        them (the same master, the same exact drive profile), on the reused instance."""
+        them (the same master, the same exact drive profile), on the reused instance:
+        the outputs its figures of merit read (METRIC_OUTPUTS)."""
         self.messages.clear()
         try:
             instance = self._ready_instance()
-            return simulate_motion(self.fmu, motion, step, instance=instance, messages=self.messages)
+            return simulate_motion(self.fmu, motion, step, instance=instance, messages=self.messages,
+                                   outputs=METRIC_OUTPUTS)
         except HarnessError:
             self._discard_instance()
             raise

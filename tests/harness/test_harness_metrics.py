@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from harness.motion.profiles import Motion
-from harness.motion.metrics import arrival_time_measured, figures_of_merit, format_metrics
+from harness.motion.metrics import METRIC_OUTPUTS, arrival_time_measured, figures_of_merit, format_metrics
 
 
 def _series():
@@ -52,3 +52,17 @@ def test_no_settle_window_gives_nan():
     m = figures_of_merit(s, dataclasses.replace(motion, settle=0.0))
     assert np.isnan(m["u_dyn_p2p_settle"]) and np.isnan(m["a_tip_peak_settle"])
     assert "n/a" in format_metrics(m)
+
+
+def test_the_outputs_a_sweep_records_are_every_one_its_figures_read():
+    # harness.sweep.cluster records METRIC_OUTPUTS only: with every other output gone the figures
+    # are the same (a missing name would raise, or turn the drives' figures into NaN).
+    motion, s = _series()
+    t = s["time"]
+    full = dict(s, v_P=np.full(t.size, 1.5), v_B=np.zeros(t.size), F_drive_P=400.0 * np.sin(t),
+                F_drive_B=-900.0 * np.cos(t), F_root=np.ones(t.size), L2e=np.full(t.size, 8.3), f1=np.ones(t.size))
+    kept = {name: values for name, values in full.items() if name in ("time", "v_P", "v_B") + METRIC_OUTPUTS}
+    assert set(full) - set(kept) == {"F_root", "L2e", "f1"}
+    every, recorded = figures_of_merit(full, motion), figures_of_merit(kept, motion)
+    assert not np.isnan(every["F_drive_P_peak"]) and not np.isnan(every["power_B_peak"])
+    assert recorded == every
