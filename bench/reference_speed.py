@@ -59,7 +59,7 @@ for _ in range(int(sys.argv[1])):
 
 def instructions(tree, steps):
     """Instructions (callgrind) of STEPS_ONLY with `steps` steps in the tree."""
-    env = dict(os.environ, PYTHONPATH=os.path.abspath(tree), OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    env = tree_env(tree)
     done = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", sys.executable,
                            "-c", STEPS_ONLY, str(steps)], capture_output=True, text=True, env=env,
                           cwd=os.path.abspath(tree))
@@ -75,8 +75,13 @@ def instructions_per_step(trees, steps):
         print(f"{tree}: {per / 1e6:.2f} M instructions per communication step (two internal steps and the outputs)")
 
 
+def tree_env(tree):
+    """The environment of a run of `tree`'s code: it first on the path, one BLAS thread."""
+    return dict(os.environ, PYTHONPATH=os.path.abspath(tree), OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+
+
 def one_run(tree, fmu, case, out):
-    env = dict(os.environ, PYTHONPATH=os.path.abspath(tree), OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    env = tree_env(tree)
     command = ["taskset", "-c", str(BENCH_CORE), sys.executable, "-c", ONE_RUN, os.path.abspath(fmu), case, out]
     done = subprocess.run(command, capture_output=True, text=True, env=env, cwd=os.path.abspath(tree))
     if done.returncode != 0:

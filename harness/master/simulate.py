@@ -181,7 +181,8 @@ def simulate_motion(fmu, motion, step=COMMUNICATION_STEP, instance=None, message
     drives to round-off.
 
     `outputs`: the names to record, those of them the FMU has (default: all its scalar outputs)."""
-    recorded = fmu.outputs if outputs is None else [n for n in fmu.outputs if n in set(outputs)]
+    wanted = None if outputs is None else set(outputs)
+    recorded = fmu.outputs if wanted is None else [n for n in fmu.outputs if n in wanted]
     if motion.base is not None and not set(BASE_INPUTS) <= set(fmu.inputs):
         raise HarnessError(f"run {motion.name} moves the base, but FMU {fmu.path} has no inputs "
                            f"{', '.join(BASE_INPUTS)}")

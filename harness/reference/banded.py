@@ -12,23 +12,21 @@ times L to the entry's exponent; the lumped m_e,k and the mass's point terms
 then add at fixed entries.
 
 The entries are those of system_matrices in another order of summation
-(tests/reference/test_reference_banded.py), and F is gravity_load's (the
-stages' parts the same way) plus base_load, as there.
+(tests/reference/test_reference_banded.py); F is gravity_load plus base_load,
+as there.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg.lapack
 
 from harness.motion.base import AT_REST
-from harness.reference.matrices import BANDWIDTH, FACTORS, _lumped, base_load, point_basis
+from harness.reference.matrices import (BANDWIDTH, FACTORS, _lumped, base_load, cholesky_band_storage,
+                                        gravity_load, point_basis, solve_band_storage)
 from harness.reference.mesh import segment_lengths
 
 # The order of a stage's blocks in the stacked parts (matrices.Segment).
 BLOCKS = ("A_tele", "B_L", "B_LL", "B_x", "B_xL", "B_xx", "K_tele")
-
-_GBSV, _PBTRF = scipy.linalg.lapack.get_lapack_funcs(("gbsv", "pbtrf"), (np.zeros(1),))
 
 
 @dataclass(frozen=True)
@@ -41,8 +39,6 @@ class BandedOperators:
     const: np.ndarray       # (3, n_entries): M_const, 0, K_const
     parts: np.ndarray       # (n_stages - 1, 7, n_entries): each stage's BLOCKS at L_ke = 1
     exponents: np.ndarray   # (n_stages - 1, n_entries): k_i + k_j, the power of L_ke in S
-    loads: np.ndarray       # (n_stages - 1, n): each stage's F_tele at L_ke = 1
-    load_exponents: np.ndarray  # (n_stages - 1, n): 1 + k_i, the power of L_ke in F
     materials: tuple        # per telescopic stage k: its material speed factor k - 1
     joint_entries: tuple    # entries (dof, dof) of the joints' value DOFs, stage 2 first
     band_row: np.ndarray    # (n_entries,): the entry's row in LAPACK gbsv's band storage
@@ -58,16 +54,14 @@ def banded_operators(ops):
     entry = np.full((n, n), -1, dtype=np.intp)
     entry[i, j] = np.arange(i.size)
     const = np.stack([ops.M_const[i, j], np.zeros(i.size), ops.K_const[i, j]])
-    parts, exponents, load_exponents = [], [], []
+    parts, exponents = [], []
     outside = np.abs(np.subtract.outer(np.arange(n), np.arange(n))) > BANDWIDTH
     for seg in ops.segments:
         if any(np.any(getattr(seg, name)[outside]) for name in BLOCKS):
             raise ValueError("a telescopic block has entries off the band")  # a mesh this module cannot take
         parts.append(np.stack([getattr(seg, name)[i, j] for name in BLOCKS]))
         exponents.append((seg.length_power[:, None] + seg.length_power[None, :])[i, j].astype(np.intp))
-        load_exponents.append(1 + seg.length_power.astype(np.intp))
     banded = BandedOperators(n, i, j, entry, const, np.stack(parts), np.stack(exponents),
-                             np.stack([seg.F_tele for seg in ops.segments]), np.stack(load_exponents),
                              tuple(seg.material for seg in ops.segments),
                              tuple(int(entry[d, d]) for d in ops.mesh.joint_dofs),
                              2 * BANDWIDTH + i - j)
@@ -87,13 +81,13 @@ def _stage_coefficients(f, L, m, v_B, a_B):
 
 
 def _point_terms(ops, band, L2e, x_P):
-    """(entries, dofs, N, the basis at x_P as rows N, N', N'', N_L, N'_L, N_LL) of the mass's
-    element (kept for the last point, as matrices.point_basis keeps its values)."""
+    """(entries, N, the basis at x_P as rows N, N', N'', N_L, N'_L, N_LL) of the mass's element
+    (kept for the last point, as matrices.point_basis keeps its values)."""
     memo = ops.mesh.point_memo
     key = (L2e, x_P)
     if memo.get("band_point_key") != key:
         dofs, *basis = point_basis(ops.mesh, L2e, x_P)
-        memo["band_point"] = (band.entry[dofs[:, None], dofs[None, :]].ravel(), dofs, basis[0], np.stack(basis))
+        memo["band_point"] = (band.entry[dofs[:, None], dofs[None, :]].ravel(), basis[0], np.stack(basis))
         memo["band_point_key"] = key
     return memo["band_point"]
 
@@ -103,18 +97,15 @@ def step_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
     a (3, n_entries) array, and F."""
     f = FACTORS[int(formulation)]
     band = banded_operators(ops)
-    MCK, F = band.const.copy(), ops.F_const.copy()
-    lumped = _lumped(p, L2e)
-    for j, L in enumerate(segment_lengths(ops.mesh, L2e)):
+    MCK = band.const.copy()
+    for j, (L, m_e) in enumerate(zip(segment_lengths(ops.mesh, L2e), _lumped(p, L2e))):
         powers = np.array([1.0, L, L * L])
         MCK += (_stage_coefficients(f, L, band.materials[j], v_B, a_B) @ band.parts[j]) * powers[band.exponents[j]]
-        F += band.loads[j] * powers[band.load_exponents[j]]
-        MCK[0, band.joint_entries[j]] += lumped[j]
-        F[ops.mesh.joint_dofs[j]] += lumped[j]
+        MCK[0, band.joint_entries[j]] += m_e
 
     # m_P's rows of M, C, K at its point: outer(N, .) of
     # N, 2 (v_B N_L + w N'), v_B^2 N_LL + a_B N_L + 2 w v_B N'_L + w^2 N'' + a N'
-    entries, dofs, N, basis = _point_terms(ops, band, L2e, x_P)
+    entries, N, basis = _point_terms(ops, band, L2e, x_P)
     m_P = p["m_P"]
     w = v + v_B if (x_P > ops.mesh.L1 and f["mass_speed_adds_vB"]) else v
     weights = np.array([[m_P, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -122,8 +113,7 @@ def step_matrices(ops, p, L2e, x_P, v_B, a_B, v, a, formulation=1, base=None):
                         [0.0, m_P * a, m_P * w * w, m_P * a_B, m_P * 2.0 * w * v_B, m_P * v_B * v_B]])
     MCK[:, entries] += (N[None, :, None] * (weights @ basis)[:, None, :]).reshape(3, -1)
 
-    F[dofs] += m_P * N
-    F = -p["g"] * F      # matrices.gravity_load
+    F = gravity_load(ops, p, L2e, x_P)
     if base is not None and base != AT_REST:     # a base at rest adds exact zeros
         F += base_load(ops, p, L2e, x_P, v_B, v, base)
     return MCK, F
@@ -162,17 +152,11 @@ def cholesky(band, values):
     upper = band.rows <= band.cols
     ab = np.zeros((BANDWIDTH + 1, band.n))
     ab[BANDWIDTH + band.rows[upper] - band.cols[upper], band.cols[upper]] = values[upper]
-    factor, info = _PBTRF(ab)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"matrix not positive definite (LAPACK pbtrf info = {info})")
-    return factor
+    return cholesky_band_storage(ab)
 
 
 def solve(band, values, b):
     """A x = b for the matrix A of entries `values` (LAPACK gbsv, partial pivoting)."""
     ab = np.zeros((3 * BANDWIDTH + 1, band.n))      # gbsv wants BANDWIDTH extra rows for pivoting
     ab[band.band_row, band.cols] = values
-    _, _, x, info = _GBSV(BANDWIDTH, BANDWIDTH, ab, b)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"banded solve failed (LAPACK gbsv info = {info})")
-    return x
+    return solve_band_storage(ab, b)

@@ -26,7 +26,7 @@ import numpy as np
 
 from harness.motion import stages
 from harness.reference.hermite import LENGTH_POWER, hermite_reference
-from harness.reference.matrices import N_GAUSS, point_basis, stretch_derivatives
+from harness.reference.matrices import N_GAUSS, point_basis, stretch_derivatives, unit_gauss
 from harness.reference.mesh import mesh_joints, node_positions, segment_lengths
 
 LOAD_KEYS = ("F_root", "M_root", "m_boom", "S_root", "J_root")
@@ -71,14 +71,8 @@ def _hermite_on(mesh_x0, h, x):
     return ref * h[None, None, :, None] ** power[..., None]
 
 
-def _unit_gauss(n):
-    """Gauss-Legendre points and weights on [0, 1]."""
-    xi, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (xi + 1.0), 0.5 * w
-
-
 # on [0, 1], once: the rows of a moving L2e are integrated again at every output
-_GAUSS_XI, _GAUSS_W = _unit_gauss(N_GAUSS)
+_GAUSS_XI, _GAUSS_W = unit_gauss(N_GAUSS)
 
 
 def _gauss(lo, hi):

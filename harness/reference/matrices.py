@@ -98,11 +98,16 @@ def _scatter(target, dofs, local):
         target[np.ix_(d, d)] += local[np.ix_(keep, keep)]
 
 
+def unit_gauss(n):
+    """Gauss-Legendre points and weights on [0, 1]."""
+    xi, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (xi + 1.0), 0.5 * w
+
+
 def build_operators(p, mesh):
     """Quadrature of every L2e-independent integral on the mesh (once per run)."""
     n = mesh.n_dof
-    xi, w = np.polynomial.legendre.leggauss(N_GAUSS)
-    xi, w = 0.5 * (xi + 1.0), 0.5 * w
+    xi, w = unit_gauss(N_GAUSS)
     dofs = mesh.dofs
     zeros = lambda: np.zeros((n, n))
     M1, K1, F1, F1x = zeros(), zeros(), np.zeros(n), np.zeros(n)
@@ -250,7 +255,9 @@ def mass_matrix(ops, p, L2e, x_P=None):
 
 def gravity_load(ops, p, L2e, x_P=None):
     """F = -g (int rhoA U + sum_k m_e,k U(X_(k-1)) + m_P U(x_P)); m_P only when x_P is given."""
-    F = ops.F_const + _summed(L * d * seg.F_tele for seg, L, d, _ in _segment_scales(ops, L2e))
+    # d = L^k as _scale has it, without the outer(d, d) the matrices need (every step calls this)
+    F = ops.F_const + _summed(L * L ** seg.length_power * seg.F_tele
+                              for seg, L in zip(ops.segments, segment_lengths(ops.mesh, L2e)))
     _add_lumped(F, ops, p, L2e)
     if x_P is not None:
         dofs, N = point_basis(ops.mesh, L2e, x_P)[:2]
@@ -423,8 +430,7 @@ def project_load(ops, L2e, distributed=None, point_loads=(), n_gauss=8):
     mesh = ops.mesh
     out = np.zeros(mesh.n_dof)
     if distributed is not None:
-        xi, w = np.polynomial.legendre.leggauss(n_gauss)
-        xi, w = 0.5 * (xi + 1.0), 0.5 * w
+        xi, w = unit_gauss(n_gauss)
         H = hermite_reference(xi)[0]                       # (4, nq)
         xs = node_positions(mesh, L2e)
         h = np.diff(xs)                                    # (ne,)
@@ -467,6 +473,11 @@ def solve_banded(A, b):
     i, j = _band_index(n, False)
     ab = np.zeros((3 * BANDWIDTH + 1, n))          # gbsv wants BANDWIDTH extra rows for pivoting
     ab[2 * BANDWIDTH + i - j, j] = A[i, j]
+    return solve_band_storage(ab, b)
+
+
+def solve_band_storage(ab, b):
+    """A x = b with A in gbsv's band storage (3 BANDWIDTH + 1 rows, A_ij in row 2 BANDWIDTH + i - j)."""
     _, _, x, info = _GBSV(BANDWIDTH, BANDWIDTH, ab, b)
     if info != 0:
         raise np.linalg.LinAlgError(f"banded solve failed (LAPACK gbsv info = {info})")
@@ -479,6 +490,12 @@ def cholesky_banded(A):
     i, j = _band_index(n, True)
     ab = np.zeros((BANDWIDTH + 1, n))
     ab[BANDWIDTH + i - j, j] = A[i, j]
+    return cholesky_band_storage(ab)
+
+
+def cholesky_band_storage(ab):
+    """The upper Cholesky factor (for cholesky_solve) of a matrix in pbtrf's band storage
+    (BANDWIDTH + 1 rows, A_ij, i <= j, in row BANDWIDTH + i - j)."""
     factor, info = _PBTRF(ab)
     if info != 0:
         raise np.linalg.LinAlgError(f"matrix not positive definite (LAPACK pbtrf info = {info})")
